@@ -1,0 +1,103 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What one call of fair_mesh() reports: per iteration to the visitor, and in
+// total as its return value.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H
+#define CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H
+
+#include <cstddef>
+#include <ostream>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The criterion an iteration diffuses (Alg. 1 and 2, step 1).
+enum class Fairing_criterion
+{
+  CURVATURE,    ///< steps 2-4: curvature diffusion, eq. (1) and (8)
+  IRREGULARITY  ///< steps 6-8: irregularity diffusion, eq. (7) and (13)
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Why `fair_mesh()` stopped (step 10).
+enum class Stop_reason
+{
+  /// \f$ k_{max} \f$ iterations were run.
+  MAXIMUM_NUMBER_OF_ITERATIONS,
+  /// The average move of the last iteration was smaller than \f$ \theta_{mov} \f$.
+  MINIMAL_AVERAGE_MOVE
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// What the visitor is told after each iteration.
+struct Iteration_report
+{
+  /// The iteration just run, from 1.
+  std::size_t iteration = 0;
+  /// The criterion it diffused.
+  Fairing_criterion criterion = Fairing_criterion::CURVATURE;
+  /// \f$ H_{avg} \f$: mean of the curvature magnitude \f$ H \f$ over the
+  /// moving vertices (surface and boundary curves) at the start of the iteration.
+  double H_avg = 0.;
+  /// \f$ U_{avg} \f$: mean of the irregularity magnitude \f$ U \f$ over the
+  /// moving vertices at the start of the iteration.
+  double U_avg = 0.;
+  /// Mean distance moved by the moving vertices in this iteration.
+  double average_move = 0.;
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The return value of `fair_mesh()`.
+///
+/// Vertex counts of the form `number_of_..._moves` add up over all
+/// iterations: a vertex kept in place in 3 iterations counts 3 times.
+struct Fairing_statistics
+{
+  /// Iterations run (\f$ k \f$ at termination).
+  std::size_t number_of_iterations = 0;
+  /// Why the call stopped.
+  Stop_reason stop_reason = Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS;
+  /// Average move of the last iteration run (0 if none ran).
+  double last_average_move = 0.;
+  /// The \f$ \theta_{mov} \f$ used, in mesh units.
+  double minimal_average_move = 0.;
+  /// \f$ E_{avg} \f$, the mean edge length of the input.
+  double mean_edge_length = 0.;
+  /// Vertex moves skipped because the target curvature had no admissible root.
+  std::size_t number_of_no_admissible_root_moves = 0;
+  /// Vertex moves skipped because the neighbourhood was degenerate.
+  std::size_t number_of_degenerate_moves = 0;
+  /// Inner vertices moved by Alg. 2.
+  std::size_t number_of_moving_inner_vertices = 0;
+  /// Boundary vertices moved by Alg. 1.
+  std::size_t number_of_moving_boundary_vertices = 0;
+  /// Boundary loops found.
+  std::size_t number_of_boundary_loops = 0;
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Writes the statistics as `name: value` lines.
+inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
+{
+  return os << "iterations: " << s.number_of_iterations << "\n"
+            << "stop reason: "
+            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal average move"
+                                                                  : "maximum number of iterations")
+            << "\n"
+            << "last average move: " << s.last_average_move << "\n"
+            << "theta_mov: " << s.minimal_average_move << "\n"
+            << "mean edge length: " << s.mean_edge_length << "\n"
+            << "moving inner vertices: " << s.number_of_moving_inner_vertices << "\n"
+            << "moving boundary vertices: " << s.number_of_moving_boundary_vertices << "\n"
+            << "boundary loops: " << s.number_of_boundary_loops << "\n"
+            << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
+            << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n";
+}
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H

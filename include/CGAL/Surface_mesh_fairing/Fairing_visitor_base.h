@@ -1,0 +1,27 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_FAIRING_VISITOR_BASE_H
+#define CGAL_SURFACE_MESH_FAIRING_FAIRING_VISITOR_BASE_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// \cgalModels `FairingVisitor`
+///
+/// A visitor that does nothing; derive from it and hide the functions you
+/// need. With this exact type `fair_mesh()` skips the work done only to fill
+/// the report (the criterion an iteration does not diffuse).
+struct Fairing_visitor_base
+{
+  /// Called after each iteration.
+  void after_iteration(const Iteration_report&) {}
+};
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_FAIRING_VISITOR_BASE_H

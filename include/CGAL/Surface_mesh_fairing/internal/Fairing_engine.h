@@ -1,0 +1,275 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The iterations of Alg. 1 (boundary loops) and Alg. 2 (inner vertices),
+// coupled as in Sec. 4, on the flat arrays of a Ring_complex.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIRING_ENGINE_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIRING_ENGINE_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
+#include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
+#include <CGAL/Surface_mesh_fairing/parameters.h>
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+struct Engine_settings
+{
+  std::size_t k_max = 0;
+  double lambda = 0.1;    // curvature diffusion rate, eq. (1), (8)
+  double lambda_u = 0.01; // irregularity diffusion rate, eq. (7), (13)
+  double theta_mov = 0.;  // minimal average move, mesh units
+  Fairing_schedule schedule;
+};
+
+/// Jacobi sweeps: every quantity of iteration k is read from the positions
+/// x^k and the new positions are written to a second buffer, so the result
+/// does not depend on the order in which vertices are visited.
+template <typename CurvatureTraits, typename IrregularityTraits, typename Visitor>
+class Fairing_engine
+{
+  typedef Ring_complex::Index Index;
+  typedef typename CurvatureTraits::Surface_curvature Surface_curvature;
+  typedef typename CurvatureTraits::Curve_curvature Curve_curvature;
+
+  // The default visitor reads nothing: skip what only the report needs.
+  static constexpr bool report_both = !std::is_same<Visitor, Fairing_visitor_base>::value;
+
+public:
+  Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
+                 Visitor& visitor, const Engine_settings& settings)
+    : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
+      S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x)
+  {}
+
+  /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
+  Fairing_statistics run()
+  {
+    Fairing_statistics stats;
+    stats.minimal_average_move = settings_.theta_mov;
+    stats.mean_edge_length = rc_.mean_edge_length;
+    stats.number_of_moving_inner_vertices = rc_.inner_moving.size();
+    stats.number_of_moving_boundary_vertices = rc_.slot_moving.size();
+    stats.number_of_boundary_loops = rc_.number_of_loops();
+    stats_ = &stats;
+
+    const std::size_t cycle = settings_.schedule.curvature_iterations
+                            + settings_.schedule.irregularity_iterations;
+    for(std::size_t k = 1; k <= settings_.k_max; ++k)
+    {
+      Iteration_report report;
+      report.iteration = k;
+      report.criterion = (k - 1) % cycle < settings_.schedule.curvature_iterations
+                           ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
+      if(report.criterion == Fairing_criterion::CURVATURE)
+        curvature_iteration(report);
+      else
+        irregularity_iteration(report);
+      report.average_move = average_move();
+      rc_.x.swap(y_);
+
+      stats.number_of_iterations = k;
+      stats.last_average_move = report.average_move;
+      visitor_.after_iteration(report);
+      if(report.average_move < settings_.theta_mov)  // step 10
+      {
+        stats.stop_reason = Stop_reason::MINIMAL_AVERAGE_MOVE;
+        break;
+      }
+    }
+    return stats;
+  }
+
+private:
+  std::size_t number_of_moving() const { return rc_.inner_moving.size() + rc_.slot_moving.size(); }
+
+  // Step 2 for every vertex whose curvature a moving vertex reads.
+  void estimate_curvature()
+  {
+    for(Index v : rc_.inner)
+      S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
+    for(std::size_t l = 0; l < rc_.number_of_loops(); ++l)
+      for(Index j = rc_.loop_begin[l]; j < rc_.loop_begin[l + 1]; ++j)
+        C_[j] = ct_.curve_curvature(rc_.x[rc_.loop[rc_.prev_slot(j, Index(l))]], rc_.x[rc_.loop[j]],
+                                    rc_.x[rc_.loop[rc_.next_slot(j, Index(l))]]);
+  }
+
+  static double sign(double a) { return a < 0. ? -1. : 1.; }
+
+  // Step 3 of Alg. 2 with the coupling of Sec. 4: H_bar averages the signed
+  // curvatures of the inner, non-degenerate neighbours. A neighbour's flow is
+  // transferred to x by comparing both flows with the normal of x's own ring
+  // (a local orientation, valid on non-orientable surfaces). Without such a
+  // neighbour H_bar = H, i.e. the target is the current curvature.
+  double surface_target(Index v) const
+  {
+    const Ring ring = rc_.ring_of(v, rc_.x);
+    const Vector_3d& x = rc_.x[v];
+    Vector_3d normal = Vector_3d::Zero();
+    for(std::size_t i = 0, n = ring.size(); i < n; ++i)
+      normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
+    const Vector_3d& Hv = S_[v].flow();
+    const double H = Hv.norm();
+    const double side = sign(Hv.dot(normal));
+    double sum = 0.;
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < ring.size(); ++i)
+    {
+      const Index u = ring.index(i);
+      if(!rc_.is_inner[u] || S_[u].is_degenerate())
+        continue;
+      const Vector_3d& Hu = S_[u].flow();
+      sum += side * sign(Hu.dot(normal)) * Hu.norm();
+      ++count;
+    }
+    const double H_bar = count == 0 ? H : sum / double(count);
+    return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (8)
+  }
+
+  // Step 3 of Alg. 1: s_1, s_2 compare the neighbours' flows with the flow at
+  // x. Degenerate neighbours are left out of H_bar, as above.
+  double curve_target(Index j, Index l) const
+  {
+    const Vector_3d& Hj = C_[j].flow();
+    const double H = Hj.norm();
+    double sum = 0.;
+    std::size_t count = 0;
+    for(Index k : {rc_.prev_slot(j, l), rc_.next_slot(j, l)})
+    {
+      if(C_[k].is_degenerate())
+        continue;
+      sum += sign(C_[k].flow().dot(Hj)) * C_[k].flow().norm();
+      ++count;
+    }
+    const double H_bar = count == 0 ? H : sum / double(count);
+    return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (1)
+  }
+
+  // A move to a non-finite position (possible with a user's traits) is
+  // counted as degenerate and not made.
+  void record(Index v, const Move_result& r)
+  {
+    const bool finite = r.status != Move_status::MOVED || r.position.allFinite();
+    switch(finite ? r.status : Move_status::DEGENERATE)
+    {
+      case Move_status::MOVED: y_[v] = r.position; break;
+      case Move_status::NO_ADMISSIBLE_ROOT: ++stats_->number_of_no_admissible_root_moves; break;
+      case Move_status::DEGENERATE: ++stats_->number_of_degenerate_moves; break;
+    }
+  }
+
+  void curvature_iteration(Iteration_report& report)
+  {
+    estimate_curvature();
+    report.H_avg = H_average();
+    if(report_both)
+      report.U_avg = U_average();
+    y_ = rc_.x;
+    for(Index v : rc_.inner_moving)
+      record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)));  // step 4
+    for(Index j : rc_.slot_moving)
+    {
+      const Index l = loop_of(j);
+      const Index v = rc_.loop[j];
+      record(v, ct_.curve_move(rc_.x[v], C_[j], curve_target(j, l)));
+    }
+  }
+
+  void irregularity_iteration(Iteration_report& report)
+  {
+    if(report_both)
+    {
+      estimate_curvature();
+      report.H_avg = H_average();
+    }
+    y_ = rc_.x;
+    double U_sum = 0.;
+    for(Index v : rc_.inner_moving)
+    {
+      const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
+      U_sum += u.flow().norm();
+      record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u));  // steps 7-8
+    }
+    for(Index j : rc_.slot_moving)
+    {
+      const auto u = curve_irregularity(j);
+      U_sum += u.flow().norm();
+      record(rc_.loop[j], it_.curve_irregularity_move(rc_.x[rc_.loop[j]], u, settings_.lambda_u));
+    }
+    report.U_avg = mean(U_sum);
+  }
+
+  auto curve_irregularity(Index j) const
+  {
+    const Index l = loop_of(j);
+    return it_.curve_irregularity(rc_.x[rc_.loop[rc_.prev_slot(j, l)]], rc_.x[rc_.loop[j]],
+                                  rc_.x[rc_.loop[rc_.next_slot(j, l)]]);
+  }
+
+  Index loop_of(Index j) const
+  {
+    // loop_begin is sorted: the loop of slot j is the last one starting at or before j.
+    return Index(std::upper_bound(rc_.loop_begin.begin(), rc_.loop_begin.end(), j)
+                 - rc_.loop_begin.begin() - 1);
+  }
+
+  double mean(double sum) const
+  {
+    return number_of_moving() == 0 ? 0. : sum / double(number_of_moving());
+  }
+
+  double H_average() const
+  {
+    double sum = 0.;
+    for(Index v : rc_.inner_moving)
+      sum += S_[v].flow().norm();
+    for(Index j : rc_.slot_moving)
+      sum += C_[j].flow().norm();
+    return mean(sum);
+  }
+
+  double U_average() const
+  {
+    double sum = 0.;
+    for(Index v : rc_.inner_moving)
+      sum += it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x)).flow().norm();
+    for(Index j : rc_.slot_moving)
+      sum += curve_irregularity(j).flow().norm();
+    return mean(sum);
+  }
+
+  double average_move() const
+  {
+    double sum = 0.;
+    for(Index v : rc_.inner_moving)
+      sum += (y_[v] - rc_.x[v]).norm();
+    for(Index j : rc_.slot_moving)
+      sum += (y_[rc_.loop[j]] - rc_.x[rc_.loop[j]]).norm();
+    return mean(sum);
+  }
+
+  Ring_complex& rc_;
+  const CurvatureTraits& ct_;
+  const IrregularityTraits& it_;
+  Visitor& visitor_;
+  Engine_settings settings_;
+  Fairing_statistics* stats_ = nullptr;
+  std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
+  std::vector<Curve_curvature> C_;    // step 2 at loop slots
+  std::vector<Vector_3d> y_;          // x^{k+1}
+};
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIRING_ENGINE_H
