@@ -1,1 +1,6 @@
-
+# Each harness lives in its own folder.
+foreach(dir speed quality)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

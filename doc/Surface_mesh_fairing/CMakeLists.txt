@@ -1,0 +1,1 @@
+# doxygen check: see the Doxyfile beside this file

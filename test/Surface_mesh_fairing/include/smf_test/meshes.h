@@ -1,0 +1,220 @@
+// Meshes that tests and benchmarks generate, so that nothing they run depends
+// on files outside the repository, and checks that stay on under NDEBUG.
+#ifndef SMF_TEST_MESHES_H
+#define SMF_TEST_MESHES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace smf_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Vector;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef std::array<std::size_t, 3> Triangle;
+
+/// A failed check throws, whatever NDEBUG says; main() turns it into exit 1.
+#define SMF_CHECK(cond)                                                                    \
+  do {                                                                                     \
+    if(!(cond)) {                                                                          \
+      std::ostringstream smf_os;                                                           \
+      smf_os << __FILE__ << ":" << __LINE__ << ": check failed: " #cond;                  \
+      throw std::runtime_error(smf_os.str());                                              \
+    }                                                                                      \
+  } while(false)
+
+/// Checks |a - b| <= tol and prints both values when it fails.
+#define SMF_CHECK_NEAR(a, b, tol)                                                          \
+  do {                                                                                     \
+    const double smf_a = (a), smf_b = (b), smf_t = (tol);                                  \
+    if(!(std::abs(smf_a - smf_b) <= smf_t)) {                                              \
+      std::ostringstream smf_os;                                                           \
+      smf_os.precision(17);                                                                \
+      smf_os << __FILE__ << ":" << __LINE__ << ": " #a " = " << smf_a << " vs " #b " = "  \
+             << smf_b << " (tolerance " << smf_t << ")";                                   \
+      throw std::runtime_error(smf_os.str());                                              \
+    }                                                                                      \
+  } while(false)
+
+/// Runs the named test cases, reports each, and returns the exit status.
+inline int run_tests(const std::vector<std::pair<const char*, std::function<void()>>>& cases)
+{
+  int failed = 0;
+  for(const auto& c : cases)
+  {
+    try
+    {
+      c.second();
+      std::cout << "[ OK ] " << c.first << std::endl;
+    }
+    catch(const std::exception& e)
+    {
+      ++failed;
+      std::cout << "[FAIL] " << c.first << ": " << e.what() << std::endl;
+    }
+  }
+  std::cout << cases.size() - failed << " passed, " << failed << " failed" << std::endl;
+  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+/// The mesh of a triangle soup (consistently oriented by the caller).
+template <typename TM = Mesh>
+TM make_mesh(const std::vector<Point>& points, const std::vector<Triangle>& triangles)
+{
+  TM tm;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, tm);
+  SMF_CHECK(num_faces(tm) == triangles.size());
+  return tm;
+}
+
+/// Regular octahedron inscribed in the sphere (0, r).
+template <typename TM = Mesh>
+TM make_octahedron(double r)
+{
+  std::vector<Point> p = {Point(r, 0, 0),  Point(-r, 0, 0), Point(0, r, 0),
+                          Point(0, -r, 0), Point(0, 0, r),  Point(0, 0, -r)};
+  std::vector<Triangle> t = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                             {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  return make_mesh<TM>(p, t);
+}
+
+/// Regular tetrahedron inscribed in the sphere (0, r).
+template <typename TM = Mesh>
+TM make_tetrahedron(double r)
+{
+  const double s = r / std::sqrt(3.);
+  TM tm;
+  CGAL::make_tetrahedron(Point(s, s, s), Point(s, -s, -s), Point(-s, s, -s), Point(-s, -s, s), tm);
+  return tm;
+}
+
+/// Regular icosahedron inscribed in the sphere (0, r).
+template <typename TM = Mesh>
+TM make_icosahedron(double r)
+{
+  TM tm;
+  CGAL::make_icosahedron(tm, Point(0, 0, 0), r);
+  return tm;
+}
+
+/// An icosahedron Loop-subdivided `levels` times, projected onto the sphere (0, r).
+template <typename TM = Mesh>
+TM make_sphere(unsigned int levels, double r)
+{
+  TM tm = make_icosahedron<TM>(r);
+  CGAL::Subdivision_method_3::Loop_subdivision(tm, CGAL::parameters::number_of_iterations(levels));
+  auto vpm = get(CGAL::vertex_point, tm);
+  for(auto v : vertices(tm))
+  {
+    const Vector d = get(vpm, v) - CGAL::ORIGIN;
+    put(vpm, v, CGAL::ORIGIN + d * (r / std::sqrt(d.squared_length())));
+  }
+  return tm;
+}
+
+/// An open grid patch over [-1,1]^2 with n x n quads split along alternating
+/// diagonals, lifted by z = f(x, y).
+template <typename TM = Mesh>
+TM make_patch(std::size_t n, const std::function<double(double, double)>& f)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  for(std::size_t j = 0; j <= n; ++j)
+    for(std::size_t i = 0; i <= n; ++i)
+    {
+      const double x = -1. + 2. * double(i) / double(n), y = -1. + 2. * double(j) / double(n);
+      p.push_back(Point(x, y, f(x, y)));
+    }
+  auto id = [n](std::size_t i, std::size_t j) { return j * (n + 1) + i; };
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if((i + j) % 2 == 0) { t.push_back({a, b, c}); t.push_back({a, c, d}); }
+      else                 { t.push_back({a, b, d}); t.push_back({b, c, d}); }
+    }
+  return make_mesh<TM>(p, t);
+}
+
+/// A Moebius strip of `n` segments around and 2 rows across (non-orientable).
+inline std::pair<std::vector<Point>, std::vector<Triangle>> moebius_soup(std::size_t n, double R,
+                                                                         double w)
+{
+  std::vector<Point> p;
+  const double pi = std::acos(-1.);
+  for(std::size_t i = 0; i < n; ++i)
+    for(int r = -1; r <= 1; ++r)
+    {
+      const double u = 2. * pi * double(i) / double(n), s = w * r;
+      p.push_back(Point((R + s * std::cos(u / 2)) * std::cos(u), (R + s * std::cos(u / 2)) * std::sin(u),
+                        s * std::sin(u / 2)));
+    }
+  std::vector<Triangle> t;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t j = (i + 1) % n;
+    for(std::size_t r = 0; r < 2; ++r)
+    {
+      // the seam joins row r of the last segment to row 2 - r of the first
+      const std::size_t a = 3 * i + r, b = 3 * i + r + 1;
+      const std::size_t c = j == 0 ? 3 * j + (2 - r) : 3 * j + r;
+      const std::size_t d = j == 0 ? 3 * j + (1 - r) : 3 * j + r + 1;
+      t.push_back({a, c, b});
+      t.push_back({b, c, d});
+    }
+  }
+  return {p, t};
+}
+
+/// Adds N(0, sigma) to every coordinate of every vertex, with a fixed seed.
+template <typename TM>
+void add_noise(TM& tm, double sigma, unsigned int seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0., sigma);
+  auto vpm = get(CGAL::vertex_point, tm);
+  for(auto v : vertices(tm))
+  {
+    const Point p = get(vpm, v);
+    const double dx = n(rng), dy = n(rng), dz = n(rng);
+    put(vpm, v, Point(p.x() + dx, p.y() + dy, p.z() + dz));
+  }
+}
+
+template <typename TM>
+double mean_edge_length(const TM& tm)
+{
+  double sum = 0.;
+  auto vpm = get(CGAL::vertex_point, tm);
+  for(auto e : edges(tm))
+    sum += std::sqrt(CGAL::squared_distance(get(vpm, source(e, tm)), get(vpm, target(e, tm))));
+  return sum / double(num_edges(tm));
+}
+
+template <typename TM>
+std::vector<Point> positions(const TM& tm)
+{
+  std::vector<Point> p;
+  for(auto v : vertices(tm))
+    p.push_back(get(CGAL::vertex_point, tm, v));
+  return p;
+}
+
+} // namespace smf_test
+
+#endif // SMF_TEST_MESHES_H
