@@ -6,3 +6,6 @@ function(smf_add_test name)
   target_link_libraries(${name} PRIVATE Surface_mesh_fairing)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
+
+smf_add_test(test_curvature)
+smf_add_test(test_quadratic_root)

@@ -71,7 +71,9 @@ enum class Move_status : std::uint8_t
 /// `status == Move_status::MOVED`.
 struct Move_result
 {
+  /// The new position of the vertex.
   Vector_3d position;
+  /// What the move did.
   Move_status status;
 
   /// A successful move to `p`.

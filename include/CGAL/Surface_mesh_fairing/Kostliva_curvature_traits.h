@@ -28,37 +28,49 @@ namespace Surface_mesh_fairing {
 /// \f$ q = \hat{x}^T B^{-1} \hat{x} \f$ and
 /// \f$ d = \min_y \sum (y - x_i)^T B_i (y - x_i) \f$, the curvature flow is
 /// \f$ \mathbf{H} = \frac{3}{2} \hat{x} / (q + d) \f$.
-/// \f$ d \f$ is evaluated as the sum at \f$ y = x - B^{-1}\hat{x} \f$ (always
-/// \f$ \geq 0 \f$, no cancellation) rather than as \f$ c - b^T B^{-1} b \f$.
-/// The move of step 4 is \f$ x' = x + \alpha B^{-1} \hat{x} \f$ with
-/// \f$ \alpha \f$ the root of
+/// \f$ d \f$ is evaluated as the sum at its minimiser \f$ y = x - B^{-1}\hat{x} \f$
+/// (always \f$ \geq 0 \f$, no cancellation) rather than as \f$ c - b^T B^{-1} b \f$.
+/// Step 4 moves \f$ x' = x + \alpha B^{-1} \hat{x} \f$ with \f$ \alpha \f$ the root of
 /// \f$ \alpha^2 H' P + \alpha (2 H' P - H) + H' - H = 0 \f$,
 /// \f$ P = q / (q + d) \f$, on \f$ (-1 - \sqrt{d/q}, -1 + \sqrt{d/q}) \f$.
 ///
 /// <b>Curve</b> (eq. (4)). With \f$ d_1 = x - x_{i-1} \f$,
 /// \f$ d_2 = x - x_{i+1} \f$: \f$ \mathbf{H} = 2 (d_1 + d_2) / (d_1^2 + d_2^2) \f$.
-/// The move is \f$ x' = x + \alpha (d_1 + d_2) \f$ with \f$ \alpha \f$ the root of
+/// Step 4 moves \f$ x' = x + \alpha (d_1 + d_2) \f$ with \f$ \alpha \f$ the root of
 /// \f$ \alpha^2 (2H' + 4H'P) + \alpha (2H' + 4H'P - 2H) + H' - H = 0 \f$,
 /// \f$ P = d_1^T d_2 / (d_1^2 + d_2^2) \f$, on
 /// \f$ -\frac12 \pm \frac12 \sqrt{(Q - 2\cos\phi)/(Q + 2\cos\phi)} \f$.
-/// Two identities keep this free of cancellation:
-/// \f$ 2 + 4P = 2 |d_1 + d_2|^2 / (d_1^2 + d_2^2) \f$ and
-/// \f$ (Q - 2\cos\phi)/(Q + 2\cos\phi) = |d_1 - d_2|^2 / |d_1 + d_2|^2 \f$.
+///
+/// <b>One line, one quadratic.</b> In both cases the vertex moves on the line
+/// \f$ x(t) = c + t\,w \f$ through its current position \f$ x = x(1) \f$:
+/// for the surface \f$ c = x - B^{-1}\hat{x} \f$, \f$ w = B^{-1}\hat{x} \f$,
+/// \f$ t = 1 + \alpha \f$; for the curve \f$ c = (x_{i-1} + x_{i+1})/2 \f$,
+/// \f$ w = x - c \f$, \f$ t = 1 + 2\alpha \f$. Along it the curvature is
+/// \f$ H(t) = H\,t / (\rho\,t^2 + 1 - \rho) \f$ with \f$ \rho = q/(q+d) \f$
+/// (surface) or \f$ \rho = |d_1 + d_2|^2 / (2(d_1^2 + d_2^2)) \f$ (curve).
+/// Substituting \f$ t \f$ into either printed quadratic gives exactly
+/// \f$ H'\rho\,t^2 - H\,t + H'(1 - \rho) = 0 \f$, and the printed interval
+/// becomes \f$ |t| < \sqrt{(1-\rho)/\rho} \f$, the ascending branch. The
+/// package solves this form: \f$ \rho \f$ and \f$ 1 - \rho \f$ are computed
+/// separately (\f$ d/(q+d) \f$, \f$ |d_1 - d_2|^2 / (2(d_1^2+d_2^2)) \f$),
+/// so a vertex far beyond the peak (\f$ t \approx 0 \f$, \f$ \alpha \approx -1 \f$)
+/// or almost flat (\f$ \rho \approx 0 \f$, nearly linear) loses no digits,
+/// which the \f$ \alpha \f$ form would.
 ///
 /// <b>Targets.</b> `H_target` is signed: positive keeps the curvature on the
 /// side of the current flow, negative asks the vertex to pass through its
-/// neighbours (the accepted interval contains \f$ \alpha \f$ with
-/// \f$ 1 + \alpha < 0 \f$, resp. \f$ 1 + 2\alpha < 0 \f$). A target beyond the
-/// peak curvature of the move line has no admissible root: the vertex is kept
-/// (`Move_status::NO_ADMISSIBLE_ROOT`); sending it to the peak instead
-/// diverges on open scans.
+/// neighbours (\f$ t < 0 \f$). A target beyond the peak curvature
+/// \f$ H / (2\sqrt{\rho(1-\rho)}) \f$ of the line has no admissible root: the
+/// vertex is kept (`Move_status::NO_ADMISSIBLE_ROOT`); sending it to the peak
+/// instead diverges on open scans.
 ///
 /// <b>Degenerate neighbourhoods</b> (`Move_status::DEGENERATE`, vertex kept):
 /// \f$ B \f$ singular or ill-conditioned (\f$ \det B \le \epsilon_B (\mathrm{tr}\,B/3)^3 \f$,
 /// all \f$ b_i \f$ nearly parallel or of zero length), \f$ d \le \epsilon_d (\sum b_i^2)^2 \f$,
-/// a curve whose two neighbours coincide or whose two edges have zero length,
-/// and a vertex with \f$ \hat{x} = 0 \f$ (no move direction) asked for a
-/// non-zero target. The flow of a degenerate neighbourhood is zero.
+/// a curve vertex whose two edges have zero length or whose two neighbours
+/// coincide, and a vertex with no move direction (\f$ \hat{x} = 0 \f$,
+/// resp. \f$ d_1 + d_2 = 0 \f$) asked for a non-zero target.
+/// The flow of a degenerate neighbourhood is zero.
 class Kostliva_curvature_traits
 {
 public:
@@ -67,36 +79,32 @@ public:
   /// Relative threshold \f$ \epsilon_d \f$ below which \f$ d \f$ counts as zero.
   static constexpr double zero_d_tolerance = 1e-14;
 
+  /// The line of step 4 and the curvature along it, shared by surface and curve.
+  struct Move_line
+  {
+    Vector_3d H = Vector_3d::Zero();       ///< curvature flow at \f$ x = c + w \f$
+    Vector_3d c = Vector_3d::Zero();       ///< \f$ c \f$, where \f$ t = 0 \f$
+    Vector_3d w = Vector_3d::Zero();       ///< \f$ w = x - c \f$
+    double rho = 0.;                       ///< \f$ \rho \f$
+    double one_minus_rho = 0.;             ///< \f$ 1 - \rho \f$, computed without cancellation
+    /// Whether the neighbourhood is degenerate (then `H` is zero and the vertex is kept).
+    bool degenerate = true;
+
+    /// The curvature flow, read by the engine for \f$ \bar{H} \f$, the signs \f$ s_i \f$ and \f$ H_{avg} \f$.
+    const Vector_3d& flow() const { return H; }
+    /// Returns `degenerate`.
+    bool is_degenerate() const { return degenerate; }
+  };
+
   /// What Alg. 2 step 2 computes at an inner vertex and step 4 needs.
-  struct Surface_curvature
-  {
-    Vector_3d H = Vector_3d::Zero();  ///< curvature flow \f$ \mathbf{H} \f$, eq. (10)
-    Vector_3d v = Vector_3d::Zero();  ///< move direction \f$ B^{-1} \hat{x} \f$
-    double q = 0.;                    ///< \f$ \hat{x}^T B^{-1} \hat{x} \f$
-    double d = 0.;                    ///< \f$ d \f$
-    bool degenerate = true;
-
-    const Vector_3d& flow() const { return H; }
-    bool is_degenerate() const { return degenerate; }
-  };
-
+  typedef Move_line Surface_curvature;
   /// What Alg. 1 step 2 computes at a curve vertex and step 4 needs.
-  struct Curve_curvature
-  {
-    Vector_3d H = Vector_3d::Zero();  ///< curvature flow \f$ \mathbf{H}_i \f$, eq. (4)
-    Vector_3d s = Vector_3d::Zero();  ///< move direction \f$ d_1 + d_2 \f$
-    double two_plus_4P = 0.;          ///< \f$ 2 + 4P \f$
-    double half_width = 0.;           ///< \f$ \frac12 \sqrt{(Q - 2\cos\phi)/(Q + 2\cos\phi)} \f$
-    bool degenerate = true;
-
-    const Vector_3d& flow() const { return H; }
-    bool is_degenerate() const { return degenerate; }
-  };
+  typedef Move_line Curve_curvature;
 
   /// Alg. 2 step 2 at `x` with ordered one-ring `ring`.
   Surface_curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
   {
-    Surface_curvature k;
+    Move_line k;
     const std::size_t n = ring.size();
     if(n < 3)
       return k;
@@ -115,7 +123,7 @@ public:
       L2 += bb;
       y_next = y;
     }
-    // B^{-1} x_hat by cofactors.
+    // w = B^{-1} x_hat by cofactors.
     const double C00 = B11 * B22 - B12 * B12, C01 = B02 * B12 - B01 * B22,
                  C02 = B01 * B12 - B02 * B11, C11 = B00 * B22 - B02 * B02,
                  C12 = B01 * B02 - B00 * B12, C22 = B00 * B11 - B01 * B01;
@@ -123,23 +131,25 @@ public:
     const double mean_eigenvalue = (B00 + B11 + B22) / 3.;
     if(!(det > singular_B_tolerance * mean_eigenvalue * mean_eigenvalue * mean_eigenvalue))
       return k;
-    k.v = Vector_3d(C00 * x_hat[0] + C01 * x_hat[1] + C02 * x_hat[2],
+    k.w = Vector_3d(C00 * x_hat[0] + C01 * x_hat[1] + C02 * x_hat[2],
                     C01 * x_hat[0] + C11 * x_hat[1] + C12 * x_hat[2],
                     C02 * x_hat[0] + C12 * x_hat[1] + C22 * x_hat[2]) / det;
-    k.q = x_hat.dot(k.v);
-    // d at the minimiser y = x - v: sum |b_i x (x_i - y)|^2 = sum |b_i x (y_i + v)|^2.
+    k.c = x - k.w;
+    const double q = x_hat.dot(k.w);
+    // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
     double d = 0.;
     y_next = ring[0] - x;
     for(std::size_t i = n; i-- > 0;)
     {
       const Vector_3d y = ring[i] - x;
-      d += (y - y_next).cross(y + k.v).squaredNorm();
+      d += (y - y_next).cross(y + k.w).squaredNorm();
       y_next = y;
     }
-    k.d = d;
-    if(!(d > zero_d_tolerance * L2 * L2) || !std::isfinite(k.q))
+    if(!(d > zero_d_tolerance * L2 * L2) || !std::isfinite(q))
       return k;
-    k.H = 1.5 * x_hat / (k.q + k.d);
+    k.H = 1.5 * x_hat / (q + d);
+    k.rho = q / (q + d);
+    k.one_minus_rho = d / (q + d);
     k.degenerate = false;
     return k;
   }
@@ -148,51 +158,48 @@ public:
   Curve_curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x,
                                   const Vector_3d& next) const
   {
-    Curve_curvature k;
+    Move_line k;
     const Vector_3d d1 = x - prev, d2 = x - next;
     const double S = d1.squaredNorm() + d2.squaredNorm();
     const double e2 = (d1 - d2).squaredNorm();  // |x_{i+1} - x_{i-1}|^2
     if(!(S > 0.) || !(e2 > 1e-20 * S))
       return k;
-    k.s = d1 + d2;
-    const double w2 = k.s.squaredNorm();
-    k.H = 2. * k.s / S;
-    k.two_plus_4P = 2. * w2 / S;
-    k.half_width = w2 > 0. ? 0.5 * std::sqrt(e2 / w2) : HUGE_VAL;
+    const Vector_3d s = d1 + d2;
+    k.H = 2. * s / S;
+    k.w = 0.5 * s;
+    k.c = x - k.w;
+    k.rho = s.squaredNorm() / (2. * S);
+    k.one_minus_rho = e2 / (2. * S);
     k.degenerate = false;
     return k;
   }
 
   /// Alg. 2 step 4: the position of `x` whose curvature is `H_target`.
-  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k,
-                           double H_target) const
+  Move_result surface_move(const Vector_3d&, const Surface_curvature& k, double H_target) const
   {
-    if(k.degenerate)
-      return Move_result::kept(Move_status::DEGENERATE);
-    if(!(k.q > 0.))
-      return H_target == 0. ? Move_result::moved(x) : Move_result::kept(Move_status::DEGENERATE);
-    const double H = k.H.norm();
-    const double P = k.q / (k.q + k.d);
-    double alpha = 0.;
-    if(!internal::admissible_root(H_target * P, 2. * H_target * P - H, H_target - H,
-                                  -1., std::sqrt(k.d / k.q), alpha))
-      return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
-    return Move_result::moved(x + alpha * k.v);
+    return move_to(k, H_target);
   }
 
   /// Alg. 1 step 4: the position of curve vertex `x` whose curvature is `H_target`.
-  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
+  Move_result curve_move(const Vector_3d&, const Curve_curvature& k, double H_target) const
+  {
+    return move_to(k, H_target);
+  }
+
+private:
+  // Step 4 on the line x(t) = c + t w: the root of
+  // H' rho t^2 - H t + H' (1 - rho) = 0 with |t| < sqrt((1 - rho) / rho).
+  static Move_result move_to(const Move_line& k, double H_target)
   {
     if(k.degenerate)
       return Move_result::kept(Move_status::DEGENERATE);
-    if(!(k.two_plus_4P > 0.))
-      return H_target == 0. ? Move_result::moved(x) : Move_result::kept(Move_status::DEGENERATE);
-    const double H = k.H.norm();
-    const double a = H_target * k.two_plus_4P;
-    double alpha = 0.;
-    if(!internal::admissible_root(a, a - 2. * H, H_target - H, -0.5, k.half_width, alpha))
+    if(!(k.rho > 0.))  // no move direction
+      return H_target == 0. ? Move_result::moved(k.c + k.w) : Move_result::kept(Move_status::DEGENERATE);
+    double t = 0.;
+    if(!internal::admissible_root(H_target * k.rho, -k.H.norm(), H_target * k.one_minus_rho, 0.,
+                                  std::sqrt(k.one_minus_rho / k.rho), t))
       return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
-    return Move_result::moved(x + alpha * k.s);
+    return Move_result::moved(k.c + t * k.w);
   }
 };
 

@@ -42,9 +42,12 @@ public:
   struct Irregularity
   {
     Vector_3d U = Vector_3d::Zero();  ///< irregularity flow \f$ \mathbf{U} \f$
+    /// Whether no term had a direction (the vertex is then kept).
     bool degenerate = true;
 
+    /// The flow \f$ \mathbf{U} \f$, read by the engine for \f$ U_{avg} \f$.
     const Vector_3d& flow() const { return U; }
+    /// Returns `degenerate`.
     bool is_degenerate() const { return degenerate; }
   };
 

@@ -23,7 +23,9 @@ namespace Surface_mesh_fairing {
 /// Each of them counts as one iteration towards \f$ k_{max} \f$.
 struct Fairing_schedule
 {
+  /// Curvature iterations (steps 2-4) at the start of each cycle.
   std::size_t curvature_iterations = 1;
+  /// Irregularity iterations (steps 6-8) that follow them.
   std::size_t irregularity_iterations = 1;
 };
 
@@ -83,6 +85,9 @@ combine(const Named_function_parameters<T1, Tag1, internal_np::No_property>& np1
       np1.v, np2);
 }
 
+/// \ingroup PkgSurfaceMeshFairingRef
+/// \overload
+/// The same for an `np1` of more than one parameter.
 template <typename T1, typename Tag1, typename Base1, typename T2, typename Tag2, typename Base2>
 auto combine(const Named_function_parameters<T1, Tag1, Base1>& np1,
              const Named_function_parameters<T2, Tag2, Base2>& np2)

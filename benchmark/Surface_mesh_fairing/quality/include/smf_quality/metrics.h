@@ -1,0 +1,526 @@
+// Quality metrics of a faired mesh against a reference mesh of the same
+// connectivity (same vertex and face order). Independent of the fairing
+// package: nothing here includes it.
+//
+// Every distance is relative to the mean edge length of the reference.
+//
+//  normal_error_deg   mean over faces of the angle between the face normals of
+//                     the faired and the reference mesh (degenerate faces skipped)
+//  flipped_faces      faces whose faired normal has a negative dot product with
+//                     the reference normal
+//  mean/max_distance  faired vertices -> reference surface (CGAL AABB tree)
+//  hausdorff          symmetric Hausdorff distance, sampled at the vertices:
+//                     max(faired vertices -> reference surface,
+//                         reference vertices -> faired surface), both by AABB tree
+//                     (a lower bound of the exact value; PMP's
+//                     approximate_symmetric_Hausdorff_distance is not used)
+//  volume_ratio       faired / reference enclosed volume (closed meshes only)
+//  area_ratio, boundary_length_ratio
+//  edge_cv            coefficient of variation (std / mean) of the edge lengths
+//  min-angle histogram (5 degree bins) and share of triangles with a minimum angle < 20 degrees
+//  shape class        sign of Gaussian curvature (angle defect) and of mean
+//                     curvature (Steiner edge formula: 1/4 sum |e| beta_e, beta_e the
+//                     signed dihedral angle), both integrated over the r-ring disc of
+//                     each vertex and divided by the disc area; compared at the
+//                     reference's salient vertices (see Shape_options).
+#ifndef SMF_QUALITY_METRICS_H
+#define SMF_QUALITY_METRICS_H
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace smf_quality {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Vector;
+typedef K::Triangle_3 Triangle_3;
+
+constexpr double pi = 3.14159265358979323846;
+
+/// A triangle mesh as flat arrays, with the adjacency the metrics need.
+struct Flat_mesh
+{
+  std::vector<Point> p;
+  std::vector<std::array<std::size_t, 3> > f;
+
+  // derived by build()
+  std::vector<std::array<std::size_t, 2> > edges;           // unique undirected edges
+  std::vector<std::array<std::size_t, 2> > boundary_edges;  // edges with one face
+  std::vector<std::array<std::size_t, 2> > edge_faces;      // faces of each edge (second = npos if boundary)
+  std::vector<char> on_boundary;                            // vertex on a boundary (or non-manifold) edge
+  std::vector<std::vector<std::size_t> > neighbours;
+  bool closed = false;
+
+  static constexpr std::size_t npos = std::size_t(-1);
+
+  void build()
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
+    std::vector<std::size_t> count;
+    edges.clear();
+    edge_faces.clear();
+    for(std::size_t fi = 0; fi < f.size(); ++fi)
+      for(int k = 0; k < 3; ++k)
+      {
+        std::size_t a = f[fi][k], b = f[fi][(k + 1) % 3];
+        if(a > b) std::swap(a, b);
+        auto it = index.emplace(std::make_pair(a, b), edges.size());
+        if(it.second)
+        {
+          edges.push_back({a, b});
+          edge_faces.push_back({fi, npos});
+          count.push_back(1);
+        }
+        else
+        {
+          const std::size_t e = it.first->second;
+          if(count[e] == 1) edge_faces[e][1] = fi;
+          ++count[e];
+        }
+      }
+    on_boundary.assign(p.size(), 0);
+    neighbours.assign(p.size(), {});
+    boundary_edges.clear();
+    closed = true;
+    for(std::size_t e = 0; e < edges.size(); ++e)
+    {
+      neighbours[edges[e][0]].push_back(edges[e][1]);
+      neighbours[edges[e][1]].push_back(edges[e][0]);
+      if(count[e] != 2)
+      {
+        closed = false;
+        on_boundary[edges[e][0]] = on_boundary[edges[e][1]] = 1;
+        if(count[e] == 1) boundary_edges.push_back(edges[e]);
+        else edge_faces[e][1] = npos;  // non-manifold: no dihedral angle
+      }
+    }
+  }
+
+  Vector face_normal(std::size_t fi) const  // not normalised: twice the area
+  {
+    return CGAL::cross_product(p[f[fi][1]] - p[f[fi][0]], p[f[fi][2]] - p[f[fi][0]]);
+  }
+  double face_area(std::size_t fi) const { return 0.5 * std::sqrt(face_normal(fi).squared_length()); }
+  double edge_length(std::size_t e) const
+  {
+    return std::sqrt(CGAL::squared_distance(p[edges[e][0]], p[edges[e][1]]));
+  }
+  double mean_edge_length() const
+  {
+    double s = 0.;
+    for(std::size_t e = 0; e < edges.size(); ++e) s += edge_length(e);
+    return edges.empty() ? 0. : s / double(edges.size());
+  }
+  double area() const
+  {
+    double s = 0.;
+    for(std::size_t fi = 0; fi < f.size(); ++fi) s += face_area(fi);
+    return s;
+  }
+  double boundary_length() const
+  {
+    double s = 0.;
+    for(const auto& e : boundary_edges) s += std::sqrt(CGAL::squared_distance(p[e[0]], p[e[1]]));
+    return s;
+  }
+  double volume() const  // signed, meaningful for closed, consistently oriented meshes
+  {
+    double s = 0.;
+    for(const auto& t : f)
+      s += CGAL::scalar_product(p[t[0]] - CGAL::ORIGIN,
+                                CGAL::cross_product(p[t[1]] - CGAL::ORIGIN, p[t[2]] - CGAL::ORIGIN));
+    return s / 6.;
+  }
+  std::vector<Triangle_3> triangles() const
+  {
+    std::vector<Triangle_3> t;
+    t.reserve(f.size());
+    for(const auto& fi : f) t.emplace_back(p[fi[0]], p[fi[1]], p[fi[2]]);
+    return t;
+  }
+};
+
+/// Flattens any FaceListGraph; vertices and faces are numbered in iteration order.
+template <typename TriangleMesh>
+Flat_mesh flatten(const TriangleMesh& tm)
+{
+  Flat_mesh m;
+  std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(tm))
+  {
+    id.emplace(v, m.p.size());
+    const auto& q = get(CGAL::vertex_point, tm, v);
+    m.p.emplace_back(q.x(), q.y(), q.z());
+  }
+  for(auto fd : faces(tm))
+  {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(fd, tm), tm))
+    {
+      if(k == 3) throw std::runtime_error("flatten(): not a triangle mesh");
+      t[k++] = id.at(target(h, tm));
+    }
+    if(k != 3) throw std::runtime_error("flatten(): not a triangle mesh");
+    m.f.push_back(t);
+  }
+  m.build();
+  return m;
+}
+
+/// The same connectivity with other positions.
+inline Flat_mesh with_positions(const Flat_mesh& m, const std::vector<Point>& p)
+{
+  if(p.size() != m.p.size()) throw std::runtime_error("with_positions(): vertex count differs");
+  Flat_mesh r = m;
+  r.p = p;
+  return r;
+}
+
+/// Minimum angle of each face, in degrees.
+inline std::vector<double> minimum_angles(const Flat_mesh& m)
+{
+  std::vector<double> a(m.f.size());
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+  {
+    double mn = 180.;
+    for(int k = 0; k < 3; ++k)
+    {
+      const Vector u = m.p[m.f[fi][(k + 1) % 3]] - m.p[m.f[fi][k]];
+      const Vector v = m.p[m.f[fi][(k + 2) % 3]] - m.p[m.f[fi][k]];
+      const double c = std::sqrt(CGAL::cross_product(u, v).squared_length());
+      mn = std::min(mn, std::atan2(c, u * v) * 180. / pi);
+    }
+    a[fi] = mn;
+  }
+  return a;
+}
+
+inline double coefficient_of_variation(const std::vector<double>& x)
+{
+  if(x.empty()) return 0.;
+  double s = 0., s2 = 0.;
+  for(double v : x) { s += v; s2 += v * v; }
+  const double mean = s / double(x.size());
+  const double var = std::max(0., s2 / double(x.size()) - mean * mean);
+  return mean > 0. ? std::sqrt(var) / mean : 0.;
+}
+
+inline std::vector<double> edge_lengths(const Flat_mesh& m)
+{
+  std::vector<double> l(m.edges.size());
+  for(std::size_t e = 0; e < m.edges.size(); ++e) l[e] = m.edge_length(e);
+  return l;
+}
+
+inline std::vector<double> face_areas(const Flat_mesh& m)
+{
+  std::vector<double> a(m.f.size());
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi) a[fi] = m.face_area(fi);
+  return a;
+}
+
+/// How salient vertices are chosen and how curvature is smoothed.
+struct Shape_options
+{
+  /// Curvatures are integrated over the disc of this many rings around a vertex.
+  unsigned int rings = 2;
+  /// A vertex is salient for a curvature if its reference |value| is in this top fraction ...
+  double top_fraction = 0.2;
+  /// ... and at least this fraction of the 99th percentile of the reference |value|
+  /// ("clearly away from zero").
+  double relative_floor = 0.1;
+};
+
+/// Integrated-over-disc Gaussian and mean curvature per vertex, divided by the disc
+/// area. `valid` is false where the disc touches the boundary.
+struct Curvature_field
+{
+  std::vector<double> K, H;
+  std::vector<char> valid;
+};
+
+inline Curvature_field curvature_field(const Flat_mesh& m, unsigned int rings)
+{
+  const std::size_t nv = m.p.size();
+  std::vector<double> defect(nv, 2. * pi), area(nv, 0.), mean(nv, 0.);
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+  {
+    const double a = m.face_area(fi) / 3.;
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::size_t v = m.f[fi][k];
+      const Vector u = m.p[m.f[fi][(k + 1) % 3]] - m.p[v];
+      const Vector w = m.p[m.f[fi][(k + 2) % 3]] - m.p[v];
+      defect[v] -= std::atan2(std::sqrt(CGAL::cross_product(u, w).squared_length()), u * w);
+      area[v] += a;
+    }
+  }
+  // Steiner: integrated mean curvature = 1/2 sum_e |e| beta_e, split half to each end.
+  for(std::size_t e = 0; e < m.edges.size(); ++e)
+  {
+    const std::size_t f1 = m.edge_faces[e][0], f2 = m.edge_faces[e][1];
+    if(f2 == Flat_mesh::npos) continue;
+    const Vector n1 = m.face_normal(f1), n2 = m.face_normal(f2);
+    const double s = std::sqrt(CGAL::cross_product(n1, n2).squared_length());
+    double beta = std::atan2(s, n1 * n2);
+    // the vertex of f2 opposite e: below the plane of f1 (against its normal) is convex
+    std::size_t opp = m.f[f2][0];
+    for(int k = 0; k < 3; ++k)
+      if(m.f[f2][k] != m.edges[e][0] && m.f[f2][k] != m.edges[e][1]) opp = m.f[f2][k];
+    if((m.p[opp] - m.p[m.edges[e][0]]) * n1 > 0.) beta = -beta;
+    const double c = 0.25 * m.edge_length(e) * beta;
+    mean[m.edges[e][0]] += c;
+    mean[m.edges[e][1]] += c;
+  }
+  Curvature_field cf;
+  cf.K.assign(nv, 0.);
+  cf.H.assign(nv, 0.);
+  cf.valid.assign(nv, 0);
+  std::vector<std::size_t> stamp(nv, std::size_t(-1)), disc, next;
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    disc.assign(1, v);
+    stamp[v] = v;
+    std::size_t begin = 0;
+    bool ok = !m.on_boundary[v];
+    for(unsigned int r = 0; r < rings && ok; ++r)
+    {
+      const std::size_t end = disc.size();
+      for(std::size_t i = begin; i < end; ++i)
+        for(std::size_t w : m.neighbours[disc[i]])
+          if(stamp[w] != v)
+          {
+            stamp[w] = v;
+            disc.push_back(w);
+            if(m.on_boundary[w]) ok = false;
+          }
+      begin = end;
+    }
+    if(!ok) continue;
+    double k = 0., h = 0., a = 0.;
+    for(std::size_t w : disc) { k += defect[w]; h += mean[w]; a += area[w]; }
+    if(!(a > 0.)) continue;
+    cf.K[v] = k / a;
+    cf.H[v] = h / a;
+    cf.valid[v] = 1;
+  }
+  return cf;
+}
+
+/// Integrated Gaussian curvature (sum of angle defects) over a set of inner vertices.
+inline double total_angle_defect(const Flat_mesh& m, const std::vector<std::size_t>& vs)
+{
+  std::vector<double> defect(m.p.size(), 2. * pi);
+  for(const auto& t : m.f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Vector u = m.p[t[(k + 1) % 3]] - m.p[t[k]];
+      const Vector w = m.p[t[(k + 2) % 3]] - m.p[t[k]];
+      defect[t[k]] -= std::atan2(std::sqrt(CGAL::cross_product(u, w).squared_length()), u * w);
+    }
+  double s = 0.;
+  for(std::size_t v : vs) s += defect[v];
+  return s;
+}
+
+struct Metrics
+{
+  std::size_t vertices = 0, faces = 0;
+  bool closed = false;
+  double normal_error_deg = 0.;
+  std::size_t flipped_faces = 0;
+  double mean_distance = 0., max_distance = 0., hausdorff = 0.;  // / E_ref
+  double volume_ratio = std::numeric_limits<double>::quiet_NaN();
+  double area_ratio = 1., boundary_length_ratio = std::numeric_limits<double>::quiet_NaN();
+  double edge_cv = 0., edge_cv_reference = 0.;
+  double thin_share = 0., thin_share_reference = 0.;  // share of faces with min angle < 20 deg
+  std::array<std::size_t, 12> min_angle_histogram{};  // 5 degree bins, [0,5) ... [55,60]
+  double K_agreement = 1., H_agreement = 1., shape_agreement = 1.;
+  std::size_t K_salient = 0, H_salient = 0;
+};
+
+/// The reference side, computed once and compared against many faired meshes.
+class Reference
+{
+public:
+  typedef std::vector<Triangle_3>::const_iterator Iterator;
+  typedef CGAL::AABB_triangle_primitive<K, Iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+
+  explicit Reference(const Flat_mesh& ref, const Shape_options& so = Shape_options())
+    : m_(ref), so_(so), tris_(ref.triangles()), tree_(tris_.begin(), tris_.end())
+  {
+    tree_.accelerate_distance_queries();
+    E_ = m_.mean_edge_length();
+    area_ = m_.area();
+    blen_ = m_.boundary_length();
+    volume_ = m_.closed ? m_.volume() : std::numeric_limits<double>::quiet_NaN();
+    edge_cv_ = coefficient_of_variation(edge_lengths(m_));
+    const std::vector<double> ma = minimum_angles(m_);
+    thin_ = double(std::count_if(ma.begin(), ma.end(), [](double a) { return a < 20.; })) /
+            double(std::max<std::size_t>(1, ma.size()));
+    curv_ = curvature_field(m_, so_.rings);
+    K_salient_ = salient(curv_.K);
+    H_salient_ = salient(curv_.H);
+  }
+
+  const Flat_mesh& mesh() const { return m_; }
+  double mean_edge_length() const { return E_; }
+  const std::vector<std::size_t>& K_salient() const { return K_salient_; }
+  const Curvature_field& curvature() const { return curv_; }
+
+  /// Mean distance of the given positions to the reference surface (/ E_ref).
+  double mean_distance(const std::vector<Point>& q, double* max_d = nullptr) const
+  {
+    double s = 0., mx = 0.;
+    for(const Point& x : q)
+    {
+      const double d = std::sqrt(tree_.squared_distance(x));
+      s += d;
+      mx = std::max(mx, d);
+    }
+    if(max_d) *max_d = mx / E_;
+    return q.empty() ? 0. : s / double(q.size()) / E_;
+  }
+
+  Metrics evaluate(const Flat_mesh& g) const
+  {
+    if(g.p.size() != m_.p.size() || g.f.size() != m_.f.size())
+      throw std::runtime_error("evaluate(): the meshes do not have the same connectivity");
+    Metrics r;
+    r.vertices = g.p.size();
+    r.faces = g.f.size();
+    r.closed = m_.closed;
+    // normals
+    double err = 0.;
+    std::size_t counted = 0;
+    for(std::size_t fi = 0; fi < g.f.size(); ++fi)
+    {
+      const Vector a = m_.face_normal(fi), b = g.face_normal(fi);
+      const double na = std::sqrt(a.squared_length()), nb = std::sqrt(b.squared_length());
+      if(!(na > 0.) || !(nb > 0.)) continue;
+      const double dot = a * b;
+      if(dot < 0.) ++r.flipped_faces;
+      err += std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), dot);
+      ++counted;
+    }
+    r.normal_error_deg = counted ? err / double(counted) * 180. / pi : 0.;
+    // distances
+    r.mean_distance = mean_distance(g.p, &r.max_distance);
+    {
+      const std::vector<Triangle_3> gt = g.triangles();
+      Tree gtree(gt.begin(), gt.end());
+      gtree.accelerate_distance_queries();
+      double back = 0.;
+      for(const Point& x : m_.p) back = std::max(back, gtree.squared_distance(x));
+      r.hausdorff = std::max(r.max_distance, std::sqrt(back) / E_);
+    }
+    // size
+    if(m_.closed) r.volume_ratio = g.volume() / volume_;
+    r.area_ratio = g.area() / area_;
+    if(blen_ > 0.) r.boundary_length_ratio = g.boundary_length() / blen_;
+    // regularity
+    r.edge_cv = coefficient_of_variation(edge_lengths(g));
+    r.edge_cv_reference = edge_cv_;
+    const std::vector<double> ma = minimum_angles(g);
+    std::size_t thin = 0;
+    for(double a : ma)
+    {
+      if(a < 20.) ++thin;
+      r.min_angle_histogram[std::min<std::size_t>(11, std::size_t(std::max(0., a) / 5.))]++;
+    }
+    r.thin_share = double(thin) / double(std::max<std::size_t>(1, ma.size()));
+    r.thin_share_reference = thin_;
+    // shape class
+    const Curvature_field cg = curvature_field(g, so_.rings);
+    auto agree = [&](const std::vector<std::size_t>& vs, const std::vector<double>& ref,
+                     const std::vector<double>& got, std::size_t& ok) {
+      ok = 0;
+      for(std::size_t v : vs)
+        if(cg.valid[v] && (ref[v] > 0.) == (got[v] > 0.) && got[v] != 0.) ++ok;
+    };
+    std::size_t okK = 0, okH = 0;
+    agree(K_salient_, curv_.K, cg.K, okK);
+    agree(H_salient_, curv_.H, cg.H, okH);
+    r.K_salient = K_salient_.size();
+    r.H_salient = H_salient_.size();
+    r.K_agreement = r.K_salient ? double(okK) / double(r.K_salient) : 1.;
+    r.H_agreement = r.H_salient ? double(okH) / double(r.H_salient) : 1.;
+    const std::size_t total = r.K_salient + r.H_salient;
+    r.shape_agreement = total ? double(okK + okH) / double(total) : 1.;
+    return r;
+  }
+
+private:
+  std::vector<std::size_t> salient(const std::vector<double>& value) const
+  {
+    std::vector<double> a;
+    for(std::size_t v = 0; v < value.size(); ++v)
+      if(curv_.valid[v]) a.push_back(std::abs(value[v]));
+    std::vector<std::size_t> out;
+    if(a.empty()) return out;
+    std::sort(a.begin(), a.end());
+    auto quantile = [&](double q) { return a[std::min(a.size() - 1, std::size_t(q * double(a.size())))]; };
+    const double threshold = std::max(quantile(1. - so_.top_fraction), so_.relative_floor * quantile(0.99));
+    for(std::size_t v = 0; v < value.size(); ++v)
+      if(curv_.valid[v] && std::abs(value[v]) >= threshold && value[v] != 0.) out.push_back(v);
+    return out;
+  }
+
+  Flat_mesh m_;
+  Shape_options so_;
+  std::vector<Triangle_3> tris_;
+  Tree tree_;
+  double E_ = 1., area_ = 0., blen_ = 0., volume_ = 0., edge_cv_ = 0., thin_ = 0.;
+  Curvature_field curv_;
+  std::vector<std::size_t> K_salient_, H_salient_;
+};
+
+/// `name: value` lines.
+inline void print(std::ostream& os, const Metrics& m)
+{
+  os << "vertices: " << m.vertices << "\n"
+     << "faces: " << m.faces << "\n"
+     << "closed: " << (m.closed ? "yes" : "no") << "\n"
+     << "mean normal angle error (deg): " << m.normal_error_deg << "\n"
+     << "flipped faces: " << m.flipped_faces << "\n"
+     << "mean vertex-to-reference distance / E_ref: " << m.mean_distance << "\n"
+     << "max vertex-to-reference distance / E_ref: " << m.max_distance << "\n"
+     << "symmetric Hausdorff (vertex-sampled, AABB both ways) / E_ref: " << m.hausdorff << "\n";
+  if(m.closed) os << "volume ratio: " << m.volume_ratio << "\n";
+  os << "area ratio: " << m.area_ratio << "\n";
+  if(!m.closed && std::isfinite(m.boundary_length_ratio))
+    os << "boundary length ratio: " << m.boundary_length_ratio << "\n";
+  os << "edge length CV: " << m.edge_cv << " (reference " << m.edge_cv_reference << ")\n"
+     << "share of triangles with min angle < 20 deg: " << m.thin_share << " (reference "
+     << m.thin_share_reference << ")\n"
+     << "min angle histogram (5 deg bins):";
+  for(std::size_t c : m.min_angle_histogram) os << " " << c;
+  os << "\n"
+     << "Gaussian curvature sign agreement: " << m.K_agreement << " at " << m.K_salient
+     << " salient vertices\n"
+     << "mean curvature sign agreement: " << m.H_agreement << " at " << m.H_salient
+     << " salient vertices\n"
+     << "shape class agreement: " << m.shape_agreement << "\n";
+}
+
+} // namespace smf_quality
+
+#endif // SMF_QUALITY_METRICS_H

@@ -1,0 +1,138 @@
+/*!
+\ingroup PkgSurfaceMeshFairingConcepts
+\cgalConcept
+
+The concept `FairingCurvatureTraits` describes how
+`CGAL::Surface_mesh_fairing::fair_mesh()` measures the curvature at a vertex
+and moves the vertex to a position of a prescribed curvature: Alg. 2 steps 2
+and 4 at inner vertices, Alg. 1 steps 2 and 4 at the vertices of boundary
+loops. The diffusion itself (step 3, eq. (1) and (8)), the signs \f$ s_i \f$
+and the choice of the vertices are done by `fair_mesh()`; a model only
+provides the estimate and the move.
+
+A model is passed with the named parameter `curvature_traits`; it is stored
+by value in the parameter pack and copied once more by `fair_mesh()`, so it
+must be copy constructible. All its functions are called on a `const` object.
+
+<b>How the engine uses a model.</b> In a curvature iteration, from the
+positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep):
+- `surface_curvature()` is called at every inner vertex, constrained or not;
+  `curve_curvature()` at every vertex of every boundary loop, including the
+  vertices that never move (constrained ones, vertices where loops touch,
+  loops of fewer than 3 vertices, whose two neighbours may coincide);
+- the curvature of a vertex is \f$ H = \| \f$`flow()`\f$ \| \f$; results with
+  `is_degenerate()` are left out of the neighbours' mean \f$ \bar{H} \f$, and
+  the sign \f$ s_i \f$ of a neighbour compares its `flow()` with the normal of
+  the ring of the vertex (surface) or with the vertex's own `flow()` (curve);
+- `surface_move()` (resp. `curve_move()`) is called once for each moving inner
+  (resp. boundary) vertex with its own estimate and the signed target
+  \f$ H^{k+1} = (1 - \lambda) H^k + \lambda \bar{H}^k \f$; a positive target
+  keeps the vertex on the side of its current flow, a negative one asks it to
+  cross its neighbours.
+
+The position of a `Move_status::MOVED` result becomes \f$ x^{k+1} \f$ unless
+it is not finite (it is then counted as `Move_status::DEGENERATE`); any other
+status keeps the vertex where it is for this iteration and is counted in
+`CGAL::Surface_mesh_fairing::Fairing_statistics`. When the visitor is not
+`CGAL::Surface_mesh_fairing::Fairing_visitor_base`, the estimates are also
+computed in irregularity iterations, for \f$ H_{avg} \f$ of the
+`CGAL::Surface_mesh_fairing::Iteration_report`. The functions are called in
+no particular order and should depend on their arguments only.
+
+\cgalHasModel `CGAL::Surface_mesh_fairing::Kostliva_curvature_traits`
+
+\sa `FairingIrregularityTraits`
+*/
+class FairingCurvatureTraits
+{
+public:
+  /// \name Types
+  /// @{
+
+  /*!
+  The curvature estimate at an inner vertex (Alg. 2 step 2), with whatever
+  the move of step 4 needs. Default constructible and copy assignable (the
+  engine keeps one per vertex in a `std::vector`).
+  */
+  class Surface_curvature
+  {
+  public:
+    /*!
+    The curvature flow \f$ \mathbf{H} \f$ (eq. (10) for the default model);
+    its norm is the curvature \f$ H \f$. Returning a
+    `CGAL::Surface_mesh_fairing::Vector_3d` by value is fine as well.
+    */
+    const CGAL::Surface_mesh_fairing::Vector_3d& flow() const;
+
+    /*!
+    Whether the neighbourhood is degenerate; a degenerate neighbour is left
+    out of \f$ \bar{H} \f$.
+    */
+    bool is_degenerate() const;
+  };
+
+  /*!
+  The curvature estimate at a vertex of a boundary loop (Alg. 1 step 2), with
+  whatever the move of step 4 needs. Default constructible and copy
+  assignable.
+  */
+  class Curve_curvature
+  {
+  public:
+    /*!
+    The curvature flow \f$ \mathbf{H}_i \f$ (eq. (4) for the default model);
+    its norm is the curvature \f$ H_i \f$. Returning a
+    `CGAL::Surface_mesh_fairing::Vector_3d` by value is fine as well.
+    */
+    const CGAL::Surface_mesh_fairing::Vector_3d& flow() const;
+
+    /*!
+    Whether the neighbourhood is degenerate; a degenerate neighbour is left
+    out of \f$ \bar{H}_i \f$.
+    */
+    bool is_degenerate() const;
+  };
+
+  /// @}
+
+  /// \name Operations
+  /// @{
+
+  /*!
+  Alg. 2 step 2: the curvature at the inner vertex `x` whose direct
+  neighbours, in the cyclic order of the faces around `x`, are `ring`.
+  `ring.size()` may be any number; the result must be marked degenerate
+  when the estimate is not defined.
+  */
+  Surface_curvature surface_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& x,
+                                      const CGAL::Surface_mesh_fairing::Ring& ring) const;
+
+  /*!
+  Alg. 1 step 2: the curvature at the vertex `x` of a boundary loop between
+  its loop neighbours `prev` and `next`. Any two of the three points may
+  coincide.
+  */
+  Curve_curvature curve_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& prev,
+                                  const CGAL::Surface_mesh_fairing::Vector_3d& x,
+                                  const CGAL::Surface_mesh_fairing::Vector_3d& next) const;
+
+  /*!
+  Alg. 2 step 4: the position of the inner vertex `x`, whose estimate is `k`,
+  at which its curvature is the signed target `H_target`, or the reason why
+  the vertex stays in place.
+  */
+  CGAL::Surface_mesh_fairing::Move_result
+  surface_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
+               const Surface_curvature& k, double H_target) const;
+
+  /*!
+  Alg. 1 step 4: the position of the boundary vertex `x`, whose estimate is
+  `k`, at which its curvature is the signed target `H_target`, or the reason
+  why the vertex stays in place.
+  */
+  CGAL::Surface_mesh_fairing::Move_result
+  curve_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
+             const Curve_curvature& k, double H_target) const;
+
+  /// @}
+};

@@ -1,0 +1,41 @@
+/*!
+\ingroup PkgSurfaceMeshFairingConcepts
+\cgalConcept
+
+The concept `FairingVisitor` describes the visitor that
+`CGAL::Surface_mesh_fairing::fair_mesh()` calls after each iteration, for
+example to log or plot \f$ H_{avg} \f$ and \f$ U_{avg} \f$ as the paper's
+Fig. 5 does. It is passed with the named parameter `visitor`.
+
+Passed by value, the visitor is copied into the parameter pack and
+`fair_mesh()` calls the copy: the caller's object does not see the calls.
+Pass `std::ref(visitor)` to have `fair_mesh()` call the caller's object
+itself (this is also the way to pass a visitor that is not copy
+constructible).
+
+`after_iteration()` is called on a non-`const` object after every iteration,
+including the last one, before the stopping test of step 10. The mesh itself
+is written only when `fair_mesh()` returns, so the visitor cannot read the
+current positions from it. An exception thrown by the visitor leaves
+`fair_mesh()` with the mesh unchanged.
+
+With the visitor type `CGAL::Surface_mesh_fairing::Fairing_visitor_base`
+itself (the default), `fair_mesh()` does not compute the criterion an
+iteration does not diffuse, and that field of the report is 0.
+
+\cgalHasModel `CGAL::Surface_mesh_fairing::Fairing_visitor_base`
+*/
+class FairingVisitor
+{
+public:
+  /// \name Operations
+  /// @{
+
+  /*!
+  Called after each iteration with what it did; the return value, if any, is
+  ignored.
+  */
+  void after_iteration(const CGAL::Surface_mesh_fairing::Iteration_report& report);
+
+  /// @}
+};

@@ -1,0 +1,207 @@
+// The curvature and irregularity of the default traits against the values the
+// paper states for regular shapes (Sec. 2.1, 2.2, 3.1) and NOTES.md checks.
+#include <smf_test/meshes.h>
+
+#include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
+#include <CGAL/Surface_mesh_fairing/Kostliva_irregularity_traits.h>
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+
+#include <CGAL/Aff_transformation_3.h>
+
+using namespace smf_test;
+namespace SMF = CGAL::Surface_mesh_fairing;
+typedef SMF::Vector_3d V3;
+
+const SMF::Kostliva_curvature_traits ct;
+const SMF::Kostliva_irregularity_traits it;
+
+SMF::internal::Ring_complex rings_of(const Mesh& m)
+{
+  std::vector<Mesh::Vertex_index> vertex_of;
+  return SMF::internal::extract_ring_complex(
+      m, get(CGAL::vertex_point, m), CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
+      K(), vertex_of);
+}
+
+// A rigid motion: rotation about a random axis, then a translation.
+K::Aff_transformation_3 motion(double angle, const Vector& axis, const Vector& shift)
+{
+  const Vector a = axis / std::sqrt(axis.squared_length());
+  const double c = std::cos(angle), s = std::sin(angle), t = 1. - c;
+  return K::Aff_transformation_3(t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(), shift.x(),
+                                 t * a.x() * a.y() + s * a.z(), t * a.y() * a.y() + c, t * a.y() * a.z() - s * a.x(), shift.y(),
+                                 t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), t * a.z() * a.z() + c, shift.z());
+}
+
+// Property (2) of Sec. 3.1: on a regular polyhedron H = 1/r, pointing away
+// from the centre, at every vertex, wherever and however the solid is placed.
+void check_regular_polyhedron(Mesh m, double r)
+{
+  const Point centre(0.3, -1.2, 2.5);
+  const auto T = motion(0.7, Vector(1, 2, 3), centre - CGAL::ORIGIN);
+  for(auto v : vertices(m))
+    put(get(CGAL::vertex_point, m), v, T(get(CGAL::vertex_point, m, v)));
+  const auto rc = rings_of(m);
+  SMF_CHECK(rc.inner.size() == num_vertices(m));
+  const V3 c(centre.x(), centre.y(), centre.z());
+  for(auto v : rc.inner)
+  {
+    const auto k = ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x));
+    SMF_CHECK(!k.is_degenerate());
+    SMF_CHECK_NEAR(k.flow().norm(), 1. / r, 1e-12 / r);
+    SMF_CHECK_NEAR(k.flow().normalized().dot((rc.x[v] - c).normalized()), 1., 1e-12);
+  }
+}
+
+void regular_polyhedra()
+{
+  for(double r : {1e-3, 0.5, 1., 7., 1e4})
+  {
+    check_regular_polyhedron(make_tetrahedron(r), r);
+    check_regular_polyhedron(make_octahedron(r), r);
+    check_regular_polyhedron(make_icosahedron(r), r);
+  }
+}
+
+// Property (3) of Sec. 2.1: on a regular polygon H = 1/r, from the centre.
+void regular_polygon()
+{
+  const double pi = std::acos(-1.);
+  for(int n : {3, 4, 7, 50})
+    for(double r : {0.01, 1., 300.})
+    {
+      auto at = [&](int i) {
+        return V3(5. + r * std::cos(2 * pi * i / n), -2. + r * std::sin(2 * pi * i / n), 1.);
+      };
+      for(int i = 0; i < n; ++i)
+      {
+        const auto k = ct.curve_curvature(at(i - 1), at(i), at(i + 1));
+        SMF_CHECK(!k.is_degenerate());
+        // The second difference d1 + d2 loses digits of the coordinates
+        // (offset 5, radius down to 0.01, 50 sides): 1e-9 relative.
+        SMF_CHECK_NEAR(k.flow().norm(), 1. / r, 1e-9 / r);
+        SMF_CHECK_NEAR(k.flow().normalized().dot((at(i) - V3(5., -2., 1.)).normalized()), 1., 1e-12);
+      }
+    }
+}
+
+// NOTES.md: the apex of a pyramid over a regular n-gon of apothem a and
+// height h has H = 1.5 h / (a^2 + h^2), largest at h = a (Fig. 4(b)).
+void pyramid_apex()
+{
+  const double pi = std::acos(-1.);
+  for(int n : {3, 4, 6, 9})
+    for(double h : {0.05, 0.5, 1., 2., 10.})
+    {
+      const double R = 1.3, a = R * std::cos(pi / n);
+      std::vector<V3> base;
+      std::vector<std::uint32_t> idx;
+      for(int i = 0; i < n; ++i)
+      {
+        base.push_back(V3(R * std::cos(2 * pi * i / n), R * std::sin(2 * pi * i / n), 0.));
+        idx.push_back(std::uint32_t(i));
+      }
+      const auto k = ct.surface_curvature(V3(0, 0, h), SMF::Ring(base.data(), idx.data(), idx.size()));
+      SMF_CHECK_NEAR(k.flow().norm(), 1.5 * h / (a * a + h * h), 1e-12);
+      SMF_CHECK(k.flow()[2] > 0.);
+    }
+}
+
+// On a fine valence-6 sphere H tends to 1/r (NOTES.md). A Loop-subdivided,
+// projected icosahedron has uneven rings near the 12 valence-5 vertices, where
+// H overshoots (up to ~1.5/r), so the check is on the median.
+void fine_sphere()
+{
+  const Mesh m = make_sphere(4, 2.);
+  const auto rc = rings_of(m);
+  std::size_t valence6 = 0;
+  std::vector<double> H;
+  for(auto v : rc.inner)
+    if(rc.ring_begin[v + 1] - rc.ring_begin[v] == 6)
+    {
+      ++valence6;
+      H.push_back(ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x)).flow().norm());
+    }
+  SMF_CHECK(valence6 + 12 == rc.inner.size());
+  std::sort(H.begin(), H.end());
+  SMF_CHECK_NEAR(H[H.size() / 2], 0.5, 0.01);
+  std::cout << "  valence-6 H * r: min " << 2 * H.front() << ", median " << 2 * H[H.size() / 2]
+            << ", max " << 2 * H.back() << std::endl;
+  SMF_CHECK(H.front() > 0.45 && H.back() < 0.75);
+}
+
+// Eq. (7): one curve irregularity step gives U^{k+1} = (1 - lambda_u) U^k.
+void curve_irregularity_step()
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  for(int trial = 0; trial < 1000; ++trial)
+  {
+    const V3 prev(u(rng), u(rng), u(rng)), next(u(rng), u(rng), u(rng)), x(u(rng), u(rng), u(rng));
+    for(double lambda_u : {0.01, 0.3})
+    {
+      const auto U0 = it.curve_irregularity(prev, x, next);
+      const auto r = it.curve_irregularity_move(x, U0, lambda_u);
+      SMF_CHECK(r.status == SMF::Move_status::MOVED);
+      const auto U1 = it.curve_irregularity(prev, r.position, next);
+      SMF_CHECK((U1.flow() - (1. - lambda_u) * U0.flow()).norm() <= 1e-12 * (1. + U0.flow().norm()));
+      // Property (1) of Sec. 2.2: U = 0 iff the two edges have equal length.
+      const V3 mid = 0.5 * (prev + next), b = next - prev;
+      const V3 eq = mid + (x - mid) - b * (b.dot(x - mid) / b.squaredNorm());
+      SMF_CHECK(it.curve_irregularity(prev, eq, next).flow().norm() <= 1e-12);
+    }
+  }
+}
+
+// Step 6: U vanishes on a regular ring at its centre, points back towards
+// the centre when the vertex slides in the plane, and step 8 reduces it.
+void surface_irregularity()
+{
+  const double pi = std::acos(-1.);
+  std::vector<V3> ring;
+  std::vector<std::uint32_t> idx;
+  for(int i = 0; i < 6; ++i)
+  {
+    ring.push_back(V3(std::cos(pi * i / 3), std::sin(pi * i / 3), 0.));
+    idx.push_back(std::uint32_t(i));
+  }
+  const SMF::Ring R(ring.data(), idx.data(), 6);
+  SMF_CHECK(it.surface_irregularity(V3(0, 0, 0.2), R).flow().norm() <= 1e-15);
+  const V3 x(0.2, 0.1, 0.);
+  const auto U = it.surface_irregularity(x, R);
+  SMF_CHECK(U.flow().dot(-x) > 0.);
+  const auto moved = it.surface_irregularity_move(x, U, 0.01);
+  SMF_CHECK(moved.status == SMF::Move_status::MOVED);
+  SMF_CHECK_NEAR((moved.position - x).norm(), 0.02 * U.flow().norm(), 1e-15);
+  SMF_CHECK(it.surface_irregularity(moved.position, R).flow().norm() < U.flow().norm());
+}
+
+// Degenerate neighbourhoods give a zero flow and a flag, never NaN.
+void degenerate_neighbourhoods()
+{
+  std::vector<V3> line = {V3(0, 0, 0), V3(1, 0, 0), V3(2, 0, 0), V3(3, 0, 0)};
+  std::vector<std::uint32_t> idx = {0, 1, 2, 3};
+  const auto k = ct.surface_curvature(V3(1, 1, 0), SMF::Ring(line.data(), idx.data(), 4));
+  SMF_CHECK(k.is_degenerate() && k.flow().allFinite());
+  std::vector<V3> same(5, V3(1, 2, 3));
+  std::vector<std::uint32_t> idx5 = {0, 1, 2, 3, 4};
+  const auto z = ct.surface_curvature(V3(1, 2, 3), SMF::Ring(same.data(), idx5.data(), 5));
+  SMF_CHECK(z.is_degenerate() && z.flow().allFinite());
+  SMF_CHECK(ct.surface_move(V3(1, 2, 3), z, 1.).status == SMF::Move_status::DEGENERATE);
+  const auto c = ct.curve_curvature(V3(1, 0, 0), V3(0, 1, 0), V3(1, 0, 0));
+  SMF_CHECK(c.is_degenerate() && c.flow().allFinite());
+  SMF_CHECK(ct.curve_move(V3(0, 1, 0), c, 1.).status == SMF::Move_status::DEGENERATE);
+  SMF_CHECK(it.curve_irregularity(V3(1, 0, 0), V3(0, 1, 0), V3(1, 0, 0)).is_degenerate());
+  SMF_CHECK(it.surface_irregularity(V3(0, 0, 0), SMF::Ring(same.data(), idx5.data(), 5)).is_degenerate());
+}
+
+int main()
+{
+  return run_tests({{"H = 1/r on regular polyhedra", regular_polyhedra},
+                    {"H = 1/r on regular polygons", regular_polygon},
+                    {"pyramid apex H = 1.5h/(a^2+h^2)", pyramid_apex},
+                    {"valence-6 sphere H -> 1/r", fine_sphere},
+                    {"curve irregularity step (1 - lambda_u)", curve_irregularity_step},
+                    {"surface irregularity", surface_irregularity},
+                    {"degenerate neighbourhoods", degenerate_neighbourhoods}});
+}
