@@ -9,3 +9,4 @@ endfunction()
 
 smf_add_test(test_curvature)
 smf_add_test(test_quadratic_root)
+smf_add_test(test_fair_mesh)

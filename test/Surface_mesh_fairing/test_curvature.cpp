@@ -4,7 +4,7 @@
 
 #include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/Kostliva_irregularity_traits.h>
-#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
 
 #include <CGAL/Aff_transformation_3.h>
 
@@ -108,26 +108,26 @@ void pyramid_apex()
 }
 
 // On a fine valence-6 sphere H tends to 1/r (NOTES.md). A Loop-subdivided,
-// projected icosahedron has uneven rings near the 12 valence-5 vertices, where
-// H overshoots (up to ~1.5/r), so the check is on the median.
+// projected icosahedron has uneven rings near the 12 valence-5 vertices,
+// where H overshoots (at level 4 the 90% quantile is 1.27/r, the largest
+// 2.5/r, growing with the level): the check is on the bulk, the median.
 void fine_sphere()
 {
-  const Mesh m = make_sphere(4, 2.);
-  const auto rc = rings_of(m);
-  std::size_t valence6 = 0;
-  std::vector<double> H;
-  for(auto v : rc.inner)
-    if(rc.ring_begin[v + 1] - rc.ring_begin[v] == 6)
-    {
-      ++valence6;
-      H.push_back(ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x)).flow().norm());
-    }
-  SMF_CHECK(valence6 + 12 == rc.inner.size());
-  std::sort(H.begin(), H.end());
-  SMF_CHECK_NEAR(H[H.size() / 2], 0.5, 0.01);
-  std::cout << "  valence-6 H * r: min " << 2 * H.front() << ", median " << 2 * H[H.size() / 2]
-            << ", max " << 2 * H.back() << std::endl;
-  SMF_CHECK(H.front() > 0.45 && H.back() < 0.75);
+  for(unsigned int level = 2; level <= 4; ++level)
+  {
+    const Mesh m = make_sphere(level, 2.);
+    const auto rc = rings_of(m);
+    std::vector<double> H;
+    for(auto v : rc.inner)
+      if(rc.ring_begin[v + 1] - rc.ring_begin[v] == 6)
+        H.push_back(2. * ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x)).flow().norm());
+    SMF_CHECK(H.size() + 12 == rc.inner.size());
+    std::sort(H.begin(), H.end());
+    std::cout << "  level " << level << ", valence-6 H * r: min " << H.front() << ", median "
+              << H[H.size() / 2] << ", 90% " << H[H.size() * 9 / 10] << ", max " << H.back() << std::endl;
+    SMF_CHECK_NEAR(H[H.size() / 2], 1., 0.02);
+    SMF_CHECK(H.front() > 0.99);
+  }
 }
 
 // Eq. (7): one curve irregularity step gives U^{k+1} = (1 - lambda_u) U^k.

@@ -7,17 +7,11 @@
 #ifndef CGAL_SURFACE_MESH_FAIRING_FAIR_MESH_H
 #define CGAL_SURFACE_MESH_FAIRING_FAIR_MESH_H
 
-#include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
-#include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
-#include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
-#include <CGAL/Surface_mesh_fairing/Kostliva_irregularity_traits.h>
-#include <CGAL/Surface_mesh_fairing/parameters.h>
-#include <CGAL/Surface_mesh_fairing/internal/Fairing_engine.h>
-#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
+#include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/exceptions.h>
 #include <CGAL/property_map.h>
 
 #include <cmath>
@@ -25,47 +19,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
-
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ k_{max} \f$: the paper's real stereo data needed 20 iterations.
-constexpr std::size_t default_number_of_iterations = 20;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \lambda \f$, the paper's value for every experiment.
-constexpr double default_curvature_diffusion_rate = 0.1;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \lambda_u \f$, the paper's value for every experiment.
-constexpr double default_irregularity_diffusion_rate = 0.01;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \theta_{mov} \f$ relative to \f$ E_{avg} \f$ (the paper sets no value).
-constexpr double default_relative_minimal_average_move = 1e-5;
-
-namespace internal {
-
-[[noreturn]] inline void throw_precondition(const char* expr, const char* message)
-{
-  throw CGAL::Precondition_exception("Surface_mesh_fairing", expr, __FILE__, __LINE__, message);
-}
-
-inline void check_settings(const Engine_settings& s)
-{
-  if(!(s.lambda > 0. && s.lambda < 1.))
-    throw_precondition("0 < curvature_diffusion_rate < 1", "lambda must lie in (0, 1), eq. (1)");
-  if(!(s.lambda_u > 0. && s.lambda_u < 1.))
-    throw_precondition("0 < irregularity_diffusion_rate < 1", "lambda_u must lie in (0, 1), eq. (7)");
-  if(!(s.theta_mov >= 0.) || !std::isfinite(s.theta_mov))
-    throw_precondition("minimal_average_move >= 0", "theta_mov must be finite and non-negative");
-  if(s.schedule.curvature_iterations + s.schedule.irregularity_iterations == 0)
-    throw_precondition("schedule not empty", "the schedule must run at least one iteration a cycle");
-}
-
-inline void check_positions(const Ring_complex& rc)
-{
-  for(const Vector_3d& p : rc.x)
-    if(!p.allFinite())
-      throw_precondition("finite coordinates", "the input has a NaN or infinite coordinate");
-}
-
-} // namespace internal
 
 /*!
 \ingroup PkgSurfaceMeshFairingRef
@@ -203,7 +156,6 @@ Fairing_statistics fair_mesh(TriangleMesh& tm,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::get_parameter_reference;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
 
@@ -214,46 +166,13 @@ Fairing_statistics fair_mesh(TriangleMesh& tm,
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                     CGAL::Static_boolean_property_map<vertex_descriptor, false>());
 
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-      fairing_np::curvature_traits_t, NamedParameters, Kostliva_curvature_traits>::type Curvature_traits;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-      fairing_np::irregularity_traits_t, NamedParameters, Kostliva_irregularity_traits>::type Irregularity_traits;
-  const Curvature_traits ct = choose_parameter<Curvature_traits>(get_parameter(np, fairing_np::curvature_traits));
-  const Irregularity_traits it =
-      choose_parameter<Irregularity_traits>(get_parameter(np, fairing_np::irregularity_traits));
-
-  Fairing_visitor_base default_visitor;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-      CGAL::internal_np::visitor_t, NamedParameters, Fairing_visitor_base>::reference Visitor_reference;
-  Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
-                                               default_visitor);
-
   if(!CGAL::is_triangle_mesh(tm))
     internal::throw_precondition("is_triangle_mesh(tm)", "fair_mesh() needs a triangle mesh");
 
   std::vector<vertex_descriptor> vertex_of;
   internal::Ring_complex rc = internal::extract_ring_complex(tm, vpm, vcm, gt, vertex_of);
-  internal::check_positions(rc);
-
-  internal::Engine_settings settings;
-  settings.k_max = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                                    default_number_of_iterations);
-  settings.lambda = choose_parameter(get_parameter(np, fairing_np::curvature_diffusion_rate),
-                                     default_curvature_diffusion_rate);
-  settings.lambda_u = choose_parameter(get_parameter(np, fairing_np::irregularity_diffusion_rate),
-                                       default_irregularity_diffusion_rate);
-  const double relative_theta = choose_parameter(
-      get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
-  settings.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move),
-                                        relative_theta * rc.mean_edge_length);
-  settings.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
-  internal::check_settings(settings);
-
   const std::vector<Vector_3d> x0 = rc.x;
-  typedef typename std::remove_reference<Visitor_reference>::type Visitor;
-  internal::Fairing_engine<Curvature_traits, Irregularity_traits, Visitor> engine(rc, ct, it, visitor,
-                                                                                   settings);
-  const Fairing_statistics stats = engine.run();
+  const Fairing_statistics stats = internal::fair_ring_complex(rc, np);
 
   typename Geom_traits::Construct_point_3 construct_point = gt.construct_point_3_object();
   for(std::size_t i = 0; i < vertex_of.size(); ++i)

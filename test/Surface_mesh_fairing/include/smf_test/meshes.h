@@ -151,6 +151,34 @@ TM make_patch(std::size_t n, const std::function<double(double, double)>& f)
   return make_mesh<TM>(p, t);
 }
 
+/// A planar disk-like patch in z = 0 bounded by the polar curve
+/// r(theta) = 1 + a cos(2 theta): `rings` rings of `sectors` vertices around a
+/// centre vertex. For a > 0.2 the boundary has four inflection points.
+template <typename TM = Mesh>
+TM make_peanut(std::size_t rings, std::size_t sectors, double a)
+{
+  const double pi = std::acos(-1.);
+  std::vector<Point> p = {Point(0, 0, 0)};
+  for(std::size_t k = 1; k <= rings; ++k)
+    for(std::size_t i = 0; i < sectors; ++i)
+    {
+      const double th = 2. * pi * double(i) / double(sectors);
+      const double r = (1. + a * std::cos(2. * th)) * double(k) / double(rings);
+      p.push_back(Point(r * std::cos(th), r * std::sin(th), 0.));
+    }
+  auto id = [sectors](std::size_t k, std::size_t i) { return 1 + (k - 1) * sectors + i % sectors; };
+  std::vector<Triangle> t;
+  for(std::size_t i = 0; i < sectors; ++i)
+    t.push_back({0, id(1, i), id(1, i + 1)});
+  for(std::size_t k = 1; k < rings; ++k)
+    for(std::size_t i = 0; i < sectors; ++i)
+    {
+      t.push_back({id(k, i), id(k + 1, i), id(k + 1, i + 1)});
+      t.push_back({id(k, i), id(k + 1, i + 1), id(k, i + 1)});
+    }
+  return make_mesh<TM>(p, t);
+}
+
 /// A Moebius strip of `n` segments around and 2 rows across (non-orientable).
 inline std::pair<std::vector<Point>, std::vector<Triangle>> moebius_soup(std::size_t n, double R,
                                                                          double w)

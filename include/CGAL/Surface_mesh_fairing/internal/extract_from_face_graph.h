@@ -1,0 +1,107 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A Ring_complex from any BGL face graph: read once, through the vertex
+// point map, with the fans and border cycles of the halfedge structure.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
+
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+/// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
+/// `vertices(tm)` (kept in `vertex_of`). A vertex with a closed fan and no
+/// boundary edge is inner; border cycles are the boundary loops.
+template <typename TriangleMesh, typename VertexPointMap, typename VertexConstraintMap,
+          typename GeomTraits>
+Ring_complex extract_ring_complex(
+    const TriangleMesh& tm, VertexPointMap vpm, VertexConstraintMap vcm, const GeomTraits& gt,
+    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef Ring_complex::Index Index;
+
+  Ring_complex rc;
+  vertex_of.assign(vertices(tm).begin(), vertices(tm).end());
+  const std::size_t nv = vertex_of.size();
+  if(nv >= std::size_t(UINT32_MAX))
+    throw std::length_error("Surface_mesh_fairing: more than 2^32 - 1 vertices");
+
+  // Dynamic maps are scratch space: they do not change the mesh's data.
+  TriangleMesh& scratch = const_cast<TriangleMesh&>(tm);
+  auto vid = get(CGAL::dynamic_vertex_property_t<Index>(), scratch);
+  std::vector<std::uint8_t> constrained(nv);
+  rc.x.resize(nv);
+  const auto x_3 = gt.compute_x_3_object();
+  const auto y_3 = gt.compute_y_3_object();
+  const auto z_3 = gt.compute_z_3_object();
+  for(Index i = 0; i < nv; ++i)
+  {
+    put(vid, vertex_of[i], i);
+    const auto& p = get(vpm, vertex_of[i]);
+    rc.x[i] = Vector_3d(CGAL::to_double(x_3(p)), CGAL::to_double(y_3(p)), CGAL::to_double(z_3(p)));
+    constrained[i] = get(vcm, vertex_of[i]) ? 1 : 0;
+  }
+
+  rc.ring_begin.assign(nv + 1, 0);
+  rc.is_inner.assign(nv, 0);
+  std::vector<Index> fan;
+  for(Index i = 0; i < nv; ++i)
+  {
+    rc.ring_begin[i] = Index(rc.ring.size());
+    const halfedge_descriptor h = halfedge(vertex_of[i], tm);
+    if(h == GT::null_halfedge() || CGAL::is_border(vertex_of[i], tm))
+      continue;
+    fan.clear();
+    for(halfedge_descriptor g : halfedges_around_target(h, tm))
+      fan.push_back(get(vid, source(g, tm)));
+    canonical_rotation(fan);
+    rc.ring.insert(rc.ring.end(), fan.begin(), fan.end());
+    rc.is_inner[i] = 1;
+  }
+  rc.ring_begin[nv] = Index(rc.ring.size());
+
+  auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), scratch);
+  for(halfedge_descriptor h : halfedges(tm))
+    put(walked, h, false);
+  rc.loop_begin.assign(1, 0);
+  for(halfedge_descriptor h : halfedges(tm))
+  {
+    if(!CGAL::is_border(h, tm) || get(walked, h))
+      continue;
+    for(halfedge_descriptor g : halfedges_around_face(h, tm))
+    {
+      put(walked, g, true);
+      rc.loop.push_back(get(vid, target(g, tm)));
+    }
+    rc.loop_begin.push_back(Index(rc.loop.size()));
+  }
+
+  double sum = 0.;
+  for(auto e : edges(tm))
+    sum += (rc.x[get(vid, target(e, tm))] - rc.x[get(vid, source(e, tm))]).norm();
+  rc.mean_edge_length = num_edges(tm) == 0 ? 0. : sum / double(num_edges(tm));
+
+  assign_roles(rc, constrained);
+  return rc;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H

@@ -1,0 +1,180 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A Ring_complex from a triangle soup. Unlike a halfedge structure, a soup
+// needs no orientation: each one-ring is ordered by walking the link of its
+// vertex, so non-orientable surfaces (Moebius strip, Klein bottle) work.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_SOUP_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_SOUP_H
+
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+/// The edges of a soup, each with the number of triangles on it.
+struct Soup_edges
+{
+  typedef Ring_complex::Index Index;
+  std::vector<std::pair<Index, Index> > edge;  // (smaller, larger), sorted, unique
+  std::vector<std::uint32_t> count;
+
+  explicit Soup_edges(const std::vector<std::array<Index, 3> >& triangles)
+  {
+    std::vector<std::pair<Index, Index> > all;
+    all.reserve(3 * triangles.size());
+    for(const auto& t : triangles)
+      for(int i = 0; i < 3; ++i)
+        all.push_back(std::minmax(t[i], t[(i + 1) % 3]));
+    std::sort(all.begin(), all.end());
+    for(std::size_t i = 0; i < all.size(); ++i)
+    {
+      if(i == 0 || all[i] != all[i - 1])
+      {
+        edge.push_back(all[i]);
+        count.push_back(0);
+      }
+      ++count.back();
+    }
+  }
+};
+
+/// The link of `v`, the edges opposite `v` in its triangles, walked as one
+/// cycle. Returns false (and leaves `ring` partial) if it is not one cycle:
+/// `v` is then on the boundary or where surface sheets meet.
+inline bool ordered_link(Ring_complex::Index v, const std::vector<std::array<Ring_complex::Index, 3> >& triangles,
+                         const std::vector<Ring_complex::Index>& incident,
+                         std::vector<Ring_complex::Index>& ring)
+{
+  typedef Ring_complex::Index Index;
+  std::vector<std::pair<Index, Index> > link;
+  for(Index t : incident)
+  {
+    const auto& f = triangles[t];
+    const int i = f[0] == v ? 0 : f[1] == v ? 1 : 2;
+    link.push_back(std::make_pair(f[(i + 1) % 3], f[(i + 2) % 3]));
+  }
+  ring.clear();
+  if(link.size() < 3)
+    return false;
+  std::vector<std::uint8_t> used(link.size(), 0);
+  ring.push_back(link[0].first);
+  Index current = link[0].second;
+  used[0] = 1;
+  while(current != ring.front())
+  {
+    ring.push_back(current);
+    std::size_t next = link.size();
+    for(std::size_t e = 0; e < link.size() && next == link.size(); ++e)
+      if(!used[e] && (link[e].first == current || link[e].second == current))
+        next = e;
+    if(next == link.size())
+      return false;  // an open path: a boundary vertex
+    used[next] = 1;
+    current = link[next].first == current ? link[next].second : link[next].first;
+  }
+  return ring.size() == link.size();  // one cycle through every link edge
+}
+
+/// Reads a soup (positions already converted) into a `Ring_complex`.
+/// \pre every triangle has three distinct valid indices, no edge is on more
+/// than 2 triangles; `edges` are the soup's.
+inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
+                                           const std::vector<std::array<Ring_complex::Index, 3> >& triangles,
+                                           const Soup_edges& edges,
+                                           const std::vector<std::uint8_t>& constrained)
+{
+  typedef Ring_complex::Index Index;
+  Ring_complex rc;
+  rc.x = std::move(points);
+  const std::size_t nv = rc.x.size();
+
+  // Incident triangles of each vertex, as CSR.
+  std::vector<Index> first(nv + 1, 0), incident(3 * triangles.size());
+  for(const auto& t : triangles)
+    for(Index v : t)
+      ++first[v + 1];
+  for(std::size_t v = 0; v < nv; ++v)
+    first[v + 1] += first[v];
+  std::vector<Index> fill(first.begin(), first.end() - 1);
+  for(Index t = 0; t < triangles.size(); ++t)
+    for(Index v : triangles[t])
+      incident[fill[v]++] = t;
+
+  rc.ring_begin.assign(nv + 1, 0);
+  rc.is_inner.assign(nv, 0);
+  std::vector<Index> ring, around;
+  for(Index v = 0; v < nv; ++v)
+  {
+    rc.ring_begin[v] = Index(rc.ring.size());
+    around.assign(incident.begin() + first[v], incident.begin() + first[v + 1]);
+    if(!ordered_link(v, triangles, around, ring))
+      continue;
+    canonical_rotation(ring);
+    rc.ring.insert(rc.ring.end(), ring.begin(), ring.end());
+    rc.is_inner[v] = 1;
+  }
+  rc.ring_begin[nv] = Index(rc.ring.size());
+
+  // Boundary loops: chains of the edges on one triangle.
+  std::vector<std::vector<std::size_t> > boundary_at(nv);
+  double sum = 0.;
+  for(std::size_t e = 0; e < edges.edge.size(); ++e)
+  {
+    sum += (rc.x[edges.edge[e].first] - rc.x[edges.edge[e].second]).norm();
+    if(edges.count[e] == 1)
+    {
+      boundary_at[edges.edge[e].first].push_back(e);
+      boundary_at[edges.edge[e].second].push_back(e);
+    }
+  }
+  rc.mean_edge_length = edges.edge.empty() ? 0. : sum / double(edges.edge.size());
+  std::vector<std::uint8_t> walked(edges.edge.size(), 0);
+  rc.loop_begin.assign(1, 0);
+  for(std::size_t e0 = 0; e0 < edges.edge.size(); ++e0)
+  {
+    if(edges.count[e0] != 1 || walked[e0])
+      continue;
+    const Index start = edges.edge[e0].first;
+    Index current = edges.edge[e0].second;
+    walked[e0] = 1;
+    const std::size_t loop_start = rc.loop.size();
+    rc.loop.push_back(start);
+    while(current != start)
+    {
+      rc.loop.push_back(current);
+      std::size_t next = edges.edge.size();
+      for(std::size_t e : boundary_at[current])
+        if(!walked[e])
+        {
+          next = e;
+          break;
+        }
+      if(next == edges.edge.size())
+        break;  // the chain does not close
+      walked[next] = 1;
+      current = edges.edge[next].first == current ? edges.edge[next].second : edges.edge[next].first;
+    }
+    if(current == start)
+      rc.loop_begin.push_back(Index(rc.loop.size()));
+    else
+      rc.loop.resize(loop_start);  // an open chain is no curve: its vertices stay fixed
+  }
+
+  assign_roles(rc, constrained);
+  return rc;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_SOUP_H

@@ -1,0 +1,118 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What every public entry shares once it has a Ring_complex: reading the
+// named parameters, checking them, running the engine.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIR_RING_COMPLEX_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIR_RING_COMPLEX_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
+#include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
+#include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
+#include <CGAL/Surface_mesh_fairing/Kostliva_irregularity_traits.h>
+#include <CGAL/Surface_mesh_fairing/parameters.h>
+#include <CGAL/Surface_mesh_fairing/internal/Fairing_engine.h>
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+
+#include <CGAL/exceptions.h>
+
+#include <cmath>
+#include <type_traits>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ k_{max} \f$: the paper's real stereo data needed 20 iterations.
+constexpr std::size_t default_number_of_iterations = 20;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \lambda \f$, the paper's value for every experiment.
+constexpr double default_curvature_diffusion_rate = 0.1;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \lambda_u \f$, the paper's value for every experiment.
+constexpr double default_irregularity_diffusion_rate = 0.01;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \theta_{mov} \f$ relative to \f$ E_{avg} \f$ (the paper sets no value).
+constexpr double default_relative_minimal_average_move = 1e-5;
+
+namespace internal {
+
+[[noreturn]] inline void throw_precondition(const char* expr, const char* message)
+{
+  throw CGAL::Precondition_exception("Surface_mesh_fairing", expr, __FILE__, __LINE__, message);
+}
+
+inline void check_settings(const Engine_settings& s)
+{
+  if(!(s.lambda > 0. && s.lambda < 1.))
+    throw_precondition("0 < curvature_diffusion_rate < 1", "lambda must lie in (0, 1), eq. (1)");
+  if(!(s.lambda_u > 0. && s.lambda_u < 1.))
+    throw_precondition("0 < irregularity_diffusion_rate < 1", "lambda_u must lie in (0, 1), eq. (7)");
+  if(!(s.theta_mov >= 0.) || !std::isfinite(s.theta_mov))
+    throw_precondition("minimal_average_move >= 0", "theta_mov must be finite and non-negative");
+  if(s.schedule.curvature_iterations + s.schedule.irregularity_iterations == 0)
+    throw_precondition("schedule not empty", "the schedule must run at least one iteration a cycle");
+}
+
+inline void check_positions(const Ring_complex& rc)
+{
+  for(const Vector_3d& p : rc.x)
+    if(!p.allFinite())
+      throw_precondition("finite coordinates", "the input has a NaN or infinite coordinate");
+}
+
+template <typename NamedParameters>
+Engine_settings read_settings(const NamedParameters& np, double mean_edge_length)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Engine_settings s;
+  s.k_max = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                             default_number_of_iterations);
+  s.lambda = choose_parameter(get_parameter(np, fairing_np::curvature_diffusion_rate),
+                              default_curvature_diffusion_rate);
+  s.lambda_u = choose_parameter(get_parameter(np, fairing_np::irregularity_diffusion_rate),
+                                default_irregularity_diffusion_rate);
+  const double relative_theta = choose_parameter(
+      get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
+  s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move),
+                                 relative_theta * mean_edge_length);
+  s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
+  check_settings(s);
+  return s;
+}
+
+/// Fairs `rc` in place with the traits, visitor and settings of `np`.
+template <typename NamedParameters>
+Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::get_parameter_reference;
+
+  check_positions(rc);
+  const Engine_settings settings = read_settings(np, rc.mean_edge_length);
+
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      fairing_np::curvature_traits_t, NamedParameters, Kostliva_curvature_traits>::type Curvature_traits;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      fairing_np::irregularity_traits_t, NamedParameters, Kostliva_irregularity_traits>::type Irregularity_traits;
+  const Curvature_traits ct = choose_parameter<Curvature_traits>(get_parameter(np, fairing_np::curvature_traits));
+  const Irregularity_traits it =
+      choose_parameter<Irregularity_traits>(get_parameter(np, fairing_np::irregularity_traits));
+
+  Fairing_visitor_base default_visitor;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      CGAL::internal_np::visitor_t, NamedParameters, Fairing_visitor_base>::reference Visitor_reference;
+  Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
+                                               default_visitor);
+  typedef typename std::remove_reference<Visitor_reference>::type Visitor;
+  return Fairing_engine<Curvature_traits, Irregularity_traits, Visitor>(rc, ct, it, visitor, settings).run();
+}
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIR_RING_COMPLEX_H
