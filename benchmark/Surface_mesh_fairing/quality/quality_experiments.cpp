@@ -6,6 +6,7 @@
 // Writes per experiment DIR/<name>.md, DIR/<name>*.csv, then merges every
 // fragment present into DIR/summary.md and DIR/targets.md. Meshes to render
 // go to the --meshes folder, listed in <meshes>/renders.txt.
+#include <smf_quality/guarded_curvature_traits.h>
 #include <smf_quality/metrics.h>
 #include <smf_quality/peers.h>
 #include <smf_test/meshes.h>
@@ -118,6 +119,9 @@ struct Fair_setting
   double lambda_u = paper_lambda_u;
   bool has_schedule = false;  // false: the package default
   SMF::Fairing_schedule schedule;
+  bool has_guard = false;     // diagnosis only: smf_quality::Guarded_curvature_traits
+  smf_quality::Guard guard = smf_quality::Guard::NONE;
+  double guard_fraction = 0.5;
 
   std::string label() const
   {
@@ -125,6 +129,7 @@ struct Fair_setting
     os << "λ=" << lambda << " λu=" << lambda_u << " schedule ";
     if(has_schedule) os << "{" << schedule.curvature_iterations << "," << schedule.irregularity_iterations << "}";
     else os << "default";
+    if(has_guard) os << ", " << smf_quality::guard_name(guard, guard_fraction);
     return os.str();
   }
 };
@@ -137,6 +142,23 @@ struct Fair_result
   std::vector<SMF::Iteration_report> history;
 };
 
+template <typename NP>
+SMF::Fairing_statistics fair_with_visitor(Mesh& m, const NP& np, Recorder* rec)
+{
+  return rec ? SMF::fair_mesh(m, np.visitor(std::ref(*rec))) : SMF::fair_mesh(m, np);
+}
+
+template <typename NP>
+SMF::Fairing_statistics fair_with_traits(Mesh& m, const NP& np, const Fair_setting& s, Recorder* rec)
+{
+  if(s.has_guard)
+    return fair_with_visitor(
+        m, SMF::parameters::curvature_traits(smf_quality::Guarded_curvature_traits(s.guard, s.guard_fraction), np),
+        rec);
+  return fair_with_visitor(m, np, rec);
+}
+
+// fair_mesh at the given setting; parameters not in the setting keep the package defaults.
 Fair_result fair(const Mesh& input, unsigned int k, const Fair_setting& s = Fair_setting(), bool record = false)
 {
   Fair_result r;
@@ -145,14 +167,10 @@ Fair_result fair(const Mesh& input, unsigned int k, const Fair_setting& s = Fair
   const auto np = SMF::parameters::irregularity_diffusion_rate(
       s.lambda_u, SMF::parameters::curvature_diffusion_rate(s.lambda, SMF::parameters::number_of_iterations(k)));
   const Clock::time_point t0 = Clock::now();
-  if(s.has_schedule && record)
-    r.stats = SMF::fair_mesh(r.mesh, SMF::parameters::fairing_schedule(s.schedule, np.visitor(std::ref(rec))));
-  else if(s.has_schedule)
-    r.stats = SMF::fair_mesh(r.mesh, SMF::parameters::fairing_schedule(s.schedule, np));
-  else if(record)
-    r.stats = SMF::fair_mesh(r.mesh, np.visitor(std::ref(rec)));
+  if(s.has_schedule)
+    r.stats = fair_with_traits(r.mesh, SMF::parameters::fairing_schedule(s.schedule, np), s, record ? &rec : nullptr);
   else
-    r.stats = SMF::fair_mesh(r.mesh, np);
+    r.stats = fair_with_traits(r.mesh, np, s, record ? &rec : nullptr);
   r.seconds = since(t0);
   r.history = rec.reports;
   return r;
@@ -176,7 +194,7 @@ struct Row
 
 const char* md_header =
     "| method | iterations | time s | mean d/E | max d/E | Hausdorff/E | normal err ° | volume ratio | "
-    "area ratio | boundary ratio | edge CV | <20° % | flipped | K agr | H agr | shape agr |\n"
+    "area ratio | boundary ratio | edge CV | <20° % | flipped (at boundary) | K agr | H agr | shape agr |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 std::string md_row(const Row& r)
@@ -187,14 +205,15 @@ std::string md_row(const Row& r)
      << " | " << fixed(m.max_distance, 3) << " | " << fixed(m.hausdorff, 3) << " | " << fixed(m.normal_error_deg, 2)
      << " | " << (m.closed ? fixed(m.volume_ratio, 5) : std::string("—")) << " | " << fixed(m.area_ratio, 4) << " | "
      << (m.closed ? std::string("—") : fixed(m.boundary_length_ratio, 4)) << " | " << fixed(m.edge_cv, 3) << " | "
-     << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces << " | " << fixed(m.K_agreement, 3) << " | "
+     << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces
+     << (m.closed ? std::string() : " (" + std::to_string(m.flipped_boundary_faces) + ")") << " | " << fixed(m.K_agreement, 3) << " | "
      << fixed(m.H_agreement, 3) << " | " << fixed(m.shape_agreement, 3) << " |\n";
   return os.str();
 }
 
 const char* csv_header =
     "set,method,setting,iterations,seconds,mean_dist,max_dist,hausdorff,normal_error_deg,volume_ratio,area_ratio,"
-    "boundary_length_ratio,edge_cv,thin_share,flipped,K_agreement,H_agreement,shape_agreement,K_salient,H_salient\n";
+    "boundary_length_ratio,edge_cv,thin_share,flipped,flipped_boundary,K_agreement,H_agreement,shape_agreement,K_salient,H_salient\n";
 
 std::string csv_row(const std::string& set, const Row& r)
 {
@@ -203,7 +222,7 @@ std::string csv_row(const std::string& set, const Row& r)
   os << std::setprecision(8) << set << "," << r.method << ",\"" << r.setting << "\"," << r.iterations << ","
      << r.seconds << "," << m.mean_distance << "," << m.max_distance << "," << m.hausdorff << ","
      << m.normal_error_deg << "," << m.volume_ratio << "," << m.area_ratio << "," << m.boundary_length_ratio << ","
-     << m.edge_cv << "," << m.thin_share << "," << m.flipped_faces << "," << m.K_agreement << ","
+     << m.edge_cv << "," << m.thin_share << "," << m.flipped_faces << "," << m.flipped_boundary_faces << "," << m.K_agreement << ","
      << m.H_agreement << "," << m.shape_agreement << "," << m.K_salient << "," << m.H_salient << "\n";
   return os.str();
 }
@@ -284,9 +303,12 @@ std::vector<Target> check_targets(const std::string& set, const Row& fairrow, co
 
 const std::vector<unsigned int> full_grid = {1, 2, 5, 10, 20, 50, 100};
 const std::vector<unsigned int> short_grid = {1, 2, 5, 10, 20};
+const std::vector<unsigned int> fair_grid = {5, 10, 20, 50, 100, 200, 500};
 // smooth_shape re-factorises a sparse system each iteration: its grid is cut on big meshes.
 constexpr std::size_t big_mesh = 20000;
-constexpr double smooth_shape_time = 1.0;  // time = 1.0 E_avg^2, see peers.h
+// time = 0.01 E_avg^2 (see peers.h): on the noisy bunny 0.003-0.1 E^2 all reach
+// about the same best distance; larger steps are dominated by CGAL's volume rescaling.
+constexpr double smooth_shape_time = 0.01;
 
 std::vector<Peer> make_peers(double E)
 {
@@ -355,7 +377,7 @@ void write_grid_csv(std::ofstream& csv, const std::string& set, const std::strin
   for(const Grid_point& x : g)
     csv << set << "," << method << "," << x.n << "," << x.seconds << "," << x.m.mean_distance << ","
         << x.m.normal_error_deg << "," << x.m.hausdorff << "," << x.m.edge_cv << "," << x.m.thin_share << ","
-        << x.m.flipped_faces << "," << x.m.shape_agreement << "\n";
+        << x.m.flipped_faces << "," << x.m.volume_ratio << "," << x.m.area_ratio << "," << x.m.shape_agreement << "\n";
 }
 
 void write_min_angle_csv(const std::string& file, const std::vector<std::pair<std::string, Metrics> >& cols,
@@ -417,7 +439,7 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
 
   std::ofstream grid(opt.out + "/" + s.name + "_grid.csv");
   grid << "set,method,iterations,seconds,mean_dist,normal_error_deg,hausdorff,edge_cv,thin_share,flipped,"
-          "shape_agreement\n";
+          "volume_ratio,area_ratio,shape_agreement\n";
 
   // fair_mesh at the paper's counts
   Row primary_row;
@@ -434,6 +456,30 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
     rows.push_back(r);
     if(k == s.primary) primary_row = r;
     res.fair.emplace(k, std::move(fr));
+  }
+  // fair_mesh over a grid of counts too (its own best count, for information)
+  {
+    Grid_point best{0, 0., Metrics()};
+    best.m.mean_distance = HUGE_VAL;
+    for(unsigned int k : fair_grid)
+    {
+      const bool known = std::find(s.fair_counts.begin(), s.fair_counts.end(), k) != s.fair_counts.end();
+      if(!known)
+      {
+        Fair_result fr = fair(res.noisy, k);
+        fair_points.push_back({k, fr.seconds, ref.evaluate(flat_like(conn, fr.mesh))});
+      }
+    }
+    std::sort(fair_points.begin(), fair_points.end(),
+              [](const Grid_point& a, const Grid_point& b) { return a.n < b.n; });
+    std::ostringstream grid_text;
+    for(std::size_t i = 0; i < fair_points.size(); ++i)
+    {
+      grid_text << (i ? "," : "") << fair_points[i].n;
+      if(fair_points[i].m.mean_distance < best.m.mean_distance) best = fair_points[i];
+    }
+    rows.push_back(Row{"fair_mesh, its best count (not the paper's)", Fair_setting().label(),
+                       std::to_string(best.n) + " (best of " + grid_text.str() + ")", best.seconds, best.m});
   }
   write_grid_csv(grid, s.name, "fair_mesh", fair_points);
 
@@ -713,12 +759,14 @@ void histograms(std::ostream& md)
            "Raw range scan bunny_rangescan_bun000 (one range image), 20 iterations (Fig. 1)", 20, md, true);
 }
 
-// What the faithful method's misses depend on: the schedule, λ, λu and the count,
-// all through the public parameters.
+// What the faithful method's misses depend on: the schedule, λ, λu, the count,
+// and (through the public curvature_traits parameter) what step 4 does with its root.
 void diagnosis(std::ostream& md)
 {
-  md << "### Diagnosis: schedule, λ, λu, iterations (public parameters only)\n\n"
-        "Same noisy inputs as above. {nH,nU} = curvature iterations then irregularity iterations per cycle.\n\n";
+  md << "### Diagnosis: schedule, λ, λu, iterations, step-4 guards (public parameters only)\n\n"
+        "Same noisy inputs (and seeds) as above; `clean` runs fair the clean mesh itself (drift of the method). "
+        "{nH,nU}: curvature iterations then irregularity iterations per cycle. Guards are "
+        "smf_quality::Guarded_curvature_traits passed as `curvature_traits` (diagnosis only, see its header).\n\n";
   struct Case
   {
     std::string name;
@@ -727,25 +775,33 @@ void diagnosis(std::ostream& md)
     unsigned int seed;
   };
   std::vector<Case> cases;
-  {
-    Case c{"vase", make_vase(5), 1., 11};
-    cases.push_back(c);
-  }
+  cases.push_back({"vase", make_vase(5), 1., 11});
   {
     Mesh b;
     const std::string p = cgal_mesh("bunny00.off");
     if(!p.empty() && load(p, b)) cases.push_back({"bunny", b, 0.2, 21});
   }
   {
+    Mesh h;
+    const std::string p = data_mesh("horse_cyberware.off");
+    if(!p.empty() && load(p, h)) cases.push_back({"horse", h, 0.25, 31});
+  }
+  {
     Mesh j;
     const std::string p = data_mesh("julius_scan.off");
     if(!p.empty() && load(p, j)) cases.push_back({"open_scan", j, 0.2, 41});
+  }
+  {
+    Mesh r;
+    const std::string p = data_mesh("bunny_rangescan_bun000.off");
+    if(!p.empty() && load(p, r)) cases.push_back({"rangescan (raw)", r, 0., 0});
   }
   struct Variant
   {
     std::string label;
     Fair_setting s;
     std::vector<unsigned int> counts;
+    bool on_clean;
   };
   auto sched = [](std::size_t h, std::size_t u, double l = paper_lambda, double lu = paper_lambda_u) {
     Fair_setting s;
@@ -756,50 +812,71 @@ void diagnosis(std::ostream& md)
     s.schedule.irregularity_iterations = u;
     return s;
   };
-  Fair_setting def;
-  std::vector<Variant> variants = {
-      {"default", def, {10, 20, 50, 100}},
-      {"{1,1}", sched(1, 1), {20, 100}},
-      {"curvature only {1,0}", sched(1, 0), {10, 20, 50}},
-      {"irregularity only {0,1}", sched(0, 1), {20, 100}},
-      {"{2,1}", sched(2, 1), {21, 99}},
-      {"{1,2}", sched(1, 2), {21, 99}},
-      {"{10,10}", sched(10, 10), {20, 100}},
-      {"{1,1} λ=0.3", sched(1, 1, 0.3), {20, 100}},
-      {"{1,1} λ=0.03", sched(1, 1, 0.03), {20, 100}},
-      {"{1,1} λu=0.1", sched(1, 1, 0.1, 0.1), {20, 100}},
-      {"{1,1} λu=0.5", sched(1, 1, 0.1, 0.5), {20, 100}},
+  auto guard = [](smf_quality::Guard g, double f) {
+    Fair_setting s;
+    s.has_guard = true;
+    s.guard = g;
+    s.guard_fraction = f;
+    return s;
+  };
+  const std::vector<unsigned int> c20_100 = {20, 100};
+  const std::vector<Variant> variants = {
+      {"default", Fair_setting(), {10, 20, 50, 100, 200}, true},
+      {"{1,1}", sched(1, 1), c20_100, false},
+      {"curvature only {1,0}", sched(1, 0), c20_100, false},
+      {"irregularity only {0,1}", sched(0, 1), c20_100, true},
+      {"{2,1}", sched(2, 1), {21, 99}, false},
+      {"{1,2}", sched(1, 2), {21, 99}, false},
+      {"{10,10}", sched(10, 10), c20_100, false},
+      {"{1,1} λ=0.3", sched(1, 1, 0.3), {20, 50, 100}, false},
+      {"{1,1} λ=0.03", sched(1, 1, 0.03), c20_100, false},
+      {"{1,1} λu=0.1", sched(1, 1, 0.1, 0.1), c20_100, true},
+      {"{1,1} λu=0.5", sched(1, 1, 0.1, 0.5), c20_100, false},
+      {"guard: unguarded wrapper", guard(smf_quality::Guard::NONE, 0.), {20}, false},
+      {"guard: no-fold clamp 0.5", guard(smf_quality::Guard::NO_FOLD, 0.5), {20}, false},
+      {"guard: step cap 0.25", guard(smf_quality::Guard::CAP, 0.25), {20}, false},
+      {"guard: step cap 0.1", guard(smf_quality::Guard::CAP, 0.1), {20}, false},
+      {"guard: normal component only", guard(smf_quality::Guard::NORMAL, 0.), {20}, false},
   };
   std::ofstream csv(opt.out + "/diagnosis.csv");
   csv << csv_header;
-  md << "| set | variant | iterations | mean d/E | normal err ° | vol/area ratio | edge CV | <20° % | flipped | shape agr | "
-        "no-root moves |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| set | input | variant | iterations | mean d/E | normal err ° | vol/area ratio | edge CV | <20° % | "
+        "flipped (at boundary) | shape agr | no-root moves |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto line = [&](const std::string& set, const std::string& input, const std::string& variant,
+                  const std::string& k, const Metrics& m, const std::string& noroot) {
+    md << "| " << set << " | " << input << " | " << variant << " | " << k << " | " << fixed(m.mean_distance, 4)
+       << " | " << fixed(m.normal_error_deg, 2) << " | " << fixed(m.closed ? m.volume_ratio : m.area_ratio, 5)
+       << " | " << fixed(m.edge_cv, 3) << " | " << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces << " ("
+       << m.flipped_boundary_faces << ") | " << fixed(m.shape_agreement, 3) << " | " << noroot << " |\n";
+  };
   for(const Case& c : cases)
   {
     const double E = smf_test::mean_edge_length(c.clean);
     Mesh noisy = c.clean;
-    smf_test::add_noise(noisy, c.sigma * E, c.seed);
+    if(c.sigma > 0.) smf_test::add_noise(noisy, c.sigma * E, c.seed);
+    const std::string input = c.sigma > 0. ? "noisy σ=" + fmt(c.sigma) + "E" : "raw";
     const Flat_mesh conn = smf_quality::flatten(c.clean);
     const Reference ref(conn);
-    const Metrics in = ref.evaluate(flat_like(conn, noisy));
-    md << "| " << c.name << " | noisy input | — | " << fixed(in.mean_distance, 4) << " | " << fixed(in.normal_error_deg, 2)
-       << " | " << fixed(in.closed ? in.volume_ratio : in.area_ratio, 5) << " | " << fixed(in.edge_cv, 3) << " | "
-       << fixed(100. * in.thin_share, 1) << " | " << in.flipped_faces << " | " << fixed(in.shape_agreement, 3)
-       << " | — |\n";
+    if(c.sigma > 0.) line(c.name, input, "(input itself)", "—", ref.evaluate(flat_like(conn, noisy)), "—");
     for(const Variant& v : variants)
-      for(unsigned int k : v.counts)
+    {
+      if(c.sigma == 0. && v.label.rfind("guard", 0) != 0 && v.label != "default") continue;
+      for(int pass = 0; pass < 2; ++pass)
       {
-        if(c.name != "vase" && k > 50 && v.label != "default") continue;  // keep the runtime down
-        Fair_result fr = fair(noisy, k, v.s);
-        const Metrics m = ref.evaluate(flat_like(conn, fr.mesh));
-        std::cout << "  diagnosis " << c.name << " " << v.label << " " << k << ": d/E " << m.mean_distance
-                  << std::endl;
-        md << "| " << c.name << " | " << v.label << " | " << k << " | " << fixed(m.mean_distance, 4) << " | "
-           << fixed(m.normal_error_deg, 2) << " | " << fixed(m.closed ? m.volume_ratio : m.area_ratio, 5) << " | "
-           << fixed(m.edge_cv, 3) << " | " << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces << " | "
-           << fixed(m.shape_agreement, 3) << " | " << fr.stats.number_of_no_admissible_root_moves << " |\n";
-        csv << csv_row(c.name, Row{v.label, v.s.label(), std::to_string(k), fr.seconds, m});
+        if(pass == 1 && (!v.on_clean || c.sigma == 0.)) continue;
+        const Mesh& in = pass == 0 ? noisy : c.clean;
+        for(unsigned int k : v.counts)
+        {
+          if(pass == 1 && k != 20 && k != 100) continue;
+          Fair_result fr = fair(in, k, v.s);
+          const Metrics m = ref.evaluate(flat_like(conn, fr.mesh));
+          line(c.name, pass == 0 ? input : "clean", v.label, std::to_string(k), m,
+               std::to_string(fr.stats.number_of_no_admissible_root_moves));
+          csv << csv_row(c.name + (pass == 0 ? "" : " (clean)"), Row{v.label, v.s.label(), std::to_string(k), fr.seconds, m});
+        }
       }
+    }
+    std::cout << "  diagnosis " << c.name << " done" << std::endl;
   }
   md << "\n";
 }

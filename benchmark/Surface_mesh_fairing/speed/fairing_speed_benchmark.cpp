@@ -364,6 +364,9 @@ Options parse_options(int argc, char* argv[])
 // ---------------------------------------------------------------------------
 // Meshes
 
+/// The ~860k-vertex / 1.7M-triangle mesh of the 70 ms target.
+const std::string target_mesh_name = "patch_927_1.7M";
+
 struct Mesh_case
 {
   std::string name;
@@ -448,7 +451,7 @@ std::vector<Mesh_case> mesh_cases(const Options& o, std::vector<std::string>& sk
       c.make = [file] { return read_mesh(file); };
       cases.push_back(c);
     }
-    cases.push_back(patch_case(927, false, "patch_927_1.7M"));
+    cases.push_back(patch_case(927, false, target_mesh_name));
     cases.back().description += ", the 1.7M-triangle mesh";
   }
 
@@ -584,6 +587,13 @@ Case_result deserialize(const std::string& text)
 // ---------------------------------------------------------------------------
 // The floor: uniform Laplacian over CSR flat arrays.
 
+/// Cheap passes are repeated within one sample so that a sample lasts about
+/// 2 ms or more (about 4e5 vertex visits): timer and scheduler noise stay small.
+unsigned passes_per_sample(std::size_t work)
+{
+  return unsigned(std::max<std::size_t>(1, (400000 + work - 1) / std::max<std::size_t>(work, 1)));
+}
+
 struct Flat_mesh
 {
   std::vector<std::array<double, 3>> x, y;
@@ -642,12 +652,15 @@ Method_row time_floor(const Mesh& m, unsigned reps, unsigned threads)
 {
   Flat_mesh f = make_flat(m);
   floor_pass<ConcurrencyTag>(f);  // warm-up: first touch of y
+  const unsigned batch = passes_per_sample(f.x.size());
   Samples t;
   for(unsigned r = 0; r < reps; ++r)
   {
     const Stamp t0 = Stamp::now();
-    floor_pass<ConcurrencyTag>(f);
-    t.add(t0, Stamp::now());
+    for(unsigned b = 0; b < batch; ++b)
+      floor_pass<ConcurrencyTag>(f);
+    const Stamp t1 = Stamp::now();
+    t.add((t1.wall - t0.wall) / batch, (t1.cpu - t0.cpu) / batch);
   }
   for(const auto& p : f.x)
     check(std::isfinite(p[0] + p[1] + p[2]), "floor output finite");
@@ -658,7 +671,8 @@ Method_row time_floor(const Mesh& m, unsigned reps, unsigned threads)
   row.threads = threads;
   row.reps = reps;
   row.set(t);
-  row.note = "1 Jacobi pass, all vertices; CSR build not timed; warm-up pass first";
+  row.note = "1 Jacobi pass, all vertices; CSR build not timed; warm-up pass first"
+           + std::string(batch > 1 ? "; each sample averages " + std::to_string(batch) + " passes" : "");
   return row;
 }
 
@@ -696,13 +710,18 @@ Method_row time_taubin(const Mesh& original, unsigned reps, unsigned threads)
   auto delta = m.add_property_map<vertex_descriptor, Vector>("v:taubin_delta", CGAL::NULL_VECTOR).first;
   taubin_step<ConcurrencyTag>(m, delta, lambda);  // warm-up
   taubin_step<ConcurrencyTag>(m, delta, mu);
+  const unsigned batch = passes_per_sample(num_vertices(m) * 8);  // ~8 floor passes per iteration
   Samples t;
   for(unsigned r = 0; r < reps; ++r)
   {
     const Stamp t0 = Stamp::now();
-    taubin_step<ConcurrencyTag>(m, delta, lambda);
-    taubin_step<ConcurrencyTag>(m, delta, mu);
-    t.add(t0, Stamp::now());
+    for(unsigned b = 0; b < batch; ++b)
+    {
+      taubin_step<ConcurrencyTag>(m, delta, lambda);
+      taubin_step<ConcurrencyTag>(m, delta, mu);
+    }
+    const Stamp t1 = Stamp::now();
+    t.add((t1.wall - t0.wall) / batch, (t1.cpu - t0.cpu) / batch);
   }
   check(all_finite(m), "Taubin output finite");
   Method_row row;
@@ -712,7 +731,8 @@ Method_row time_taubin(const Mesh& original, unsigned reps, unsigned threads)
   row.threads = threads;
   row.reps = reps;
   row.set(t);
-  row.note = "lambda=0.5 then mu=-0.53 (uniform weights, halfedges_around_target, delta property map)";
+  row.note = "lambda=0.5 then mu=-0.53 (uniform weights, halfedges_around_target, delta property map)"
+           + std::string(batch > 1 ? "; each sample averages " + std::to_string(batch) + " iterations" : "");
   return row;
 }
 
@@ -807,7 +827,7 @@ template <typename ConcurrencyTag>
 Method_row time_fair_difference(const Mesh& original, const SMF::Fairing_schedule& schedule,
                                 unsigned reps, unsigned threads)
 {
-  const unsigned K = std::max(reps, 2u);
+  const unsigned K = 2 * std::max(reps, 2u);  // enough iterations to stand out of the extraction's noise
   auto run = [&](unsigned k) {
     Mesh m = original;
     const auto np = SMF::parameters::minimal_average_move(
@@ -836,8 +856,14 @@ Method_row time_fair_difference(const Mesh& original, const SMF::Fairing_schedul
   row.threads = threads;
   row.reps = reps;
   row.set(d);
+  const bool below_noise = !(row.ms > 0.) || !(row.cpu_ms > 0.);
   std::ostringstream note;
   note << "(T(" << 1 + K << " it.) - T(1 it.)) / " << K << ", whole calls after a warm-up call, median of " << reps << " pairs";
+  if(below_noise)
+  {
+    note << "; difference below the noise (" << fmt(row.ms) << " ms wall, " << fmt(row.cpu_ms) << " ms CPU), not reported";
+    row.ms = row.cpu_ms = std::numeric_limits<double>::quiet_NaN();
+  }
   row.note = note.str();
   return row;
 }
@@ -1180,10 +1206,14 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
   }
   md << "\n";
 
-  // --- Targets of issue 3
-  md << "## Targets (issue 3)\n\n";
+  // --- Targets of issue 3. Wall time first, CPU time (immune to preemption on
+  // a shared machine, sequential rows only) in brackets.
+  md << "## Targets (issue 3)\n\n"
+     << "Wall-time figures first, CPU-time figures in brackets (sequential rows: the CPU time does not count "
+        "the time the process waited for a core).\n\n";
   {
-    auto ratio_range = [&](const std::string& id) {
+    auto value = [](const Method_row& r, bool cpu) { return cpu ? r.cpu_ms : r.ms; };
+    auto ratio_range = [&](const std::string& id, bool cpu) {
       double lo = INFINITY, hi = 0.;
       std::string lo_n, hi_n;
       for(const Case_result& c : results)
@@ -1192,20 +1222,27 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
         const Method_row* f = c.find(id);
         if(!fl || !f)
           continue;
-        const double q = f->ms / fl->ms;
+        const double q = value(*f, cpu) / value(*fl, cpu);
+        if(!std::isfinite(q))
+          continue;
         if(q < lo) { lo = q; lo_n = c.name; }
         if(q > hi) { hi = q; hi_n = c.name; }
       }
       std::ostringstream os;
-      os << fmt(lo) << "× (" << lo_n << ") to " << fmt(hi) << "× (" << hi_n << ")";
+      if(hi > 0.)
+        os << fmt(lo) << "× (" << lo_n << ") to " << fmt(hi) << "× (" << hi_n << ")";
+      else
+        os << "—";
       return std::make_pair(hi, os.str());
     };
     for(const char* crit : {"curvature", "irregularity"})
     {
-      const auto a = ratio_range(std::string("fair_") + crit);
-      const auto b = ratio_range(std::string("fair_") + crit + "_nv");
-      md << "- one " << crit << " iteration ≤ 6× floor, single thread: visitor-timed " << a.second
-         << "; default visitor " << b.second << " → **" << (b.first <= 6. ? "met" : "not met") << "**\n";
+      const std::string id = std::string("fair_") + crit;
+      const auto a = ratio_range(id, false), ac = ratio_range(id, true);
+      const auto b = ratio_range(id + "_nv", false), bc = ratio_range(id + "_nv", true);
+      md << "- one " << crit << " iteration ≤ 6× floor, single thread: default visitor " << b.second << " ["
+         << bc.second << "]; visitor-timed " << a.second << " [" << ac.second << "] → **"
+         << (bc.first > 0. && bc.first <= 6. ? "met" : "not met") << "**\n";
     }
     for(const Case_result& c : results)
       if(c.name == "bunny00")
@@ -1214,44 +1251,62 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
         const Method_row* fc = c.find("fair_curvature");
         const Method_row* fn = c.find("fair_curvature_nv");
         if(ss && fc && fn)
-          md << "- ≥ 100× faster than smooth_shape on bunny00: smooth_shape " << fmt(ss->ms) << " ms vs fair_mesh "
-             << "curvature " << fmt(fc->ms) << " ms (visitor-timed) / " << fmt(fn->ms) << " ms (default visitor): "
-             << fmt(ss->ms / fc->ms) << "× / " << fmt(ss->ms / fn->ms) << "× → **"
-             << (ss->ms / fn->ms >= 100. ? "met" : "not met") << "**\n";
+          md << "- ≥ 100× faster than smooth_shape on bunny00 (one iteration each): smooth_shape " << fmt(ss->ms)
+             << " ms [" << fmt(ss->cpu_ms) << "], fair_mesh curvature " << fmt(fn->ms) << " ms [" << fmt(fn->cpu_ms)
+             << "] default visitor, " << fmt(fc->ms) << " ms [" << fmt(fc->cpu_ms) << "] visitor-timed: "
+             << fmt(ss->ms / fn->ms) << "× [" << fmt(ss->cpu_ms / fn->cpu_ms) << "×] / " << fmt(ss->ms / fc->ms)
+             << "× [" << fmt(ss->cpu_ms / fc->cpu_ms) << "×] → **"
+             << (ss->cpu_ms / fn->cpu_ms >= 100. ? "met" : "not met") << "**\n";
       }
     for(const Case_result& c : results)
-      if(c.F > 1500000)
+      if(c.name == target_mesh_name)
       {
         const Method_row* fc = c.find("fair_curvature");
         const Method_row* fn = c.find("fair_curvature_nv");
         const Method_row* fp = c.find("fair_curvature", "par");
-        md << "- ≤ 70 ms per iteration on the " << with_thousands(c.F) << "-triangle mesh with 2 threads: "
-           << "sequential " << (fc ? fmt(fc->ms) : "—") << " ms (visitor-timed), " << (fn ? fmt(fn->ms) : "—")
-           << " ms (default visitor); parallel " << (fp ? fmt(fp->ms) + " ms" : std::string("not measured yet"))
+        auto both = [](const Method_row* r) {
+          return r ? fmt(r->ms) + " ms [" + fmt(r->cpu_ms) + "]" : std::string("—");
+        };
+        md << "- ≤ 70 ms per curvature iteration on the " << with_thousands(c.F) << "-triangle mesh with 2 threads: "
+           << "sequential " << both(fn) << " default visitor, " << both(fc) << " visitor-timed; parallel "
+           << (fp ? fmt(fp->ms) + " ms" : std::string("not measured yet (the engine is sequential)"))
            << (fp ? (fp->ms <= 70. ? " → **met**" : " → **not met**") : std::string()) << "\n";
       }
-    for(const char* id : {"fair_curvature", "fair_irregularity", "fair_curvature_nv", "fair_irregularity_nv"})
+    for(const char* id : {"fair_curvature_nv", "fair_irregularity_nv", "fair_curvature", "fair_irregularity"})
     {
-      std::vector<double> ns;
-      std::size_t vmin = 0, vmax = 0;
-      for(const Case_result& c : results)
-        if(c.in_series)
-          if(const Method_row* r = c.find(id))
-          {
-            ns.push_back(per_vertex_ns(c, *r));
-            vmin = vmin == 0 ? c.V : std::min(vmin, c.V);
-            vmax = std::max(vmax, c.V);
-          }
-      if(ns.size() < 2)
-        continue;
-      const double med = median(ns);
-      double dev = 0.;
-      for(double x : ns)
-        dev = std::max(dev, std::abs(x / med - 1.));
-      md << "- ns/V of " << id << " within ±20% over the series " << with_thousands(vmin) << " → "
-         << with_thousands(vmax) << " V: " << fmt(*std::min_element(ns.begin(), ns.end())) << " to "
-         << fmt(*std::max_element(ns.begin(), ns.end())) << " ns/V, largest deviation from the median "
-         << fmt(100. * dev, 2) << "% → **" << (dev <= 0.2 ? "met" : "not met") << "**\n";
+      std::string line;
+      bool met_cpu = false;
+      for(bool cpu : {false, true})
+      {
+        std::vector<double> ns;
+        std::size_t vmin = 0, vmax = 0;
+        for(const Case_result& c : results)
+          if(c.in_series)
+            if(const Method_row* r = c.find(id))
+              if(std::isfinite(value(*r, cpu)))
+              {
+                ns.push_back(value(*r, cpu) * 1e6 / double(c.V));
+                vmin = vmin == 0 ? c.V : std::min(vmin, c.V);
+                vmax = std::max(vmax, c.V);
+              }
+        if(ns.size() < 2)
+          break;
+        const double med = median(ns);
+        double dev = 0.;
+        for(double x : ns)
+          dev = std::max(dev, std::abs(x / med - 1.));
+        std::ostringstream os;
+        if(!cpu)
+          os << with_thousands(vmin) << " → " << with_thousands(vmax) << " V (" << ns.size() << " sizes): ";
+        os << (cpu ? " [" : "") << fmt(*std::min_element(ns.begin(), ns.end())) << " to "
+           << fmt(*std::max_element(ns.begin(), ns.end())) << " ns/V, at most " << fmt(100. * dev, 2)
+           << "% from the median" << (cpu ? "]" : "");
+        line += os.str();
+        met_cpu = dev <= 0.2;
+      }
+      if(!line.empty())
+        md << "- ns/V of " << id << " within ±20% over the series " << line << " → **"
+           << (met_cpu ? "met" : "not met") << "**\n";
     }
     double worst = 0., worst_v = 0.;
     std::string worst_n, worst_vn;
@@ -1262,7 +1317,8 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
     }
     md << "- ≤ 200 extra bytes per vertex: at most " << fmt(worst) << " B/V at the peak of the call (" << worst_n
        << "), " << fmt(worst_v) << " B/V while iterating (" << worst_vn << ") → **"
-       << (worst <= 200. ? "met" : "not met") << "**\n\n";
+       << (worst <= 200. ? "met" : "not met") << "**\n\n"
+     << "\"met\" is judged on the default-visitor rows (what a user pays) and on CPU time where it applies.\n\n";
   }
 
   md << "## Method\n\n"
@@ -1273,7 +1329,7 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
         "computes the other criterion's average for the report (U_avg in a curvature iteration, the curvature "
         "estimate for H_avg in an irregularity iteration), so these rows overstate what a user without visitor pays.\n"
      << "- **fair_mesh (default visitor)**: (T(1+K iterations) − T(1 iteration)) / K of whole calls on fresh "
-        "copies, K = max(reps, 2), after one warm-up call, median over reps pairs (alternating which call "
+        "copies, K = 2 max(reps, 2), after one warm-up call, median over reps pairs (alternating which call "
         "runs first): the per-iteration cost of the plain call, noisier than the visitor rows because the "
         "one-time extraction is in both calls.\n"
      << "- **fair_mesh one-time ms**: total time of the visitor-timed curvature call minus (1+reps) × its "
@@ -1355,29 +1411,34 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
 
   auto write_gp = [&](const char* terminal) {
     std::ofstream gp(gp_path);
-    gp << "set terminal " << terminal << " size 1200,760\n"
+    gp << "set terminal " << terminal << " size 1100,900\n"
        << "set output '" << fs::absolute(png_path).string() << "'\n"
        << "set title 'One iteration per vertex (lines: generated patch series; filled dots: other meshes)'\n"
        << "set xlabel 'number of vertices'\nset ylabel 'ns per vertex per iteration'\n"
-       << "set logscale xy\nset grid\nset key outside right top\nset datafile missing 'NaN'\n"
-       << "set format x '10^{%L}'\n"
+       << "set logscale xy\nset grid\nset key outside below left Left reverse maxrows 5\nset datafile missing 'NaN'\n"
+       << "set termoption noenhanced\n"
+       << "set xtics ('1k' 1e3, '3k' 3e3, '10k' 1e4, '30k' 3e4, '100k' 1e5, '300k' 3e5, '1M' 1e6, '3M' 3e6)\n"
        << "plot \\\n";
+    static const char* colours[] = {"#000000", "#d62728", "#ff7f0e", "#9467bd", "#e377c2", "#1f77b4",
+                                    "#2ca02c", "#8c564b", "#17becf", "#bcbd22", "#7f7f7f", "#393b79"};
     for(std::size_t i = 0; i < columns.size(); ++i)
     {
       std::string title = columns[i].second;
       std::replace(title.begin(), title.end(), '\'', ' ');
-      std::string escaped;
-      for(char ch : title)
-      {
-        if(ch == '_' || ch == '^' || ch == '{' || ch == '}' || ch == '@' || ch == '&')
-          escaped += '\\', escaped += '\\';
-        escaped += ch;
-      }
-      gp << "  '" << fs::absolute(series_path).string() << "' using 1:" << i + 2 << " with linespoints lt "
-         << i + 1 << " pt 6 title '" << escaped << "', \\\n"
-         << "  '" << fs::absolute(meshes_path).string() << "' using 1:" << i + 2 << " with points lt " << i + 1
-         << " pt 7 notitle" << (i + 1 < columns.size() ? ", \\\n" : "\n");
+      const std::string style = std::string("lc rgb '") + colours[i % 12] + "' lw 2 dt "
+                              + std::to_string(1 + i / 12);
+      gp << "  '" << fs::absolute(series_path).string() << "' using 1:" << i + 2 << " with linespoints " << style
+         << " pt 6 title '" << title << "', \\\n"
+         << "  '" << fs::absolute(meshes_path).string() << "' using 1:" << i + 2 << " with points " << style
+         << " pt 7 ps 1.3 notitle, \\\n";
     }
+    // Name the other meshes next to their fair_mesh curvature point (column of "fair_curvature_seq").
+    std::size_t label_column = 2;
+    for(std::size_t i = 0; i < columns.size(); ++i)
+      if(columns[i].first == "fair_curvature_seq")
+        label_column = i + 2;
+    gp << "  '" << fs::absolute(meshes_path).string() << "' using 1:" << label_column << ":" << columns.size() + 2
+       << " with labels left offset 1,0 font ',9' notitle\n";
   };
   write_gp("pngcairo");
   const std::string cmd = "gnuplot '" + fs::absolute(gp_path).string() + "' 2>/dev/null";

@@ -346,6 +346,7 @@ struct Metrics
   bool closed = false;
   double normal_error_deg = 0.;
   std::size_t flipped_faces = 0;
+  std::size_t flipped_boundary_faces = 0;  // flipped faces with a boundary vertex
   double mean_distance = 0., max_distance = 0., hausdorff = 0.;  // / E_ref
   double volume_ratio = std::numeric_limits<double>::quiet_NaN();
   double area_ratio = 1., boundary_length_ratio = std::numeric_limits<double>::quiet_NaN();
@@ -417,7 +418,12 @@ public:
       const double na = std::sqrt(a.squared_length()), nb = std::sqrt(b.squared_length());
       if(!(na > 0.) || !(nb > 0.)) continue;
       const double dot = a * b;
-      if(dot < 0.) ++r.flipped_faces;
+      if(dot < 0.)
+      {
+        ++r.flipped_faces;
+        if(m_.on_boundary[m_.f[fi][0]] || m_.on_boundary[m_.f[fi][1]] || m_.on_boundary[m_.f[fi][2]])
+          ++r.flipped_boundary_faces;
+      }
       err += std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), dot);
       ++counted;
     }
@@ -500,7 +506,7 @@ inline void print(std::ostream& os, const Metrics& m)
      << "faces: " << m.faces << "\n"
      << "closed: " << (m.closed ? "yes" : "no") << "\n"
      << "mean normal angle error (deg): " << m.normal_error_deg << "\n"
-     << "flipped faces: " << m.flipped_faces << "\n"
+     << "flipped faces: " << m.flipped_faces << " (" << m.flipped_boundary_faces << " with a boundary vertex)\n"
      << "mean vertex-to-reference distance / E_ref: " << m.mean_distance << "\n"
      << "max vertex-to-reference distance / E_ref: " << m.max_distance << "\n"
      << "symmetric Hausdorff (vertex-sampled, AABB both ways) / E_ref: " << m.hausdorff << "\n";

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The whole test suite, from a fresh clone: install, build, ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash .ci/build.sh
+ctest --test-dir build --output-on-failure -j"$(nproc)"

@@ -1,0 +1,133 @@
+// User-written models of FairingCurvatureTraits and FairingIrregularityTraits
+// plug into fair_mesh(), and fair_mesh() really uses them.
+#include <smf_test/meshes.h>
+
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+
+#include <memory>
+
+using namespace smf_test;
+namespace SMF = CGAL::Surface_mesh_fairing;
+namespace P = SMF::parameters;
+typedef SMF::Vector_3d V3;
+
+// A different curvature estimate: the umbrella vector x - centroid(ring) as
+// the flow, and the move along it that scales the flow to the target.
+struct Umbrella_curvature_traits
+{
+  struct Estimate
+  {
+    V3 flow_ = V3::Zero(), centroid = V3::Zero();
+    bool degenerate = false;
+    const V3& flow() const { return flow_; }
+    bool is_degenerate() const { return degenerate; }
+  };
+  typedef Estimate Surface_curvature;
+  typedef Estimate Curve_curvature;
+
+  std::shared_ptr<std::size_t> surface_calls = std::make_shared<std::size_t>(0);
+
+  Estimate surface_curvature(const V3& x, const SMF::Ring& ring) const
+  {
+    ++*surface_calls;
+    Estimate e;
+    for(std::size_t i = 0; i < ring.size(); ++i)
+      e.centroid += ring[i];
+    e.centroid /= double(ring.size());
+    e.flow_ = x - e.centroid;
+    return e;
+  }
+  Estimate curve_curvature(const V3& prev, const V3& x, const V3& next) const
+  {
+    Estimate e;
+    e.centroid = 0.5 * (prev + next);
+    e.flow_ = x - e.centroid;
+    return e;
+  }
+  SMF::Move_result surface_move(const V3&, const Estimate& e, double H_target) const
+  {
+    const double H = e.flow_.norm();
+    if(H == 0.)
+      return SMF::Move_result::kept(SMF::Move_status::DEGENERATE);
+    return SMF::Move_result::moved(e.centroid + (H_target / H) * e.flow_);
+  }
+  SMF::Move_result curve_move(const V3& x, const Estimate& e, double H_target) const
+  {
+    return surface_move(x, e, H_target);
+  }
+};
+
+// An irregularity that pushes every vertex by lambda_u along +z.
+struct Lift_irregularity_traits
+{
+  struct Irregularity
+  {
+    V3 U = V3(0., 0., 1.);
+    const V3& flow() const { return U; }
+    bool is_degenerate() const { return false; }
+  };
+  Irregularity surface_irregularity(const V3&, const SMF::Ring&) const { return Irregularity(); }
+  Irregularity curve_irregularity(const V3&, const V3&, const V3&) const { return Irregularity(); }
+  SMF::Move_result surface_irregularity_move(const V3& x, const Irregularity& u, double lambda_u) const
+  {
+    return SMF::Move_result::moved(x + lambda_u * u.U);
+  }
+  SMF::Move_result curve_irregularity_move(const V3& x, const Irregularity& u, double lambda_u) const
+  {
+    return surface_irregularity_move(x, u, lambda_u);
+  }
+};
+
+// One curvature iteration on an octahedron with one vertex lifted and all
+// others constrained: with the umbrella traits the apex goes where the
+// umbrella formula says, and the traits were called for every inner vertex.
+void user_curvature_traits_are_used()
+{
+  Mesh m = make_octahedron(1.);
+  const Mesh::Vertex_index apex(4);  // (0, 0, 1)
+  m.point(apex) = Point(0., 0., 1.5);
+  auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
+  put(constrained, apex, false);
+  Umbrella_curvature_traits traits;
+  SMF::fair_mesh(m, P::curvature_traits(traits, P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
+  SMF_CHECK(*traits.surface_calls == 6);
+  // Ring of the apex: the square z = 0, centroid 0, H = 1.5. Neighbours:
+  // (1,0,0) has ring {(0,1,0), (0,0,1.5), (0,-1,0), (0,0,-1)}: centroid
+  // (0,0,0.125), flow (1,0,-0.125), |flow| = sqrt(1 + 1/64), on the side of
+  // the apex's flow (normal +z)? Its flow.z < 0: sign -1. All four alike.
+  const double Hn = std::sqrt(1. + 1. / 64.);
+  const double H_target = 0.9 * 1.5 + 0.1 * (-Hn);
+  SMF_CHECK_NEAR(m.point(apex).z(), H_target, 1e-14);
+  SMF_CHECK_NEAR(m.point(apex).x(), 0., 1e-15);
+
+  Mesh d = make_octahedron(1.);
+  d.point(apex) = Point(0., 0., 1.5);
+  auto c2 = d.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
+  put(c2, apex, false);
+  SMF::fair_mesh(d, P::number_of_iterations(1).vertex_is_constrained_map(c2));
+  SMF_CHECK(std::abs(d.point(apex).z() - m.point(apex).z()) > 1e-3);  // the default differs
+}
+
+// An irregularity iteration with the lifting traits moves every free vertex
+// by exactly lambda_u along z.
+void user_irregularity_traits_are_used()
+{
+  Mesh m = make_sphere(2, 1.);
+  const std::vector<Point> before = positions(m);
+  SMF::fair_mesh(m, P::irregularity_traits(Lift_irregularity_traits(),
+                                           P::irregularity_diffusion_rate(0.25, P::fairing_schedule(
+                                               SMF::Fairing_schedule{0, 1}, P::number_of_iterations(2)))));
+  std::size_t i = 0;
+  for(const Point& p : positions(m))
+  {
+    SMF_CHECK_NEAR(p.z() - before[i].z(), 0.5, 1e-14);
+    SMF_CHECK(p.x() == before[i].x() && p.y() == before[i].y());
+    ++i;
+  }
+}
+
+int main()
+{
+  return run_tests({{"user curvature traits are used", user_curvature_traits_are_used},
+                    {"user irregularity traits are used", user_irregularity_traits_are_used}});
+}
