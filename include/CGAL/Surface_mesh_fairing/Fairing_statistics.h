@@ -7,8 +7,11 @@
 #ifndef CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H
 #define CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H
 
+#include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+
 #include <cstddef>
 #include <ostream>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
@@ -47,6 +50,11 @@ struct Iteration_report
   double U_avg = 0.;
   /// Mean distance moved by the moving vertices in this iteration.
   double average_move = 0.;
+  /// The positions after this iteration, by vertex index (the order of
+  /// `vertices(tm)`, resp. of the soup's points). The mesh itself is only
+  /// written when `fair_mesh()` returns; this is how a visitor observes the
+  /// iterations. Valid during the call to the visitor.
+  const std::vector<Vector_3d>* positions = nullptr;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef

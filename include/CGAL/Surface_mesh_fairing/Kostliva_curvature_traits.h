@@ -83,8 +83,7 @@ public:
   struct Move_line
   {
     Vector_3d H = Vector_3d::Zero();       ///< curvature flow at \f$ x = c + w \f$
-    Vector_3d c = Vector_3d::Zero();       ///< \f$ c \f$, where \f$ t = 0 \f$
-    Vector_3d w = Vector_3d::Zero();       ///< \f$ w = x - c \f$
+    Vector_3d w = Vector_3d::Zero();       ///< \f$ w = x - c \f$, with \f$ c \f$ where \f$ t = 0 \f$
     double rho = 0.;                       ///< \f$ \rho \f$
     double one_minus_rho = 0.;             ///< \f$ 1 - \rho \f$, computed without cancellation
     /// Whether the neighbourhood is degenerate (then `H` is zero and the vertex is kept).
@@ -134,7 +133,6 @@ public:
     k.w = Vector_3d(C00 * x_hat[0] + C01 * x_hat[1] + C02 * x_hat[2],
                     C01 * x_hat[0] + C11 * x_hat[1] + C12 * x_hat[2],
                     C02 * x_hat[0] + C12 * x_hat[1] + C22 * x_hat[2]) / det;
-    k.c = x - k.w;
     const double q = x_hat.dot(k.w);
     // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
     double d = 0.;
@@ -167,7 +165,6 @@ public:
     const Vector_3d s = d1 + d2;
     k.H = 2. * s / S;
     k.w = 0.5 * s;
-    k.c = x - k.w;
     k.rho = s.squaredNorm() / (2. * S);
     k.one_minus_rho = e2 / (2. * S);
     k.degenerate = false;
@@ -175,31 +172,31 @@ public:
   }
 
   /// Alg. 2 step 4: the position of `x` whose curvature is `H_target`.
-  Move_result surface_move(const Vector_3d&, const Surface_curvature& k, double H_target) const
+  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k, double H_target) const
   {
-    return move_to(k, H_target);
+    return move_to(x, k, H_target);
   }
 
   /// Alg. 1 step 4: the position of curve vertex `x` whose curvature is `H_target`.
-  Move_result curve_move(const Vector_3d&, const Curve_curvature& k, double H_target) const
+  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
   {
-    return move_to(k, H_target);
+    return move_to(x, k, H_target);
   }
 
 private:
-  // Step 4 on the line x(t) = c + t w: the root of
+  // Step 4 on the line x(t) = c + t w, c = x - w: the root of
   // H' rho t^2 - H t + H' (1 - rho) = 0 with |t| < sqrt((1 - rho) / rho).
-  static Move_result move_to(const Move_line& k, double H_target)
+  static Move_result move_to(const Vector_3d& x, const Move_line& k, double H_target)
   {
     if(k.degenerate)
       return Move_result::kept(Move_status::DEGENERATE);
     if(!(k.rho > 0.))  // no move direction
-      return H_target == 0. ? Move_result::moved(k.c + k.w) : Move_result::kept(Move_status::DEGENERATE);
+      return H_target == 0. ? Move_result::moved(x) : Move_result::kept(Move_status::DEGENERATE);
     double t = 0.;
     if(!internal::admissible_root(H_target * k.rho, -k.H.norm(), H_target * k.one_minus_rho, 0.,
                                   std::sqrt(k.one_minus_rho / k.rho), t))
       return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
-    return Move_result::moved(k.c + t * k.w);
+    return Move_result::moved((x - k.w) + t * k.w);
   }
 };
 

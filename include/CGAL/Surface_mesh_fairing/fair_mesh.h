@@ -70,6 +70,9 @@ The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
 are written.
 
+\tparam ConcurrencyTag enables sequential versus parallel sweeps: `CGAL::Sequential_tag` (default),
+  `CGAL::Parallel_tag` (needs TBB; a static assertion fails without it) or
+  `CGAL::Parallel_if_available_tag`. The result is bit-identical for all of them and any number of threads.
 \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph`
 \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 
@@ -149,7 +152,7 @@ are written.
   non-finite coordinate, or a parameter is out of range (\f$ \lambda,
   \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule).
 */
-template <typename TriangleMesh,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Fairing_statistics fair_mesh(TriangleMesh& tm,
                              const NamedParameters& np = CGAL::parameters::default_values())
@@ -171,13 +174,8 @@ Fairing_statistics fair_mesh(TriangleMesh& tm,
 
   std::vector<vertex_descriptor> vertex_of;
   internal::Ring_complex rc = internal::extract_ring_complex(tm, vpm, vcm, gt, vertex_of);
-  const std::vector<Vector_3d> x0 = rc.x;
-  const Fairing_statistics stats = internal::fair_ring_complex(rc, np);
-
-  typename Geom_traits::Construct_point_3 construct_point = gt.construct_point_3_object();
-  for(std::size_t i = 0; i < vertex_of.size(); ++i)
-    if(rc.x[i] != x0[i])
-      put(vpm, vertex_of[i], construct_point(rc.x[i][0], rc.x[i][1], rc.x[i][2]));
+  const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
+  internal::write_back(rc, vertex_of, vpm, gt);
   return stats;
 }
 

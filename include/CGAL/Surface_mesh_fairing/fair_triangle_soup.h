@@ -29,6 +29,7 @@ edges on one triangle are the boundary loops. This is the entry for
 non-orientable surfaces (a Möbius strip), which no halfedge structure holds.
 Vertices where sheets meet and open chains of boundary edges stay fixed.
 
+\tparam ConcurrencyTag as for `fair_mesh()`
 \tparam PointRange a model of `Range` with random access whose value type is `%Point_3` of a \cgal Kernel
 \tparam TriangleRange a model of `Range` whose value type is a range of three vertex indices
 \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -42,7 +43,7 @@ Vertices where sheets meet and open chains of boundary edges stay fixed.
 \throws CGAL::Precondition_exception if a triangle has an index out of range
   or twice, if an edge is on more than two triangles, or on the conditions of `fair_mesh()`.
 */
-template <typename PointRange, typename TriangleRange,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename PointRange, typename TriangleRange,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& triangles,
                                       const NamedParameters& np = CGAL::parameters::default_values())
@@ -85,7 +86,7 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
       internal::throw_precondition("manifold edges", "an edge is shared by more than two triangles");
 
   internal::Ring_complex rc = internal::ring_complex_from_soup(x, faces, edges, constrained);
-  const Fairing_statistics stats = internal::fair_ring_complex(rc, np);
+  const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   for(std::size_t i = 0; i < nv; ++i)
     if(rc.x[i] != x[i])
       points[i] = typename Kernel::Point_3(rc.x[i][0], rc.x[i][1], rc.x[i][2]);

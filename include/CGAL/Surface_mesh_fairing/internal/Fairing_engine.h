@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,8 +34,10 @@ struct Engine_settings
 
 /// Jacobi sweeps: every quantity of iteration k is read from the positions
 /// x^k and the new positions are written to a second buffer, so the result
-/// does not depend on the order in which vertices are visited.
-template <typename CurvatureTraits, typename IrregularityTraits, typename Visitor>
+/// does not depend on the order in which vertices are visited, nor on the
+/// number of threads (sums are added in a fixed block order).
+template <typename CurvatureTraits, typename IrregularityTraits, typename Visitor,
+          typename ConcurrencyTag>
 class Fairing_engine
 {
   typedef Ring_complex::Index Index;
@@ -48,8 +51,17 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x)
-  {}
+      S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
+      slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
+      executor_(std::max(rc.inner.size(), rc.loop.size()))
+  {
+    for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
+      for(Index j = rc.loop_begin[l]; j < rc.loop_begin[l + 1]; ++j)
+      {
+        slot_prev_[j] = j == rc.loop_begin[l] ? rc.loop_begin[l + 1] - 1 : j - 1;
+        slot_next_[j] = j + 1 == rc.loop_begin[l + 1] ? rc.loop_begin[l] : j + 1;
+      }
+  }
 
   /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
   Fairing_statistics run()
@@ -60,7 +72,6 @@ public:
     stats.number_of_moving_inner_vertices = rc_.inner_moving.size();
     stats.number_of_moving_boundary_vertices = rc_.slot_moving.size();
     stats.number_of_boundary_loops = rc_.number_of_loops();
-    stats_ = &stats;
 
     const std::size_t cycle = settings_.schedule.curvature_iterations
                             + settings_.schedule.irregularity_iterations;
@@ -70,15 +81,16 @@ public:
       report.iteration = k;
       report.criterion = (k - 1) % cycle < settings_.schedule.curvature_iterations
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
-      if(report.criterion == Fairing_criterion::CURVATURE)
-        curvature_iteration(report);
-      else
-        irregularity_iteration(report);
-      report.average_move = average_move();
+      const Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
+                                                                             : irregularity_iteration(report);
+      report.average_move = mean(t.move);
       rc_.x.swap(y_);
+      report.positions = &rc_.x;
 
       stats.number_of_iterations = k;
       stats.last_average_move = report.average_move;
+      stats.number_of_no_admissible_root_moves += t.no_root;
+      stats.number_of_degenerate_moves += t.degenerate;
       visitor_.after_iteration(report);
       if(report.average_move < settings_.theta_mov)  // step 10
       {
@@ -92,15 +104,23 @@ public:
 private:
   std::size_t number_of_moving() const { return rc_.inner_moving.size() + rc_.slot_moving.size(); }
 
+  double mean(double sum) const
+  {
+    return number_of_moving() == 0 ? 0. : sum / double(number_of_moving());
+  }
+
+  const Vector_3d& slot_x(Index j) const { return rc_.x[rc_.loop[j]]; }
+
   // Step 2 for every vertex whose curvature a moving vertex reads.
   void estimate_curvature()
   {
-    for(Index v : rc_.inner)
+    executor_.for_each(rc_.inner.size(), [&](std::size_t i) {
+      const Index v = rc_.inner[i];
       S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    for(std::size_t l = 0; l < rc_.number_of_loops(); ++l)
-      for(Index j = rc_.loop_begin[l]; j < rc_.loop_begin[l + 1]; ++j)
-        C_[j] = ct_.curve_curvature(rc_.x[rc_.loop[rc_.prev_slot(j, Index(l))]], rc_.x[rc_.loop[j]],
-                                    rc_.x[rc_.loop[rc_.next_slot(j, Index(l))]]);
+    });
+    executor_.for_each(rc_.loop.size(), [&](std::size_t j) {
+      C_[j] = ct_.curve_curvature(slot_x(slot_prev_[j]), slot_x(Index(j)), slot_x(slot_next_[j]));
+    });
   }
 
   static double sign(double a) { return a < 0. ? -1. : 1.; }
@@ -137,13 +157,13 @@ private:
 
   // Step 3 of Alg. 1: s_1, s_2 compare the neighbours' flows with the flow at
   // x. Degenerate neighbours are left out of H_bar, as above.
-  double curve_target(Index j, Index l) const
+  double curve_target(Index j) const
   {
     const Vector_3d& Hj = C_[j].flow();
     const double H = Hj.norm();
     double sum = 0.;
     std::size_t count = 0;
-    for(Index k : {rc_.prev_slot(j, l), rc_.next_slot(j, l)})
+    for(Index k : {slot_prev_[j], slot_next_[j]})
     {
       if(C_[k].is_degenerate())
         continue;
@@ -154,107 +174,85 @@ private:
     return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (1)
   }
 
-  // A move to a non-finite position (possible with a user's traits) is
-  // counted as degenerate and not made.
-  void record(Index v, const Move_result& r)
+  // Writes x^{k+1}_v. A kept vertex, or a move to a non-finite position
+  // (possible with a user's traits, counted as degenerate), keeps x^k_v.
+  void record(Index v, const Move_result& r, Sweep_tally& t)
   {
-    const bool finite = r.status != Move_status::MOVED || r.position.allFinite();
-    switch(finite ? r.status : Move_status::DEGENERATE)
+    Move_status status = r.status;
+    if(status == Move_status::MOVED && !r.position.allFinite())
+      status = Move_status::DEGENERATE;
+    switch(status)
     {
-      case Move_status::MOVED: y_[v] = r.position; break;
-      case Move_status::NO_ADMISSIBLE_ROOT: ++stats_->number_of_no_admissible_root_moves; break;
-      case Move_status::DEGENERATE: ++stats_->number_of_degenerate_moves; break;
+      case Move_status::MOVED:
+        y_[v] = r.position;
+        t.move += (r.position - rc_.x[v]).norm();
+        return;
+      case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
+      case Move_status::DEGENERATE: ++t.degenerate; break;
     }
+    y_[v] = rc_.x[v];
   }
 
-  void curvature_iteration(Iteration_report& report)
+  Sweep_tally curvature_iteration(Iteration_report& report)
   {
     estimate_curvature();
-    report.H_avg = H_average();
+    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.inner_moving[i];
+      s.H += S_[v].flow().norm();
+      record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
+    });
+    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index j = rc_.slot_moving[i];
+      s.H += C_[j].flow().norm();
+      record(rc_.loop[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
+    });
+    report.H_avg = mean(t.H);
     if(report_both)
-      report.U_avg = U_average();
-    y_ = rc_.x;
-    for(Index v : rc_.inner_moving)
-      record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)));  // step 4
-    for(Index j : rc_.slot_moving)
-    {
-      const Index l = loop_of(j);
-      const Index v = rc_.loop[j];
-      record(v, ct_.curve_move(rc_.x[v], C_[j], curve_target(j, l)));
-    }
+      report.U_avg = mean(irregularity_sweep(false).U);
+    return t;
   }
 
-  void irregularity_iteration(Iteration_report& report)
+  Sweep_tally irregularity_iteration(Iteration_report& report)
   {
     if(report_both)
     {
       estimate_curvature();
       report.H_avg = H_average();
     }
-    y_ = rc_.x;
-    double U_sum = 0.;
-    for(Index v : rc_.inner_moving)
-    {
+    const Sweep_tally t = irregularity_sweep(true);
+    report.U_avg = mean(t.U);
+    return t;
+  }
+
+  // Steps 6-8; with `move` false only U is summed (for the report).
+  Sweep_tally irregularity_sweep(bool move)
+  {
+    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.inner_moving[i];
       const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
-      U_sum += u.flow().norm();
-      record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u));  // steps 7-8
-    }
-    for(Index j : rc_.slot_moving)
-    {
-      const auto u = curve_irregularity(j);
-      U_sum += u.flow().norm();
-      record(rc_.loop[j], it_.curve_irregularity_move(rc_.x[rc_.loop[j]], u, settings_.lambda_u));
-    }
-    report.U_avg = mean(U_sum);
+      s.U += u.flow().norm();
+      if(move)
+        record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u), s);  // steps 7-8
+    });
+    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index j = rc_.slot_moving[i];
+      const auto u = it_.curve_irregularity(slot_x(slot_prev_[j]), slot_x(j), slot_x(slot_next_[j]));
+      s.U += u.flow().norm();
+      if(move)
+        record(rc_.loop[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
+    });
+    return t;
   }
 
-  auto curve_irregularity(Index j) const
+  double H_average()
   {
-    const Index l = loop_of(j);
-    return it_.curve_irregularity(rc_.x[rc_.loop[rc_.prev_slot(j, l)]], rc_.x[rc_.loop[j]],
-                                  rc_.x[rc_.loop[rc_.next_slot(j, l)]]);
-  }
-
-  Index loop_of(Index j) const
-  {
-    // loop_begin is sorted: the loop of slot j is the last one starting at or before j.
-    return Index(std::upper_bound(rc_.loop_begin.begin(), rc_.loop_begin.end(), j)
-                 - rc_.loop_begin.begin() - 1);
-  }
-
-  double mean(double sum) const
-  {
-    return number_of_moving() == 0 ? 0. : sum / double(number_of_moving());
-  }
-
-  double H_average() const
-  {
-    double sum = 0.;
-    for(Index v : rc_.inner_moving)
-      sum += S_[v].flow().norm();
-    for(Index j : rc_.slot_moving)
-      sum += C_[j].flow().norm();
-    return mean(sum);
-  }
-
-  double U_average() const
-  {
-    double sum = 0.;
-    for(Index v : rc_.inner_moving)
-      sum += it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x)).flow().norm();
-    for(Index j : rc_.slot_moving)
-      sum += curve_irregularity(j).flow().norm();
-    return mean(sum);
-  }
-
-  double average_move() const
-  {
-    double sum = 0.;
-    for(Index v : rc_.inner_moving)
-      sum += (y_[v] - rc_.x[v]).norm();
-    for(Index j : rc_.slot_moving)
-      sum += (y_[rc_.loop[j]] - rc_.x[rc_.loop[j]]).norm();
-    return mean(sum);
+    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      s.H += S_[rc_.inner_moving[i]].flow().norm();
+    });
+    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      s.H += C_[rc_.slot_moving[i]].flow().norm();
+    });
+    return mean(t.H);
   }
 
   Ring_complex& rc_;
@@ -262,10 +260,11 @@ private:
   const IrregularityTraits& it_;
   Visitor& visitor_;
   Engine_settings settings_;
-  Fairing_statistics* stats_ = nullptr;
   std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> y_;          // x^{k+1}
+  std::vector<Index> slot_prev_, slot_next_;
+  Sweep_executor<ConcurrencyTag> executor_;
 };
 
 } // namespace internal

@@ -22,6 +22,13 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 
+template <typename Point, typename GeomTraits>
+Vector_3d to_vector(const Point& p, const GeomTraits& gt)
+{
+  return Vector_3d(CGAL::to_double(gt.compute_x_3_object()(p)), CGAL::to_double(gt.compute_y_3_object()(p)),
+                   CGAL::to_double(gt.compute_z_3_object()(p)));
+}
+
 /// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
 /// `vertices(tm)` (kept in `vertex_of`). A vertex with a closed fan and no
 /// boundary edge is inner; border cycles are the boundary loops.
@@ -46,14 +53,10 @@ Ring_complex extract_ring_complex(
   auto vid = get(CGAL::dynamic_vertex_property_t<Index>(), scratch);
   std::vector<std::uint8_t> constrained(nv);
   rc.x.resize(nv);
-  const auto x_3 = gt.compute_x_3_object();
-  const auto y_3 = gt.compute_y_3_object();
-  const auto z_3 = gt.compute_z_3_object();
   for(Index i = 0; i < nv; ++i)
   {
     put(vid, vertex_of[i], i);
-    const auto& p = get(vpm, vertex_of[i]);
-    rc.x[i] = Vector_3d(CGAL::to_double(x_3(p)), CGAL::to_double(y_3(p)), CGAL::to_double(z_3(p)));
+    rc.x[i] = to_vector(get(vpm, vertex_of[i]), gt);
     constrained[i] = get(vcm, vertex_of[i]) ? 1 : 0;
   }
 
@@ -98,6 +101,18 @@ Ring_complex extract_ring_complex(
 
   assign_roles(rc, constrained);
   return rc;
+}
+
+/// Writes the positions of `rc` through `vpm`, only where they changed, so
+/// that fixed vertices keep their exact input value.
+template <typename VertexDescriptor, typename VertexPointMap, typename GeomTraits>
+void write_back(const Ring_complex& rc, const std::vector<VertexDescriptor>& vertex_of, VertexPointMap vpm,
+                const GeomTraits& gt)
+{
+  const auto construct_point = gt.construct_point_3_object();
+  for(std::size_t i = 0; i < vertex_of.size(); ++i)
+    if(rc.x[i] != to_vector(get(vpm, vertex_of[i]), gt))
+      put(vpm, vertex_of[i], construct_point(rc.x[i][0], rc.x[i][1], rc.x[i][2]));
 }
 
 } // namespace internal

@@ -84,7 +84,7 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
 }
 
 /// Fairs `rc` in place with the traits, visitor and settings of `np`.
-template <typename NamedParameters>
+template <typename ConcurrencyTag, typename NamedParameters>
 Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -108,7 +108,8 @@ Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np
   Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
                                                default_visitor);
   typedef typename std::remove_reference<Visitor_reference>::type Visitor;
-  return Fairing_engine<Curvature_traits, Irregularity_traits, Visitor>(rc, ct, it, visitor, settings).run();
+  return Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag>(rc, ct, it, visitor,
+                                                                                       settings).run();
 }
 
 } // namespace internal

@@ -1,0 +1,116 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Runs a sweep over an index range sequentially or with TBB, with sums that
+// are bit-identical whatever the number of threads: the range is cut into
+// fixed blocks, each block is summed in order, and the block sums are added
+// in block order.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_SWEEP_EXECUTOR_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_SWEEP_EXECUTOR_H
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <cstddef>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+/// What a sweep adds up.
+struct Sweep_tally
+{
+  double move = 0.;             // sum of |x^{k+1} - x^k|
+  double H = 0.;                // sum of curvature magnitudes
+  double U = 0.;                // sum of irregularity magnitudes
+  std::size_t no_root = 0;      // vertices kept: no admissible root
+  std::size_t degenerate = 0;   // vertices kept: degenerate neighbourhood
+
+  Sweep_tally& operator+=(const Sweep_tally& o)
+  {
+    move += o.move; H += o.H; U += o.U; no_root += o.no_root; degenerate += o.degenerate;
+    return *this;
+  }
+};
+
+template <typename ConcurrencyTag>
+class Sweep_executor
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+  static constexpr bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+
+public:
+  static constexpr std::size_t block_size = 1024;
+
+  /// Room for the block sums of ranges of up to `n` indices, allocated once.
+  explicit Sweep_executor(std::size_t n) : partial_((n + block_size - 1) / block_size) {}
+
+  /// Calls `f(i)` for every `i < n`, in any order.
+  template <typename F>
+  void for_each(std::size_t n, const F& f) const
+  {
+    for_blocks((n + block_size - 1) / block_size, [&](std::size_t b) {
+      for(std::size_t i = b * block_size, e = end_of(b, n); i < e; ++i)
+        f(i);
+    });
+  }
+
+  /// Calls `f(i, tally)` for every `i < n` and returns the sum of the
+  /// tallies, added in the same order whatever the threads.
+  template <typename F>
+  Sweep_tally sum(std::size_t n, const F& f)
+  {
+    const std::size_t blocks = (n + block_size - 1) / block_size;
+    for_blocks(blocks, [&](std::size_t b) {
+      Sweep_tally t;
+      for(std::size_t i = b * block_size, e = end_of(b, n); i < e; ++i)
+        f(i, t);
+      partial_[b] = t;
+    });
+    Sweep_tally total;
+    for(std::size_t b = 0; b < blocks; ++b)
+      total += partial_[b];
+    return total;
+  }
+
+private:
+  static std::size_t end_of(std::size_t b, std::size_t n)
+  {
+    return (b + 1) * block_size < n ? (b + 1) * block_size : n;
+  }
+
+  template <typename F>
+  static void for_blocks(std::size_t blocks, const F& f)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t b = r.begin(); b != r.end(); ++b)
+          f(b);
+      });
+      return;
+    }
+#endif
+    for(std::size_t b = 0; b < blocks; ++b)
+      f(b);
+  }
+
+  std::vector<Sweep_tally> partial_;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_SWEEP_EXECUTOR_H

@@ -1,0 +1,65 @@
+// The parallel sweeps give bit-identical results to the sequential path, for
+// any number of threads.
+#include <smf_test/meshes.h>
+
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+
+#include <tbb/task_arena.h>
+
+using namespace smf_test;
+namespace SMF = CGAL::Surface_mesh_fairing;
+namespace P = SMF::parameters;
+
+template <typename Tag>
+std::pair<std::vector<Point>, SMF::Fairing_statistics> fair(Mesh m, int threads)
+{
+  struct Record : SMF::Fairing_visitor_base
+  {
+    std::vector<double> values;
+    void after_iteration(const SMF::Iteration_report& r)
+    {
+      values.insert(values.end(), {r.H_avg, r.U_avg, r.average_move});
+    }
+  } record;
+  SMF::Fairing_statistics s;
+  tbb::task_arena arena(threads);
+  arena.execute([&] { s = SMF::fair_mesh<Tag>(m, P::number_of_iterations(12).visitor(std::ref(record))); });
+  std::vector<Point> p = positions(m);
+  for(double v : record.values)
+    p.push_back(Point(v, 0., 0.));  // the reports must agree too
+  return {p, s};
+}
+
+void check_identical(const Mesh& m)
+{
+  const auto sequential = fair<CGAL::Sequential_tag>(m, 1);
+  for(int threads : {1, 2, 3, 8})
+  {
+    const auto parallel = fair<CGAL::Parallel_tag>(m, threads);
+    SMF_CHECK(parallel.first == sequential.first);  // exact equality of every coordinate
+    SMF_CHECK(parallel.second.number_of_degenerate_moves == sequential.second.number_of_degenerate_moves);
+    SMF_CHECK(parallel.second.number_of_no_admissible_root_moves ==
+              sequential.second.number_of_no_admissible_root_moves);
+  }
+  SMF_CHECK(sequential.first.size() > num_vertices(m));
+}
+
+void closed_mesh()
+{
+  Mesh m = make_sphere(5, 1.);  // 10k vertices: several blocks of the sweeps
+  add_noise(m, 0.2 * mean_edge_length(m), 8);
+  check_identical(m);
+}
+
+void open_mesh()
+{
+  Mesh m = make_patch(120, [](double x, double y) { return 0.3 * x * y; });
+  add_noise(m, 0.2 * mean_edge_length(m), 9);
+  check_identical(m);
+}
+
+int main()
+{
+  return run_tests({{"closed mesh: 1, 2, 3, 8 threads = sequential", closed_mesh},
+                    {"open mesh: 1, 2, 3, 8 threads = sequential", open_mesh}});
+}
