@@ -18,9 +18,11 @@ const SMF::Kostliva_irregularity_traits it;
 SMF::internal::Ring_complex rings_of(const Mesh& m)
 {
   std::vector<Mesh::Vertex_index> vertex_of;
-  return SMF::internal::extract_ring_complex(
+  auto rc = SMF::internal::extract_ring_complex(
       m, get(CGAL::vertex_point, m), CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
       K(), vertex_of);
+  SMF::internal::restore_positions(rc);  // back from engine units to the mesh's
+  return rc;
 }
 
 // A rigid motion: rotation about a random axis, then a translation.

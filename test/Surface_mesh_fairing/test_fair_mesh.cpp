@@ -134,6 +134,8 @@ std::vector<std::size_t> boundary_vertex_indices(const Mesh& m)
 
 // Sec. 4: each boundary loop is faired as a curve, the inner surface never
 // moves the boundary: other inner positions give the same boundary result.
+// (With the flip safety on, a boundary move that flips a face with inner
+// vertices fixed is undone; the paper's coupling is tested without it.)
 void boundary_is_faired_as_curves()
 {
   Mesh a = make_peanut(8, 48, 0.1);
@@ -146,8 +148,8 @@ void boundary_is_faired_as_curves()
     if(!CGAL::is_border(v, b))
       b.point(v) = b.point(v) + Vector(n(rng), n(rng), n(rng));
   const std::vector<Point> a0 = positions(a);
-  const auto sa = SMF::fair_mesh(a, P::number_of_iterations(30));
-  SMF::fair_mesh(b, P::number_of_iterations(30));
+  const auto sa = SMF::fair_mesh(a, P::number_of_iterations(30).use_safety_constraints(false));
+  SMF::fair_mesh(b, P::number_of_iterations(30).use_safety_constraints(false));
   SMF_CHECK(sa.number_of_boundary_loops == 1);
   SMF_CHECK(sa.number_of_moving_boundary_vertices == 48);
   double boundary_move = 0.;
@@ -247,7 +249,9 @@ double gaussian_sign_near(const Mesh& m, const Point& c, double radius)
 }
 
 // Fig. 5: a saddle under strong noise keeps negative Gaussian curvature at its
-// centre after 150 iterations, and H_avg and U_avg decrease.
+// centre after 150 iterations, and H_avg and U_avg decrease. The noisy input
+// has folded triangles that fairing must unfold, i.e. flip back: run as in
+// the paper, without the flip safety.
 void noisy_saddle_keeps_its_shape()
 {
   Mesh m = make_patch(30, [](double x, double y) { return 0.5 * (x * x - y * y); });
@@ -258,7 +262,7 @@ void noisy_saddle_keeps_its_shape()
     std::vector<SMF::Iteration_report> reports;
     void after_iteration(const SMF::Iteration_report& r) { reports.push_back(r); }
   } record;
-  SMF::fair_mesh(m, P::number_of_iterations(150).visitor(std::ref(record)));
+  SMF::fair_mesh(m, P::number_of_iterations(150).visitor(std::ref(record)).use_safety_constraints(false));
   SMF_CHECK(record.reports.size() == 150);
   const double K_centre = gaussian_sign_near(m, Point(0, 0, 0), 0.4);
   std::cout << "  H_avg " << record.reports.front().H_avg << " -> " << record.reports.back().H_avg << ", U_avg "

@@ -57,16 +57,23 @@ struct Umbrella_curvature_traits
   }
 };
 
-// An irregularity that pushes every vertex by lambda_u along +z.
+// An irregularity that lifts every vertex along +z by lambda_u times its
+// distance to its first ring neighbour (a length, so that the model is
+// equivariant under scaling, as the concept asks).
 struct Lift_irregularity_traits
 {
   struct Irregularity
   {
-    V3 U = V3(0., 0., 1.);
+    V3 U = V3::Zero();
     const V3& flow() const { return U; }
     bool is_degenerate() const { return false; }
   };
-  Irregularity surface_irregularity(const V3&, const SMF::Ring&) const { return Irregularity(); }
+  Irregularity surface_irregularity(const V3& x, const SMF::Ring& ring) const
+  {
+    Irregularity u;
+    u.U = V3(0., 0., (ring[0] - x).norm());
+    return u;
+  }
   Irregularity curve_irregularity(const V3&, const V3&, const V3&) const { return Irregularity(); }
   SMF::Move_result surface_irregularity_move(const V3& x, const Irregularity& u, double lambda_u) const
   {
@@ -108,19 +115,28 @@ void user_curvature_traits_are_used()
   SMF_CHECK(std::abs(d.point(apex).z() - m.point(apex).z()) > 1e-3);  // the default differs
 }
 
-// An irregularity iteration with the lifting traits moves every free vertex
-// by exactly lambda_u along z.
+// An irregularity iteration with the lifting traits lifts every vertex by
+// lambda_u times the distance to its smallest-index neighbour (the first of
+// its ring).
 void user_irregularity_traits_are_used()
 {
   Mesh m = make_sphere(2, 1.);
   const std::vector<Point> before = positions(m);
+  std::vector<double> lift;
+  for(auto v : vertices(m))
+  {
+    std::size_t first = num_vertices(m);
+    for(auto u : vertices_around_target(v, m))
+      first = std::min(first, std::size_t(u));
+    lift.push_back(0.25 * std::sqrt(CGAL::squared_distance(m.point(v), before[first])));
+  }
   SMF::fair_mesh(m, P::irregularity_traits(Lift_irregularity_traits(),
                                            P::irregularity_diffusion_rate(0.25, P::fairing_schedule(
-                                               SMF::Fairing_schedule{0, 1}, P::number_of_iterations(2)))));
+                                               SMF::Fairing_schedule{0, 1}, P::number_of_iterations(1)))));
   std::size_t i = 0;
   for(const Point& p : positions(m))
   {
-    SMF_CHECK_NEAR(p.z() - before[i].z(), 0.5, 1e-14);
+    SMF_CHECK_NEAR(p.z() - before[i].z(), lift[i], 1e-14);
     SMF_CHECK(p.x() == before[i].x() && p.y() == before[i].y());
     ++i;
   }

@@ -94,7 +94,8 @@ std::string fixed(double v, int prec)
 
 std::vector<std::string> render_list;
 
-void save_for_render(const Mesh& m, const std::string& name, const std::string& up = "+Y")
+// `view`: f3d options that frame the object, written after the file name in renders.txt.
+void save_for_render(const Mesh& m, const std::string& name, const std::string& view = "")
 {
   const std::string ply = opt.meshes + "/" + name + ".ply";
   if(!CGAL::IO::write_polygon_mesh(ply, m, CGAL::parameters::stream_precision(10)))
@@ -102,7 +103,7 @@ void save_for_render(const Mesh& m, const std::string& name, const std::string& 
     std::cerr << "cannot write " << ply << "\n";
     return;
   }
-  render_list.push_back(name + " " + ply + " " + up);
+  render_list.push_back(name + " " + ply + (view.empty() ? std::string() : " " + view));
 }
 
 // ---------------------------------------------------------------- fairing
@@ -122,6 +123,8 @@ struct Fair_setting
   bool has_guard = false;     // diagnosis only: smf_quality::Guarded_curvature_traits
   smf_quality::Guard guard = smf_quality::Guard::NONE;
   double guard_fraction = 0.5;
+  int safety = -1;            // CGAL's use_safety_constraints: -1 package default, 0 false, 1 true
+  bool emulated_fold_guard = false;  // diagnosis only, see fair_emulated_fold_guard()
 
   std::string label() const
   {
@@ -130,6 +133,8 @@ struct Fair_setting
     if(has_schedule) os << "{" << schedule.curvature_iterations << "," << schedule.irregularity_iterations << "}";
     else os << "default";
     if(has_guard) os << ", " << smf_quality::guard_name(guard, guard_fraction);
+    if(safety >= 0) os << ", use_safety_constraints " << (safety ? "true" : "false");
+    if(emulated_fold_guard) os << ", emulated fold guard";
     return os.str();
   }
 };
@@ -140,6 +145,7 @@ struct Fair_result
   SMF::Fairing_statistics stats;
   double seconds = 0.;
   std::vector<SMF::Iteration_report> history;
+  std::size_t emulated_undone = 0;
 };
 
 template <typename NP>
@@ -158,22 +164,107 @@ SMF::Fairing_statistics fair_with_traits(Mesh& m, const NP& np, const Fair_setti
   return fair_with_visitor(m, np, rec);
 }
 
+template <typename NP>
+SMF::Fairing_statistics fair_with_schedule(Mesh& m, const NP& np, const Fair_setting& s, Recorder* rec)
+{
+  if(s.has_schedule) return fair_with_traits(m, SMF::parameters::fairing_schedule(s.schedule, np), s, rec);
+  return fair_with_traits(m, np, s, rec);
+}
+
+Fair_result fair_emulated_fold_guard(const Mesh& input, unsigned int k, const Fair_setting& s);
+
 // fair_mesh at the given setting; parameters not in the setting keep the package defaults.
 Fair_result fair(const Mesh& input, unsigned int k, const Fair_setting& s = Fair_setting(), bool record = false)
 {
+  if(s.emulated_fold_guard) return fair_emulated_fold_guard(input, k, s);
   Fair_result r;
   r.mesh = input;
   Recorder rec;
   const auto np = SMF::parameters::irregularity_diffusion_rate(
       s.lambda_u, SMF::parameters::curvature_diffusion_rate(s.lambda, SMF::parameters::number_of_iterations(k)));
   const Clock::time_point t0 = Clock::now();
-  if(s.has_schedule)
-    r.stats = fair_with_traits(r.mesh, SMF::parameters::fairing_schedule(s.schedule, np), s, record ? &rec : nullptr);
+  Recorder* rp = record ? &rec : nullptr;
+  if(s.safety >= 0)
+    r.stats = fair_with_schedule(r.mesh, np.use_safety_constraints(s.safety == 1), s, rp);
   else
-    r.stats = fair_with_traits(r.mesh, np, s, record ? &rec : nullptr);
+    r.stats = fair_with_schedule(r.mesh, np, s, rp);
   r.seconds = since(t0);
   r.history = rec.reports;
   return r;
+}
+
+// Diagnosis of a proposal for the engine, through the public API only: one
+// iteration per call, criteria alternating as the schedule {1,1} (a call with
+// {1,0}, then one with {0,1}), use_safety_constraints(false), and after each
+// call the moves that *create* a fold are undone: a face whose normal agreed
+// with the mean normal of the faces around it at x^k and disagrees at x^{k+1}
+// sends its moved vertices back, repeated until none. Faces folded at x^k may
+// unfold. (Jacobi sweeps keep no state between iterations, so without the undo
+// this equals one call of k iterations: checked by hand on the horse and the range scan.)
+Fair_result fair_emulated_fold_guard(const Mesh& input, unsigned int k, const Fair_setting& s)
+{
+  Fair_result r;
+  r.mesh = input;
+  const Flat_mesh conn = smf_quality::flatten(input);
+  std::vector<std::vector<std::size_t> > vf(conn.p.size());
+  for(std::size_t f = 0; f < conn.f.size(); ++f)
+    for(int i = 0; i < 3; ++i) vf[conn.f[f][i]].push_back(f);
+  std::size_t undone = 0;
+  const Clock::time_point t0 = Clock::now();
+  for(unsigned int it = 0; it < k; ++it)
+  {
+    const std::vector<smf_quality::Point> before = smf_test::positions(r.mesh);
+    SMF::Fairing_schedule one;
+    one.curvature_iterations = it % 2 == 0 ? 1 : 0;
+    one.irregularity_iterations = it % 2 == 0 ? 0 : 1;
+    const auto np = SMF::parameters::fairing_schedule(
+        one, SMF::parameters::irregularity_diffusion_rate(
+                 s.lambda_u, SMF::parameters::curvature_diffusion_rate(
+                                 s.lambda, SMF::parameters::number_of_iterations(1).use_safety_constraints(false))));
+    const SMF::Fairing_statistics st = SMF::fair_mesh(r.mesh, np);
+    r.stats.number_of_no_admissible_root_moves += st.number_of_no_admissible_root_moves;
+    const Flat_mesh B = smf_quality::with_positions(conn, before);
+    std::vector<smf_quality::Vector> nb(conn.f.size()), N(conn.f.size(), smf_quality::Vector(0, 0, 0));
+    for(std::size_t f = 0; f < conn.f.size(); ++f) nb[f] = B.face_normal(f);
+    for(std::size_t f = 0; f < conn.f.size(); ++f)
+      for(int i = 0; i < 3; ++i)
+        for(std::size_t g : vf[conn.f[f][i]]) N[f] = N[f] + nb[g];
+    std::vector<smf_quality::Point> after = smf_test::positions(r.mesh);
+    for(int pass = 0; pass < 50; ++pass)
+    {
+      const Flat_mesh A = smf_quality::with_positions(conn, after);
+      bool any = false;
+      for(std::size_t f = 0; f < conn.f.size(); ++f)
+        if(nb[f] * N[f] > 0. && !(A.face_normal(f) * N[f] > 0.))
+          for(int i = 0; i < 3; ++i)
+          {
+            const std::size_t v = conn.f[f][i];
+            if(after[v] != before[v]) { after[v] = before[v]; ++undone; any = true; }
+          }
+      if(!any) break;
+    }
+    std::size_t i = 0;
+    for(auto v : vertices(r.mesh)) r.mesh.point(v) = after[i++];
+  }
+  r.seconds = since(t0);
+  r.stats.number_of_iterations = k;
+  r.emulated_undone = undone;
+  return r;
+}
+
+template <typename S>
+auto undone_impl(const S& s, int) -> decltype(s.number_of_reverted_moves, std::string())
+{
+  return std::to_string(s.number_of_reverted_moves);
+}
+template <typename S>
+std::string undone_impl(const S&, long)
+{
+  return "n/a";
+}
+std::string undone_moves(const Fair_result& r)
+{
+  return r.emulated_undone ? std::to_string(r.emulated_undone) : undone_impl(r.stats, 0);
 }
 
 Flat_mesh flat_like(const Flat_mesh& connectivity, const Mesh& m)
@@ -194,8 +285,8 @@ struct Row
 
 const char* md_header =
     "| method | iterations | time s | mean d/E | max d/E | Hausdorff/E | normal err ° | volume ratio | "
-    "area ratio | boundary ratio | edge CV | <20° % | flipped (at boundary) | K agr | H agr | shape agr |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    "area ratio | boundary ratio | edge CV | <20° % | flipped (at boundary) | new folds | K agr | H agr | shape agr |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 std::string md_row(const Row& r)
 {
@@ -206,14 +297,15 @@ std::string md_row(const Row& r)
      << " | " << (m.closed ? fixed(m.volume_ratio, 5) : std::string("—")) << " | " << fixed(m.area_ratio, 4) << " | "
      << (m.closed ? std::string("—") : fixed(m.boundary_length_ratio, 4)) << " | " << fixed(m.edge_cv, 3) << " | "
      << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces
-     << (m.closed ? std::string() : " (" + std::to_string(m.flipped_boundary_faces) + ")") << " | " << fixed(m.K_agreement, 3) << " | "
+     << (m.closed ? std::string() : " (" + std::to_string(m.flipped_boundary_faces) + ")") << " | " << m.new_folds
+     << " | " << fixed(m.K_agreement, 3) << " | "
      << fixed(m.H_agreement, 3) << " | " << fixed(m.shape_agreement, 3) << " |\n";
   return os.str();
 }
 
 const char* csv_header =
     "set,method,setting,iterations,seconds,mean_dist,max_dist,hausdorff,normal_error_deg,volume_ratio,area_ratio,"
-    "boundary_length_ratio,edge_cv,thin_share,flipped,flipped_boundary,K_agreement,H_agreement,shape_agreement,K_salient,H_salient\n";
+    "boundary_length_ratio,edge_cv,thin_share,flipped,flipped_boundary,new_folds,K_agreement,H_agreement,shape_agreement,K_salient,H_salient\n";
 
 std::string csv_row(const std::string& set, const Row& r)
 {
@@ -222,7 +314,7 @@ std::string csv_row(const std::string& set, const Row& r)
   os << std::setprecision(8) << set << "," << r.method << ",\"" << r.setting << "\"," << r.iterations << ","
      << r.seconds << "," << m.mean_distance << "," << m.max_distance << "," << m.hausdorff << ","
      << m.normal_error_deg << "," << m.volume_ratio << "," << m.area_ratio << "," << m.boundary_length_ratio << ","
-     << m.edge_cv << "," << m.thin_share << "," << m.flipped_faces << "," << m.flipped_boundary_faces << "," << m.K_agreement << ","
+     << m.edge_cv << "," << m.thin_share << "," << m.flipped_faces << "," << m.flipped_boundary_faces << "," << m.new_folds << "," << m.K_agreement << ","
      << m.H_agreement << "," << m.shape_agreement << "," << m.K_salient << "," << m.H_salient << "\n";
   return os.str();
 }
@@ -291,7 +383,11 @@ std::vector<Target> check_targets(const std::string& set, const Row& fairrow, co
                "< " + fixed(100. * input.m.thin_share, 1) + " % (input; reference " +
                    fixed(100. * m.thin_share_reference, 1) + " %)",
                m.thin_share < input.m.thin_share});
-  t.push_back({set, "no flipped face", std::to_string(m.flipped_faces), "0", m.flipped_faces == 0});
+  t.push_back({set, "no flipped face (normal · reference normal < 0)",
+               std::to_string(m.flipped_faces) + " (" + std::to_string(m.flipped_boundary_faces) + " at the boundary)",
+               "0 (input " + std::to_string(input.m.flipped_faces) + ")", m.flipped_faces == 0});
+  t.push_back({set, "no new fold (face against its neighbours' mean normal; information)",
+               std::to_string(m.new_folds), "0 (input " + std::to_string(input.m.new_folds) + ")", m.new_folds == 0});
   t.push_back({set, "shape-class agreement at salient vertices", fixed(m.shape_agreement, 3),
                "≥ 0.95 (K " + fixed(m.K_agreement, 3) + " / " + std::to_string(m.K_salient) + ", H " +
                    fixed(m.H_agreement, 3) + " / " + std::to_string(m.H_salient) + ")",
@@ -408,7 +504,7 @@ struct Set_spec
   unsigned int seed;
   std::vector<unsigned int> fair_counts;  // the paper's counts (and a few more)
   unsigned int primary;     // the count the targets are checked at
-  std::string up = "+Y";
+  std::string view;  // f3d options for the renders
   std::string note;
 };
 
@@ -525,12 +621,12 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
 
   write_targets(s.name, check_targets(s.title, primary_row, res.input_row, peer_rows));
 
-  save_for_render(s.clean, s.name + "_0_clean", s.up);
-  save_for_render(res.noisy, s.name + "_1_noisy", s.up);
-  save_for_render(res.fair.at(s.primary).mesh, s.name + "_2_fair" + std::to_string(s.primary), s.up);
+  save_for_render(s.clean, s.name + "_0_clean", s.view);
+  save_for_render(res.noisy, s.name + "_1_noisy", s.view);
+  save_for_render(res.fair.at(s.primary).mesh, s.name + "_2_fair" + std::to_string(s.primary), s.view);
   std::string peer_stem = overall_best_name;
   std::replace(peer_stem.begin(), peer_stem.end(), ' ', '_');
-  save_for_render(overall_best, s.name + "_3_best_peer_" + peer_stem, s.up);
+  save_for_render(overall_best, s.name + "_3_best_peer_" + peer_stem, s.view);
   return res;
 }
 
@@ -563,7 +659,7 @@ void saddle(std::ostream& md)
   s.seed = 1;
   s.fair_counts = {150, 600};
   s.primary = 150;
-  s.up = "+Z";
+  s.view = "--up=+Z --camera-azimuth-angle=30 --camera-elevation-angle=35";
   s.note = "Open 41×41 grid patch over [−1,1]², boundary faired as a curve by fair_mesh, fixed for the peers.";
   Set_result r = denoising_set(s, md);
 
@@ -590,7 +686,7 @@ void saddle(std::ostream& md)
     md << "| fair_mesh " << f.first << " it | "
        << fixed(smf_quality::total_angle_defect(flat_like(conn, f.second.mesh), centre), 4) << " |\n";
   md << "\nH_avg, U_avg per iteration: saddle_history.csv, plot saddle_history.png.\n\n";
-  save_for_render(r.fair.at(600).mesh, "saddle_4_fair600", "+Z");
+  save_for_render(r.fair.at(600).mesh, "saddle_4_fair600", s.view);
 }
 
 void vase(std::ostream& md)
@@ -603,7 +699,7 @@ void vase(std::ostream& md)
   s.seed = 11;
   s.fair_counts = {100};
   s.primary = 100;
-  s.up = "+Z";
+  s.view = "--up=+Z";
   s.note = "Icosphere (5 Loop levels) mapped onto a vase profile.";
   Set_result r = denoising_set(s, md);
 
@@ -627,8 +723,8 @@ void vase(std::ostream& md)
   write_table("vase_stability", "Vase stability (Fig. 6): against the clean vase", "", rows, md);
   write_table("vase_stability_vs_A", "Vase stability (Fig. 6): B against A (distances / E_avg of A)",
               "How close the second fairing B comes back to the first result A.", rowsA, md);
-  save_for_render(noisy2, "vase_4_A_plus_noise", "+Z");
-  save_for_render(B.mesh, "vase_5_B", "+Z");
+  save_for_render(noisy2, "vase_4_A_plus_noise", s.view);
+  save_for_render(B.mesh, "vase_5_B", s.view);
 }
 
 void bunny(std::ostream& md)
@@ -646,7 +742,9 @@ void bunny(std::ostream& md)
   s.seed = 21;
   s.fair_counts = {10, 20, 1000};
   s.primary = 20;
-  denoising_set(s, md);
+  const Set_result r = denoising_set(s, md);
+  save_for_render(r.fair.at(10).mesh, "bunny_2_fair10");
+  save_for_render(r.fair.at(1000).mesh, "bunny_4_fair1000");
 }
 
 void horse(std::ostream& md)
@@ -664,6 +762,7 @@ void horse(std::ostream& md)
   s.seed = 31;
   s.fair_counts = {20, 50};
   s.primary = 20;
+  s.view = "--up=+Z --camera-azimuth-angle=90";
   s.note = "The paper does not state the horse's iteration count; 20 (the package default) is checked.";
   denoising_set(s, md);
 }
@@ -685,15 +784,16 @@ void open_scan(std::ostream& md)
   s.seed = 41;
   s.fair_counts = {20};
   s.primary = 20;
-  s.up = label.rfind("julius", 0) == 0 ? "+Y" : "+Y";
+  if(label.rfind("julius", 0) == 0) s.view = "--camera-azimuth-angle=-60";
   s.note = "Scan with one boundary loop.";
   denoising_set(s, md);
 }
 
 // Fig. 1 / 10: a raw scan, no noise added; the reference is the input itself.
-void raw_scan(const std::string& name, const std::string& file, const std::string& title, unsigned int k,
-              std::ostream& md, bool histograms)
+void raw_scan(const std::string& name, const std::string& file, const std::string& title,
+              const std::vector<unsigned int>& counts, std::ostream& md, bool histograms, const std::string& view = "")
 {
+  const unsigned int k = counts.front();  // targets, renders and histograms
   Mesh in;
   const std::string p = data_mesh(file);
   if(p.empty() || !load(p, in))
@@ -704,10 +804,16 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
   std::cout << "== " << name << ": " << num_vertices(in) << " vertices" << std::endl;
   const Flat_mesh conn = smf_quality::flatten(in);
   const Reference ref(conn);
-  std::vector<Row> rows = {{"raw scan (input = reference)", "", "—", 0., ref.evaluate(conn)}};
+  std::vector<Row> rows = {{"raw input (= reference)", "", "—", 0., ref.evaluate(conn)}};
   Fair_result fr = fair(in, k);
   rows.push_back({"fair_mesh", Fair_setting().label(), std::to_string(k), fr.seconds,
                   ref.evaluate(flat_like(conn, fr.mesh))});
+  for(std::size_t i = 1; i < counts.size(); ++i)
+  {
+    const Fair_result more = fair(in, counts[i]);
+    rows.push_back({"fair_mesh", Fair_setting().label(), std::to_string(counts[i]), more.seconds,
+                    ref.evaluate(flat_like(conn, more.mesh))});
+  }
   std::ostringstream note;
   note << num_vertices(in) << " vertices, " << num_faces(in) << " faces, " << fr.stats.number_of_boundary_loops
        << " boundary loops; no noise added, metrics against the raw input. "
@@ -716,8 +822,8 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
   write_table(name, title, note.str(), rows, md);
   std::vector<Target> t = check_targets(title, rows[1], rows[0], {});
   write_targets(name, t);
-  save_for_render(in, name + "_0_input");
-  save_for_render(fr.mesh, name + "_1_fair" + std::to_string(k));
+  save_for_render(in, name + "_0_input", view);
+  save_for_render(fr.mesh, name + "_1_fair" + std::to_string(k), view);
   if(histograms)
   {
     // log-spaced histograms of edge lengths / E_avg and areas / (sqrt(3)/4 E_avg^2)
@@ -749,14 +855,19 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
 
 void face_scan(std::ostream& md)
 {
-  raw_scan("face_scan", "face_scan_euclid.off", "Real open face scan face_scan_euclid, 20 iterations (Fig. 10)", 20,
-           md, true);
+  raw_scan("face_scan", "face_scan_euclid.off", "Real open face scan face_scan_euclid, 20 iterations (Fig. 10)",
+           {20, 100}, md, true);
 }
 
 void histograms(std::ostream& md)
 {
   raw_scan("rangescan", "bunny_rangescan_bun000.off",
-           "Raw range scan bunny_rangescan_bun000 (one range image), 20 iterations (Fig. 1)", 20, md, true);
+           "Raw range scan bunny_rangescan_bun000 (one range image), 20 iterations (Fig. 1)", {20, 100}, md, true);
+  // the most irregular meshes of the data set (edge-length CV 0.40 and 0.74)
+  raw_scan("nicolo_scan", "nicolo_scan.off", "Irregular open scan nicolo_scan, 20 iterations (Fig. 1)", {20, 100}, md,
+           true);
+  raw_scan("dragon50k", "dragon_stanford_50k.off", "Irregular decimated dragon_stanford_50k, 20 iterations (Fig. 1)",
+           {20, 100}, md, true);
 }
 
 // What the faithful method's misses depend on: the schedule, λ, λu, the count,
@@ -819,6 +930,16 @@ void diagnosis(std::ostream& md)
     s.guard_fraction = f;
     return s;
   };
+  auto safety = [](int on) {
+    Fair_setting s;
+    s.safety = on;
+    return s;
+  };
+  auto emulated = []() {
+    Fair_setting s;
+    s.emulated_fold_guard = true;
+    return s;
+  };
   const std::vector<unsigned int> c20_100 = {20, 100};
   const std::vector<Variant> variants = {
       {"default", Fair_setting(), {10, 20, 50, 100, 200}, true},
@@ -837,17 +958,22 @@ void diagnosis(std::ostream& md)
       {"guard: step cap 0.25", guard(smf_quality::Guard::CAP, 0.25), {20}, false},
       {"guard: step cap 0.1", guard(smf_quality::Guard::CAP, 0.1), {20}, false},
       {"guard: normal component only", guard(smf_quality::Guard::NORMAL, 0.), {20}, false},
+      {"use_safety_constraints(false)", safety(0), c20_100, true},
+      {"use_safety_constraints(true)", safety(1), c20_100, true},
+      {"emulated fold guard (undo fold-creating moves only)", emulated(), c20_100, true},
   };
   std::ofstream csv(opt.out + "/diagnosis.csv");
   csv << csv_header;
   md << "| set | input | variant | iterations | mean d/E | normal err ° | vol/area ratio | edge CV | <20° % | "
-        "flipped (at boundary) | shape agr | no-root moves |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "flipped (at boundary) | new folds | shape agr | no-root moves | undone moves |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto line = [&](const std::string& set, const std::string& input, const std::string& variant,
-                  const std::string& k, const Metrics& m, const std::string& noroot) {
+                  const std::string& k, const Metrics& m, const std::string& noroot,
+                  const std::string& undone = "—") {
     md << "| " << set << " | " << input << " | " << variant << " | " << k << " | " << fixed(m.mean_distance, 4)
        << " | " << fixed(m.normal_error_deg, 2) << " | " << fixed(m.closed ? m.volume_ratio : m.area_ratio, 5)
        << " | " << fixed(m.edge_cv, 3) << " | " << fixed(100. * m.thin_share, 1) << " | " << m.flipped_faces << " ("
-       << m.flipped_boundary_faces << ") | " << fixed(m.shape_agreement, 3) << " | " << noroot << " |\n";
+       << m.flipped_boundary_faces << ") | " << m.new_folds << " | " << fixed(m.shape_agreement, 3) << " | " << noroot
+       << " | " << undone << " |\n";
   };
   for(const Case& c : cases)
   {
@@ -860,7 +986,10 @@ void diagnosis(std::ostream& md)
     if(c.sigma > 0.) line(c.name, input, "(input itself)", "—", ref.evaluate(flat_like(conn, noisy)), "—");
     for(const Variant& v : variants)
     {
-      if(c.sigma == 0. && v.label.rfind("guard", 0) != 0 && v.label != "default") continue;
+      const bool raw_variant = v.label.rfind("guard", 0) == 0 || v.label.rfind("use_safety", 0) == 0 ||
+                               v.label.rfind("emulated", 0) == 0 || v.label == "default" ||
+                               v.label.rfind("irregularity only", 0) == 0 || v.label == "{1,1} λu=0.1";
+      if(c.sigma == 0. && !raw_variant) continue;
       for(int pass = 0; pass < 2; ++pass)
       {
         if(pass == 1 && (!v.on_clean || c.sigma == 0.)) continue;
@@ -871,7 +1000,7 @@ void diagnosis(std::ostream& md)
           Fair_result fr = fair(in, k, v.s);
           const Metrics m = ref.evaluate(flat_like(conn, fr.mesh));
           line(c.name, pass == 0 ? input : "clean", v.label, std::to_string(k), m,
-               std::to_string(fr.stats.number_of_no_admissible_root_moves));
+               std::to_string(fr.stats.number_of_no_admissible_root_moves), undone_moves(fr));
           csv << csv_row(c.name + (pass == 0 ? "" : " (clean)"), Row{v.label, v.s.label(), std::to_string(k), fr.seconds, m});
         }
       }
@@ -913,7 +1042,8 @@ void merge()
   tg << "# Targets at the paper's parameters (λ = 0.1, λu = 0.01)\n\n| set | target | value | threshold | result |\n"
         "|---|---|---|---|---|\n";
   std::size_t met = 0, missed = 0;
-  for(const std::string& n : {"saddle", "vase", "bunny", "horse", "open_scan", "face_scan", "rangescan"})
+  for(const std::string& n :
+      {"saddle", "vase", "bunny", "horse", "open_scan", "face_scan", "rangescan", "nicolo_scan", "dragon50k"})
   {
     std::ifstream is(opt.out + "/" + n + ".targets.csv");
     std::string line;

@@ -507,6 +507,14 @@ struct Case_result
         return &r;
     return nullptr;
   }
+
+  /// The row a ratio refers to: same concurrency if there is one (a parallel
+  /// row is compared with the parallel floor), else sequential.
+  const Method_row* reference(const std::string& id, const std::string& tag) const
+  {
+    const Method_row* r = find(id, tag);
+    return r != nullptr ? r : find(id, "seq");
+  }
 };
 
 // One line per field, tab-separated, for the pipe from the child.
@@ -1134,10 +1142,10 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
            "mesh_heap_bytes_per_vertex,peak_rss_mib,load_average_at_start\n";
     for(const Case_result& c : results)
     {
-      const Method_row* fl = c.find("floor");
-      const Method_row* fc = c.find("fair_curvature");
       for(const Method_row& r : c.rows)
       {
+        const Method_row* fl = c.reference("floor", r.tag);
+        const Method_row* fc = c.reference("fair_curvature", r.tag);
         auto num = [&](double x) { return std::isfinite(x) ? std::to_string(x) : std::string(); };
         csv << c.name << ",\"" << c.description << "\"," << c.in_series << "," << c.V << "," << c.F << ","
             << c.boundary_loops << "," << r.id << ",\"" << r.method << "\"," << r.tag << "," << r.threads
@@ -1172,11 +1180,12 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
                                                     "concurrency tag)"))
      << ".\n\n";
   md << "Every time is the median of the repetitions given in the table (5, 3 above "
-     << with_thousands(o.large_mesh_vertices) << " vertices, 1 in --quick), one iteration each, "
+     << with_thousands(o.large_mesh_vertices) << " vertices, 1 in --quick) of one iteration (on small "
+     << "meshes the floor and Taubin average a batch of iterations per sample, see the notes), "
      << "on the same mesh in the same process (one forked process per mesh). "
      << "ns/V = ms per iteration / number of vertices. "
      << "× floor and × fair curv. are the ratios to the floor and to the visitor-timed fair_mesh curvature "
-     << "iteration of the same mesh, all from wall times. CPU ms is the median CPU time of the process "
+     << "iteration of the same mesh and concurrency, all from wall times. CPU ms is the median CPU time of the process "
      << "(all threads) over the same runs: for a sequential row, CPU ms well below ms/iter means the "
      << "process was preempted (the machine is shared).\n\n";
 
@@ -1195,15 +1204,15 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
   md << "| mesh | V | method | conc. | ms/iter | CPU ms | ns/V | × floor | × fair curv. | note |\n";
   md << "|---|--:|---|---|--:|--:|--:|--:|--:|---|\n";
   for(const Case_result& c : results)
-  {
-    const Method_row* fl = c.find("floor");
-    const Method_row* fc = c.find("fair_curvature");
     for(const Method_row& r : c.rows)
+    {
+      const Method_row* fl = c.reference("floor", r.tag);
+      const Method_row* fc = c.reference("fair_curvature", r.tag);
       md << "| " << c.name << " | " << with_thousands(c.V) << " | " << r.method << " | " << r.tag
          << (r.tag == "par" ? " ×" + std::to_string(r.threads) : std::string()) << " | " << fmt(r.ms) << " | "
          << fmt(r.cpu_ms) << " | " << fmt(per_vertex_ns(c, r)) << " | " << fmt(fl ? r.ms / fl->ms : NAN) << " | "
          << fmt(fc ? r.ms / fc->ms : NAN) << " | " << r.note << " |\n";
-  }
+    }
   md << "\n";
 
   // --- Targets of issue 3. Wall time first, CPU time (immune to preemption on

@@ -14,6 +14,12 @@ A model is passed with the named parameter `curvature_traits`; it is stored
 by value in the parameter pack and copied once more by `fair_mesh()`, so it
 must be copy constructible. All its functions are called on a `const` object.
 
+<b>Units.</b> The engine works on the mesh's positions divided by a power of
+two (`Iteration_report::scale`), which is exact and keeps every product of
+lengths away from overflow and underflow. A model therefore sees positions in
+these engine units and must be equivariant under uniform scaling: any length
+it uses must be relative to the neighbourhood, not an absolute number.
+
 <b>How the engine uses a model.</b> In a curvature iteration, from the
 positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep):
 - `surface_curvature()` is called at every inner vertex, constrained or not;

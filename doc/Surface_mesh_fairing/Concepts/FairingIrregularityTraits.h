@@ -13,7 +13,9 @@ so it must be copy constructible. All its functions are called on a `const`
 object.
 
 <b>How the engine uses a model.</b> In an irregularity iteration, from the
-positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep), for each
+positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep), in the
+engine units described in `FairingCurvatureTraits` (a model must be
+equivariant under uniform scaling), for each
 moving inner vertex the engine calls `surface_irregularity()` and passes its
 result to `surface_irregularity_move()`; for each moving vertex of a boundary
 loop, `curve_irregularity()` and `curve_irregularity_move()`. The norm of

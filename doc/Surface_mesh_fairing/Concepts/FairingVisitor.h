@@ -15,8 +15,8 @@ constructible).
 
 `after_iteration()` is called on a non-`const` object after every iteration,
 including the last one, before the stopping test of step 10. The mesh itself
-is written only when `fair_mesh()` returns, so the visitor cannot read the
-current positions from it. An exception thrown by the visitor leaves
+is written only when `fair_mesh()` returns; the visitor reads the current
+positions with `Iteration_report::position()`. An exception thrown by the visitor leaves
 `fair_mesh()` with the mesh unchanged.
 
 With the visitor type `CGAL::Surface_mesh_fairing::Fairing_visitor_base`

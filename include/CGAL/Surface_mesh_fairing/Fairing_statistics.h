@@ -30,7 +30,8 @@ enum class Stop_reason
 {
   /// \f$ k_{max} \f$ iterations were run.
   MAXIMUM_NUMBER_OF_ITERATIONS,
-  /// The average move of the last iteration was smaller than \f$ \theta_{mov} \f$.
+  /// The average move of the last iteration was smaller than \f$ \theta_{mov} \f$,
+  /// or no vertex can move (then no iteration runs).
   MINIMAL_AVERAGE_MOVE
 };
 
@@ -50,11 +51,19 @@ struct Iteration_report
   double U_avg = 0.;
   /// Mean distance moved by the moving vertices in this iteration.
   double average_move = 0.;
-  /// The positions after this iteration, by vertex index (the order of
-  /// `vertices(tm)`, resp. of the soup's points). The mesh itself is only
+  /// The position of vertex `i` after this iteration, `i` in the order of
+  /// `vertices(tm)`, resp. of the soup's points. The mesh itself is only
   /// written when `fair_mesh()` returns; this is how a visitor observes the
   /// iterations. Valid during the call to the visitor.
-  const std::vector<Vector_3d>* positions = nullptr;
+  Vector_3d position(std::size_t i) const { return (*scaled_positions)[i] * scale; }
+  /// The number of vertices `position()` takes.
+  std::size_t number_of_positions() const { return scaled_positions->size(); }
+
+  /// The engine's positions: `scale` times them are the positions in mesh units.
+  const std::vector<Vector_3d>* scaled_positions = nullptr;
+  /// A power of two: the engine works on the positions divided by it, so that
+  /// no unit of the mesh overflows or underflows.
+  double scale = 1.;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -78,6 +87,9 @@ struct Fairing_statistics
   std::size_t number_of_no_admissible_root_moves = 0;
   /// Vertex moves skipped because the neighbourhood was degenerate.
   std::size_t number_of_degenerate_moves = 0;
+  /// Vertex moves undone because they would have flipped a face
+  /// (only with `use_safety_constraints`, the default).
+  std::size_t number_of_reverted_moves = 0;
   /// Inner vertices moved by Alg. 2.
   std::size_t number_of_moving_inner_vertices = 0;
   /// Boundary vertices moved by Alg. 1.
@@ -102,7 +114,8 @@ inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
             << "moving boundary vertices: " << s.number_of_moving_boundary_vertices << "\n"
             << "boundary loops: " << s.number_of_boundary_loops << "\n"
             << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
-            << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n";
+            << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n"
+            << "moves undone to keep faces from flipping: " << s.number_of_reverted_moves << "\n";
 }
 
 } // namespace Surface_mesh_fairing

@@ -65,6 +65,10 @@ the vertices by less than \f$ \theta_{mov} \f$ on average (step 10).
   of boundary loops of fewer than 3 vertices never move.
 - No NaN or infinite value is written: such a move is counted as degenerate
   and not made; input with a non-finite coordinate is rejected.
+- No face flips (unless `use_safety_constraints` is `false`): after each
+  sweep, the vertices of a face whose normal turned by 90 degrees or more go
+  back to their previous position, until no face flips. This goes beyond the
+  paper, which does not guard against flips.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
@@ -112,6 +116,13 @@ are written.
     \cgalParamType{`Fairing_schedule`}
     \cgalParamDefault{`Fairing_schedule{1, 1}`: the criteria alternate}
   \cgalParamNEnd
+  \cgalParamNBegin{use_safety_constraints}
+    \cgalParamDescription{if `true`, a move that would flip a face (its normal turning by 90 degrees or more,
+      or vanishing, within one iteration) is undone, with the moves of that face's other vertices, until no face
+      flips; the undone moves are counted in the statistics. Faces of zero area in the input are not tested.}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}
     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
@@ -148,8 +159,9 @@ are written.
 
 \returns the statistics of the call
 
-\throws CGAL::Precondition_exception if `tm` is not a triangle mesh, has a
-  non-finite coordinate, or a parameter is out of range (\f$ \lambda,
+\throws CGAL::Precondition_exception if the halfedge structure of `tm` is
+  inconsistent (as `CGAL::is_valid_polygon_mesh()` checks, but isolated vertices are
+  allowed), if `tm` is not a triangle mesh, has a non-finite coordinate, or a parameter is out of range (\f$ \lambda,
   \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule).
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
@@ -169,6 +181,8 @@ Fairing_statistics fair_mesh(TriangleMesh& tm,
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                     CGAL::Static_boolean_property_map<vertex_descriptor, false>());
 
+  if(!internal::is_consistent_face_graph(tm))
+    internal::throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
   if(!CGAL::is_triangle_mesh(tm))
     internal::throw_precondition("is_triangle_mesh(tm)", "fair_mesh() needs a triangle mesh");
 

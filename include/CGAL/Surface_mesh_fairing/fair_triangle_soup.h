@@ -85,10 +85,10 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
     if(c > 2)
       internal::throw_precondition("manifold edges", "an edge is shared by more than two triangles");
 
-  internal::Ring_complex rc = internal::ring_complex_from_soup(x, faces, edges, constrained);
+  internal::Ring_complex rc = internal::ring_complex_from_soup(std::move(x), faces, edges, constrained);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   for(std::size_t i = 0; i < nv; ++i)
-    if(rc.x[i] != x[i])
+    if(rc.moved[i])
       points[i] = typename Kernel::Point_3(rc.x[i][0], rc.x[i][1], rc.x[i][2]);
   return stats;
 }

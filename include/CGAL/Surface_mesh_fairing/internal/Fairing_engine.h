@@ -15,6 +15,8 @@
 #include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -30,6 +32,7 @@ struct Engine_settings
   double lambda_u = 0.01; // irregularity diffusion rate, eq. (7), (13)
   double theta_mov = 0.;  // minimal average move, mesh units
   Fairing_schedule schedule;
+  bool prevent_flips = true;
 };
 
 /// Jacobi sweeps: every quantity of iteration k is read from the positions
@@ -53,7 +56,8 @@ public:
     : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
       S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
       slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
-      executor_(std::max(rc.inner.size(), rc.loop.size()))
+      revert_(settings.prevent_flips ? rc.number_of_vertices() : 0),
+      executor_(std::max({rc.number_of_vertices(), rc.loop.size(), rc.triangles.size()}))
   {
     for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
       for(Index j = rc.loop_begin[l]; j < rc.loop_begin[l + 1]; ++j)
@@ -67,12 +71,20 @@ public:
   Fairing_statistics run()
   {
     Fairing_statistics stats;
-    stats.minimal_average_move = settings_.theta_mov;
-    stats.mean_edge_length = rc_.mean_edge_length;
+    // The engine works in engine units (Ring_complex::scale); what it
+    // reports is in mesh units.
+    const double scale = rc_.scale;
+    stats.minimal_average_move = settings_.theta_mov * scale;
+    stats.mean_edge_length = rc_.mean_edge_length * scale;
     stats.number_of_moving_inner_vertices = rc_.inner_moving.size();
     stats.number_of_moving_boundary_vertices = rc_.slot_moving.size();
     stats.number_of_boundary_loops = rc_.number_of_loops();
 
+    if(number_of_moving() == 0)  // nothing can move: step 10 holds at once
+    {
+      stats.stop_reason = Stop_reason::MINIMAL_AVERAGE_MOVE;
+      return stats;
+    }
     const std::size_t cycle = settings_.schedule.curvature_iterations
                             + settings_.schedule.irregularity_iterations;
     for(std::size_t k = 1; k <= settings_.k_max; ++k)
@@ -81,18 +93,25 @@ public:
       report.iteration = k;
       report.criterion = (k - 1) % cycle < settings_.schedule.curvature_iterations
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
-      const Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
-                                                                             : irregularity_iteration(report);
-      report.average_move = mean(t.move);
+      Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
+                                                                       : irregularity_iteration(report);
+      if(settings_.prevent_flips)
+        t.reverted = undo_flips();
+      const double average_move = mean(moved_distance());
       rc_.x.swap(y_);
-      report.positions = &rc_.x;
+      report.average_move = average_move * scale;
+      report.H_avg /= scale;
+      report.U_avg *= scale;
+      report.scaled_positions = &rc_.x;
+      report.scale = scale;
 
       stats.number_of_iterations = k;
       stats.last_average_move = report.average_move;
       stats.number_of_no_admissible_root_moves += t.no_root;
       stats.number_of_degenerate_moves += t.degenerate;
+      stats.number_of_reverted_moves += t.reverted;
       visitor_.after_iteration(report);
-      if(report.average_move < settings_.theta_mov)  // step 10
+      if(average_move < settings_.theta_mov)  // step 10
       {
         stats.stop_reason = Stop_reason::MINIMAL_AVERAGE_MOVE;
         break;
@@ -185,7 +204,7 @@ private:
     {
       case Move_status::MOVED:
         y_[v] = r.position;
-        t.move += (r.position - rc_.x[v]).norm();
+        rc_.moved[v] = 1;
         return;
       case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
       case Move_status::DEGENERATE: ++t.degenerate; break;
@@ -244,6 +263,60 @@ private:
     return t;
   }
 
+  // Safety: a face whose normal at x^{k+1} points against its normal at x^k
+  // (or vanishes) has flipped. Its moved inner vertices go back to x^k; only a
+  // face flipped by boundary vertices alone sends those back, so that the
+  // surface constrains the boundary curves as little as it can (Sec. 4). The
+  // test is repeated until no face flips. Faces of zero area at x^k have no
+  // orientation to keep and are not tested. Ends: a face all of whose
+  // vertices are back is unchanged.
+  std::size_t undo_flips()
+  {
+    std::size_t reverted = 0;
+    for(;;)
+    {
+      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) {
+        const std::array<Index, 3>& v = rc_.triangles[f];
+        const bool moved[3] = {y_[v[0]] != rc_.x[v[0]], y_[v[1]] != rc_.x[v[1]], y_[v[2]] != rc_.x[v[2]]};
+        if(!moved[0] && !moved[1] && !moved[2])
+          return;
+        const Vector_3d n_old = (rc_.x[v[1]] - rc_.x[v[0]]).cross(rc_.x[v[2]] - rc_.x[v[0]]);
+        const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
+        if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0.)
+          return;
+        const bool inner_moved = (moved[0] && rc_.is_inner[v[0]]) || (moved[1] && rc_.is_inner[v[1]]) ||
+                                 (moved[2] && rc_.is_inner[v[2]]);
+        for(int i = 0; i < 3; ++i)
+          if(moved[i] && (rc_.is_inner[v[i]] || !inner_moved))
+            revert_[v[i]].store(1, std::memory_order_relaxed);
+      });
+      const Sweep_tally t = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
+        if(revert_[v].load(std::memory_order_relaxed))
+        {
+          revert_[v].store(0, std::memory_order_relaxed);
+          y_[v] = rc_.x[v];
+          ++s.reverted;
+        }
+      });
+      if(t.reverted == 0)
+        return reverted;
+      reverted += t.reverted;
+    }
+  }
+
+  double moved_distance()
+  {
+    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.inner_moving[i];
+      s.move += (y_[v] - rc_.x[v]).norm();
+    });
+    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.loop[rc_.slot_moving[i]];
+      s.move += (y_[v] - rc_.x[v]).norm();
+    });
+    return t.move;
+  }
+
   double H_average()
   {
     Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
@@ -264,6 +337,7 @@ private:
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> y_;          // x^{k+1}
   std::vector<Index> slot_prev_, slot_next_;
+  std::vector<std::atomic<std::uint8_t> > revert_;  // set by any of a vertex's faces
   Sweep_executor<ConcurrencyTag> executor_;
 };
 

@@ -10,6 +10,8 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +33,10 @@ struct Ring_complex
   std::vector<Index> loop;         // boundary loops as vertex sequences (slots)
   std::vector<Index> slot_moving;  // slots whose vertex moves with its loop
   std::vector<std::uint8_t> is_inner;
-  double mean_edge_length = 0.;
+  std::vector<std::array<Index, 3> > triangles;  // for the flip test
+  std::vector<std::uint8_t> moved;  // set by the engine: the vertex was moved at least once
+  double mean_edge_length = 0.;     // E_avg, engine units
+  double scale = 1.;                // a power of two: mesh units = scale * engine units
 
   std::size_t number_of_vertices() const { return x.size(); }
   std::size_t number_of_loops() const { return loop_begin.size() - 1; }
@@ -77,6 +82,34 @@ inline void assign_roles(Ring_complex& rc, const std::vector<std::uint8_t>& cons
       if(visits[rc.loop[j]] == 1 && !constrained[rc.loop[j]])
         rc.slot_moving.push_back(j);
   }
+}
+
+/// Scales the positions by a power of two, which is exact, so that the
+/// largest finite |coordinate| lies in [0.5, 1): curvatures (1/length),
+/// B (length^2) and its determinant (length^6) then neither overflow nor
+/// underflow, whatever the units of the mesh.
+inline void normalize_positions(Ring_complex& rc)
+{
+  double largest = 0.;
+  for(const Vector_3d& p : rc.x)
+    for(int c = 0; c < 3; ++c)
+      if(std::isfinite(p[c]))
+        largest = std::max(largest, std::abs(p[c]));
+  int exponent = 0;
+  if(largest > 0.)
+    std::frexp(largest, &exponent);
+  rc.scale = std::ldexp(1., exponent);
+  for(Vector_3d& p : rc.x)
+    for(int c = 0; c < 3; ++c)
+      p[c] = std::ldexp(p[c], -exponent);
+  rc.moved.assign(rc.x.size(), 0);
+}
+
+/// Back to mesh units.
+inline void restore_positions(Ring_complex& rc)
+{
+  for(Vector_3d& p : rc.x)
+    p *= rc.scale;
 }
 
 /// Rotates a cyclic sequence to start at its smallest element, so that two

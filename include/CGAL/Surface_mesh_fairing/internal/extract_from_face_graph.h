@@ -22,6 +22,28 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 
+/// The halfedge structure is consistent: next/prev/opposite are inverse,
+/// targets and faces agree along next, every vertex's halfedge points to it.
+/// Unlike `CGAL::is_valid_polygon_mesh()`, isolated vertices are allowed:
+/// they are degenerate input the fairing leaves in place, not an error.
+template <typename TriangleMesh>
+bool is_consistent_face_graph(const TriangleMesh& tm)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  for(typename GT::halfedge_descriptor h : halfedges(tm))
+    if(next(prev(h, tm), tm) != h || opposite(opposite(h, tm), tm) != h || opposite(h, tm) == h ||
+       target(h, tm) != source(next(h, tm), tm) || face(h, tm) != face(next(h, tm), tm) ||
+       target(opposite(h, tm), tm) != source(h, tm))
+      return false;
+  for(typename GT::vertex_descriptor v : vertices(tm))
+    if(halfedge(v, tm) != GT::null_halfedge() && target(halfedge(v, tm), tm) != v)
+      return false;
+  for(typename GT::face_descriptor f : faces(tm))
+    if(halfedge(f, tm) == GT::null_halfedge() || face(halfedge(f, tm), tm) != f)
+      return false;
+  return true;
+}
+
 template <typename Point, typename GeomTraits>
 Vector_3d to_vector(const Point& p, const GeomTraits& gt)
 {
@@ -59,6 +81,7 @@ Ring_complex extract_ring_complex(
     rc.x[i] = to_vector(get(vpm, vertex_of[i]), gt);
     constrained[i] = get(vcm, vertex_of[i]) ? 1 : 0;
   }
+  normalize_positions(rc);
 
   rc.ring_begin.assign(nv + 1, 0);
   rc.is_inner.assign(nv, 0);
@@ -94,6 +117,16 @@ Ring_complex extract_ring_complex(
     rc.loop_begin.push_back(Index(rc.loop.size()));
   }
 
+  rc.triangles.reserve(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    std::array<Index, 3> t;
+    std::size_t k = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm))
+      t[k++] = get(vid, v);
+    rc.triangles.push_back(t);
+  }
+
   double sum = 0.;
   for(auto e : edges(tm))
     sum += (rc.x[get(vid, target(e, tm))] - rc.x[get(vid, source(e, tm))]).norm();
@@ -103,15 +136,15 @@ Ring_complex extract_ring_complex(
   return rc;
 }
 
-/// Writes the positions of `rc` through `vpm`, only where they changed, so
-/// that fixed vertices keep their exact input value.
+/// Writes the positions of `rc` (in mesh units) through `vpm`, only for the
+/// vertices the engine moved, so that the others keep their exact input value.
 template <typename VertexDescriptor, typename VertexPointMap, typename GeomTraits>
 void write_back(const Ring_complex& rc, const std::vector<VertexDescriptor>& vertex_of, VertexPointMap vpm,
                 const GeomTraits& gt)
 {
   const auto construct_point = gt.construct_point_3_object();
   for(std::size_t i = 0; i < vertex_of.size(); ++i)
-    if(rc.x[i] != to_vector(get(vpm, vertex_of[i]), gt))
+    if(rc.moved[i])
       put(vpm, vertex_of[i], construct_point(rc.x[i][0], rc.x[i][1], rc.x[i][2]));
 }
 

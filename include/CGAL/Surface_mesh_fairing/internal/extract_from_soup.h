@@ -95,6 +95,7 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
   typedef Ring_complex::Index Index;
   Ring_complex rc;
   rc.x = std::move(points);
+  normalize_positions(rc);
   const std::size_t nv = rc.x.size();
 
   // Incident triangles of each vertex, as CSR.
@@ -169,6 +170,7 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
       rc.loop.resize(loop_start);  // an open chain is no curve: its vertices stay fixed
   }
 
+  rc.triangles = triangles;
   assign_roles(rc, constrained);
   return rc;
 }

@@ -63,7 +63,7 @@ inline void check_positions(const Ring_complex& rc)
 }
 
 template <typename NamedParameters>
-Engine_settings read_settings(const NamedParameters& np, double mean_edge_length)
+Engine_settings read_settings(const NamedParameters& np, double mean_edge_length, double scale)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -77,8 +77,9 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   const double relative_theta = choose_parameter(
       get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
   s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move),
-                                 relative_theta * mean_edge_length);
+                                 relative_theta * mean_edge_length * scale) / scale;
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
+  s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
   check_settings(s);
   return s;
 }
@@ -91,8 +92,8 @@ Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
 
-  check_positions(rc);
-  const Engine_settings settings = read_settings(np, rc.mean_edge_length);
+  check_positions(rc);  // before anything else: the mesh stays untouched
+  const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.scale);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<
       fairing_np::curvature_traits_t, NamedParameters, Kostliva_curvature_traits>::type Curvature_traits;
@@ -108,8 +109,11 @@ Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np
   Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
                                                default_visitor);
   typedef typename std::remove_reference<Visitor_reference>::type Visitor;
-  return Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag>(rc, ct, it, visitor,
-                                                                                       settings).run();
+  const Fairing_statistics stats =
+      Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag>(rc, ct, it, visitor, settings)
+          .run();
+  restore_positions(rc);
+  return stats;
 }
 
 } // namespace internal

@@ -81,7 +81,8 @@ public:
     // orientation of (x(t), x_i, x_{i+1}) along n: a - t b
     for(std::size_t i = 0; i < n; ++i)
     {
-      const Vector_3d P = ring[i] - k.c, Q = ring[(i + 1) % n] - k.c;
+      const Vector_3d c = x - k.w;  // the line is x(t) = c + t w, x = x(1)
+      const Vector_3d P = ring[i] - c, Q = ring[(i + 1) % n] - c;
       const double a = P.cross(Q).dot(k.normal), b = (P - Q).cross(k.w).dot(k.normal);
       if(!(a - b > 0.)) continue;  // already folded at t = 1: no constraint from it
       if(b > 0.) k.t_hi = std::min(k.t_hi, a / b);
@@ -108,10 +109,11 @@ public:
       case Guard::NO_FOLD:
       {
         if(!(ww > 0.)) return r;
-        double t = (r.position - k.c).dot(k.w) / ww;
+        const Vector_3d c = x - k.w;
+        double t = (r.position - c).dot(k.w) / ww;
         const double lo = 1. - fraction_ * (1. - k.t_lo), hi = 1. + fraction_ * (k.t_hi - 1.);
         t = std::max(lo, std::min(hi, t));
-        return Move_result::moved(k.c + t * k.w);
+        return Move_result::moved(c + t * k.w);
       }
       case Guard::NORMAL:
       {

@@ -8,6 +8,10 @@
 //                     the faired and the reference mesh (degenerate faces skipped)
 //  flipped_faces      faces whose faired normal has a negative dot product with
 //                     the reference normal
+//  new_folds          faces whose normal points against the mean normal of the faces
+//                     around them, and did not in the reference (the reference's own
+//                     folds, e.g. scan artefacts, straightened by smoothing count as
+//                     flipped but not as new folds)
 //  mean/max_distance  faired vertices -> reference surface (CGAL AABB tree)
 //  hausdorff          symmetric Hausdorff distance, sampled at the vertices:
 //                     max(faired vertices -> reference surface,
@@ -324,6 +328,32 @@ inline Curvature_field curvature_field(const Flat_mesh& m, unsigned int rings)
   return cf;
 }
 
+/// Faces whose normal points against the mean unit normal of the faces sharing a
+/// vertex with them: local folds.
+inline std::vector<char> folded_faces(const Flat_mesh& m)
+{
+  std::vector<std::vector<std::size_t> > vf(m.p.size());
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+    for(int k = 0; k < 3; ++k) vf[m.f[fi][k]].push_back(fi);
+  std::vector<Vector> n(m.f.size());
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+  {
+    const Vector a = m.face_normal(fi);
+    const double l = std::sqrt(a.squared_length());
+    n[fi] = l > 0. ? a / l : Vector(0, 0, 0);
+  }
+  std::vector<char> folded(m.f.size(), 0);
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+  {
+    Vector N(0, 0, 0);
+    for(int k = 0; k < 3; ++k)
+      for(std::size_t g : vf[m.f[fi][k]])
+        if(g != fi) N = N + n[g];
+    folded[fi] = (N * n[fi] < 0.) ? 1 : 0;
+  }
+  return folded;
+}
+
 /// Integrated Gaussian curvature (sum of angle defects) over a set of inner vertices.
 inline double total_angle_defect(const Flat_mesh& m, const std::vector<std::size_t>& vs)
 {
@@ -347,6 +377,7 @@ struct Metrics
   double normal_error_deg = 0.;
   std::size_t flipped_faces = 0;
   std::size_t flipped_boundary_faces = 0;  // flipped faces with a boundary vertex
+  std::size_t new_folds = 0;  // faces folded against their neighbours that are not so in the reference
   double mean_distance = 0., max_distance = 0., hausdorff = 0.;  // / E_ref
   double volume_ratio = std::numeric_limits<double>::quiet_NaN();
   double area_ratio = 1., boundary_length_ratio = std::numeric_limits<double>::quiet_NaN();
@@ -375,6 +406,7 @@ public:
     volume_ = m_.closed ? m_.volume() : std::numeric_limits<double>::quiet_NaN();
     edge_cv_ = coefficient_of_variation(edge_lengths(m_));
     const std::vector<double> ma = minimum_angles(m_);
+    ref_folded_ = folded_faces(m_);
     thin_ = double(std::count_if(ma.begin(), ma.end(), [](double a) { return a < 20.; })) /
             double(std::max<std::size_t>(1, ma.size()));
     curv_ = curvature_field(m_, so_.rings);
@@ -428,6 +460,11 @@ public:
       ++counted;
     }
     r.normal_error_deg = counted ? err / double(counted) * 180. / pi : 0.;
+    {
+      const std::vector<char> fg = folded_faces(g);
+      for(std::size_t fi = 0; fi < fg.size(); ++fi)
+        if(fg[fi] && !ref_folded_[fi]) ++r.new_folds;
+    }
     // distances
     r.mean_distance = mean_distance(g.p, &r.max_distance);
     {
@@ -497,6 +534,7 @@ private:
   double E_ = 1., area_ = 0., blen_ = 0., volume_ = 0., edge_cv_ = 0., thin_ = 0.;
   Curvature_field curv_;
   std::vector<std::size_t> K_salient_, H_salient_;
+  std::vector<char> ref_folded_;
 };
 
 /// `name: value` lines.
@@ -507,6 +545,7 @@ inline void print(std::ostream& os, const Metrics& m)
      << "closed: " << (m.closed ? "yes" : "no") << "\n"
      << "mean normal angle error (deg): " << m.normal_error_deg << "\n"
      << "flipped faces: " << m.flipped_faces << " (" << m.flipped_boundary_faces << " with a boundary vertex)\n"
+     << "new folds (face against its neighbours' mean normal, not so in the reference): " << m.new_folds << "\n"
      << "mean vertex-to-reference distance / E_ref: " << m.mean_distance << "\n"
      << "max vertex-to-reference distance / E_ref: " << m.max_distance << "\n"
      << "symmetric Hausdorff (vertex-sampled, AABB both ways) / E_ref: " << m.hausdorff << "\n";

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Quality benchmark of Surface_mesh_fairing (issue 4): configures a Release
+# build with the benchmarks, builds the quality targets, runs the experiments
+# and writes tables (Markdown, CSV) and PNG plots/renders into results/ beside
+# this script. Re-runnable; every input is generated or read, nothing is cached.
+#
+#   run_quality_experiments.sh [extra quality_experiments options, e.g. --only bunny,vase]
+#
+# Environment: BUILD_DIR (default /tmp/build_quality), JOBS (default 1),
+# SMF_DATA (default /work/shared/data/meshes; missing meshes are skipped).
+# Optional tools: gnuplot (plots), xvfb-run + f3d (renders), montage (render sheets).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../../.." && pwd)"
+build="${BUILD_DIR:-/tmp/build_quality}"
+jobs="${JOBS:-1}"
+data="${SMF_DATA:-/work/shared/data/meshes}"
+out="$here/results"
+meshes="$build/quality_meshes"
+start=$(date +%s)
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON > "$build.cmake.log" 2>&1 \
+  || { cat "$build.cmake.log"; exit 1; }
+cmake --build "$build" --target quality_experiments fairing_metrics -j "$jobs"
+bin="$(dirname "$(find "$build" -name quality_experiments -type f -perm -u+x | head -1)")"
+
+mkdir -p "$out" "$meshes"
+rm -f "$meshes/renders.txt" "$meshes"/*.ply
+"$bin/quality_experiments" --out "$out" --meshes "$meshes" --data "$data" "$@" | tee "$out/run.log"
+
+# the CLI on one pair, as a usage example
+if [ -f "$meshes/bunny_0_clean.ply" ]; then
+  "$bin/fairing_metrics" "$meshes/bunny_0_clean.ply" "$meshes/bunny_2_fair20.ply" > "$out/fairing_metrics_bunny_fair20.txt"
+fi
+
+# ------------------------------------------------------------------ plots
+if command -v gnuplot > /dev/null; then
+  term="set terminal pngcairo size 1000,600 font ',11' noenhanced; set datafile separator ','; set key outside right; set grid"
+  if [ -f "$out/saddle_history.csv" ]; then
+    gnuplot -e "$term; set output '$out/saddle_history.png';
+      set title 'Saddle, sigma = 2 E_avg: H_avg and U_avg per iteration (Fig. 5); log scales';
+      set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
+      set logscale y; set logscale y2;
+      plot '$out/saddle_history.csv' every ::1 using 1:3 with lines lw 2 title 'H_avg',
+           '' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'U_avg'"
+  fi
+  for grid in "$out"/*_grid.csv; do
+    [ -f "$grid" ] || continue
+    set_name="$(basename "$grid" _grid.csv)"
+    plots=""
+    while IFS= read -r method; do
+      plots="$plots${plots:+, }'$grid' using 3:(strcol(2) eq '$method' ? \$5 : 1/0) with linespoints lw 2 title '$method'"
+    done < <(tail -n +2 "$grid" | cut -d, -f2 | awk '!seen[$0]++')
+    gnuplot -e "$term; set output '$out/${set_name}_convergence.png';
+      set title '$set_name: mean vertex-to-reference distance against the iteration count';
+      set xlabel 'iterations'; set ylabel 'mean distance / E_avg'; set logscale x; set logscale y;
+      plot $plots"
+  done
+  for ma in "$out"/*_minangle.csv; do
+    [ -f "$ma" ] || continue
+    set_name="$(basename "$ma" _minangle.csv)"
+    n=$(head -1 "$ma" | awk -F, '{print NF}')
+    gnuplot -e "$term; set output '$out/${set_name}_minangle.png';
+      set title '$set_name: minimum angle of the triangles (share per 5 degree bin)';
+      set xlabel 'minimum angle (degrees)'; set ylabel 'share of triangles'; set xrange [0:60];
+      plot for [i=2:$n] '$ma' using 1:i with linespoints lw 2 title columnhead(i)"
+  done
+  for h in "$out"/*_histograms.csv; do
+    [ -f "$h" ] || continue
+    set_name="$(basename "$h" _histograms.csv)"
+    gnuplot -e "$term; set output '$out/${set_name}_histograms.png'; set multiplot layout 1,2 title '$set_name: before / after 20 iterations (Fig. 1; red: E_avg, resp. equilateral area)';
+      set key inside top left; set logscale x; set style fill transparent solid 0.4;
+      set arrow 1 from 1, graph 0 to 1, graph 1 nohead lc rgb 'red' lw 2;
+      set xlabel 'edge length / E_avg'; set ylabel 'edges';
+      plot '$h' using 1:2 with boxes title 'before', '' using 1:3 with boxes title 'after';
+      set xlabel 'triangle area / (sqrt(3)/4 E_avg^2)'; set ylabel 'triangles';
+      plot '$h' using 4:5 with boxes title 'before', '' using 4:6 with boxes title 'after';
+      unset multiplot"
+  done
+else
+  echo "gnuplot not found: no plots" >&2
+fi
+
+# ------------------------------------------------------------------ renders
+if command -v xvfb-run > /dev/null && command -v f3d > /dev/null && [ -f "$meshes/renders.txt" ]; then
+  tiles="$build/quality_renders"
+  rm -rf "$tiles" && mkdir -p "$tiles"
+  while read -r name ply view; do
+    # shellcheck disable=SC2086
+    xvfb-run -a f3d "$ply" $view --output="$tiles/$name.png" --resolution=800,600 > /dev/null 2>&1 \
+      || echo "render of $name failed" >&2
+  done < "$meshes/renders.txt"
+  rm -f "$out"/*_renders.png "$out"/renders/*.png
+  for prefix in $(ls "$tiles" | sed -E 's/_[0-9]_.*//' | sort -u); do
+    if command -v montage > /dev/null; then
+      montage -label '%t' -pointsize 16 "$tiles/${prefix}"_[0-9]_*.png -tile x1 -geometry 560x420+4+4 \
+        "$out/${prefix}_renders.png"
+    else
+      mkdir -p "$out/renders" && cp "$tiles/${prefix}"_[0-9]_*.png "$out/renders/"
+    fi
+  done
+else
+  echo "xvfb-run/f3d not found: no renders" >&2
+fi
+
+# which core the numbers are for (the core changes independently of this harness)
+{
+  echo "core: $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  git -C "$root" status --short -- include 2>/dev/null | sed 's/^/  uncommitted: /'
+  echo "run: $(date -u '+%Y-%m-%d %H:%M UTC'), $(( $(date +%s) - start )) s"
+} > "$out/core_version.txt"
+cat "$out/core_version.txt"
+echo "results in $out"
