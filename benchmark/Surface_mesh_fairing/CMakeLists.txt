@@ -1,5 +1,5 @@
 # Each harness lives in its own folder.
-foreach(dir speed quality)
+foreach(dir speed quality robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

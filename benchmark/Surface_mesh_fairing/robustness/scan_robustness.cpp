@@ -1,0 +1,104 @@
+// Fairs every OFF mesh of a folder (real scans with holes, islands and slivers)
+// with the default parameters and reports, per mesh: whether fair_mesh threw,
+// non-finite coordinates written, faces whose normal turned by 90 degrees or
+// more in one iteration (the flip safety should make this 0), and the counts
+// of the statistics. Exit status 1 if any mesh failed.
+// Usage: scan_robustness [MESH_DIR [ITERATIONS]]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SMF = CGAL::Surface_mesh_fairing;
+
+// Counts, after each iteration, the faces whose normal turned by >= 90 degrees.
+struct Flip_counter : SMF::Fairing_visitor_base
+{
+  std::vector<std::array<std::size_t, 3> > faces;
+  std::vector<SMF::Vector_3d> previous;
+  std::size_t flips = 0;
+
+  void after_iteration(const SMF::Iteration_report& r)
+  {
+    std::vector<SMF::Vector_3d> x(r.number_of_positions());
+    for(std::size_t i = 0; i < x.size(); ++i)
+      x[i] = r.position(i);
+    for(const auto& t : faces)
+    {
+      const SMF::Vector_3d n0 = (previous[t[1]] - previous[t[0]]).cross(previous[t[2]] - previous[t[0]]);
+      const SMF::Vector_3d n1 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+      if(n0.squaredNorm() > 0. && n0.dot(n1) <= 0.)
+        ++flips;
+    }
+    previous.swap(x);
+  }
+};
+
+int main(int argc, char* argv[])
+{
+  const std::string dir = argc > 1 ? argv[1] : SMF_DEFAULT_MESH_DIR;
+  const unsigned int iterations = argc > 2 ? unsigned(std::stoul(argv[2])) : 20u;
+  std::vector<std::filesystem::path> files;
+  if(std::filesystem::is_directory(dir))
+    for(const auto& e : std::filesystem::directory_iterator(dir))
+      if(e.path().extension() == ".off")
+        files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if(files.empty())
+  {
+    std::cerr << "no .off mesh in " << dir << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "| mesh | V | loops | result | non-finite | flips | no root | degenerate | undone |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  for(const auto& f : files)
+  {
+    Mesh m;
+    if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(f.string(), m) || !CGAL::is_triangle_mesh(m))
+    {
+      std::cout << "| " << f.filename().string() << " | | | unreadable | | | | | |\n";
+      continue;
+    }
+    Flip_counter counter;
+    for(auto fd : faces(m))
+    {
+      std::array<std::size_t, 3> t;
+      std::size_t k = 0;
+      for(auto v : vertices_around_face(halfedge(fd, m), m))
+        t[k++] = std::size_t(v);
+      counter.faces.push_back(t);
+    }
+    for(auto v : vertices(m))
+      counter.previous.push_back(SMF::Vector_3d(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+    std::string result = "ok";
+    SMF::Fairing_statistics s;
+    try
+    {
+      s = SMF::fair_mesh(m, SMF::parameters::number_of_iterations(iterations).visitor(std::ref(counter)));
+    }
+    catch(const std::exception& e)
+    {
+      result = std::string("threw: ") + e.what();
+    }
+    std::size_t non_finite = 0;
+    for(auto v : vertices(m))
+      non_finite += !(std::isfinite(m.point(v).x()) && std::isfinite(m.point(v).y()) && std::isfinite(m.point(v).z()));
+    const bool failed = result != "ok" || non_finite > 0 || counter.flips > 0;
+    failures += failed;
+    std::cout << "| " << f.filename().string() << " | " << num_vertices(m) << " | " << s.number_of_boundary_loops
+              << " | " << (failed && result == "ok" ? "FAILED" : result) << " | " << non_finite << " | "
+              << counter.flips << " | " << s.number_of_no_admissible_root_moves << " | "
+              << s.number_of_degenerate_moves << " | " << s.number_of_reverted_moves << " |" << std::endl;
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
