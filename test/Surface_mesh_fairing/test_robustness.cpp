@@ -310,38 +310,11 @@ void equivariance()
 // iteration; without it, the same input does flip faces.
 void flip_safety()
 {
-  struct Flips : SMF::Fairing_visitor_base
-  {
-    const Mesh* mesh = nullptr;
-    std::vector<SMF::Vector_3d> previous;
-    std::size_t flips = 0;
-    void after_iteration(const SMF::Iteration_report& r)
-    {
-      std::vector<SMF::Vector_3d> x(r.number_of_positions());
-      for(std::size_t i = 0; i < x.size(); ++i)
-        x[i] = r.position(i);
-      for(auto f : faces(*mesh))
-      {
-        std::array<std::size_t, 3> t;
-        std::size_t k = 0;
-        for(auto v : vertices_around_face(halfedge(f, *mesh), *mesh))
-          t[k++] = std::size_t(v);
-        const SMF::Vector_3d n0 = (previous[t[1]] - previous[t[0]]).cross(previous[t[2]] - previous[t[0]]);
-        const SMF::Vector_3d n1 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-        if(n0.squaredNorm() > 0. && n0.dot(n1) <= 0.)
-          ++flips;
-      }
-      previous = x;
-    }
-  };
   for(bool safety : {true, false})
   {
     Mesh m = make_sphere(3, 1.);
     add_noise(m, 0.6 * mean_edge_length(m), 12);
-    Flips flips;
-    flips.mesh = &m;
-    for(const Point& p : positions(m))
-      flips.previous.push_back(SMF::Vector_3d(p.x(), p.y(), p.z()));
+    Flip_counter flips(m);
     const auto s = SMF::fair_mesh(
         m, P::number_of_iterations(30).visitor(std::ref(flips)).use_safety_constraints(safety));
     std::cout << "  safety " << safety << ": " << flips.flips << " flips, " << s.number_of_reverted_moves

@@ -4,9 +4,9 @@
 // more in one iteration (the flip safety should make this 0), and the counts
 // of the statistics. Exit status 1 if any mesh failed.
 // Usage: scan_robustness [MESH_DIR [ITERATIONS]]
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <smf_test/meshes.h>
+
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 
 #include <algorithm>
@@ -16,32 +16,8 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef smf_test::Mesh Mesh;
 namespace SMF = CGAL::Surface_mesh_fairing;
-
-// Counts, after each iteration, the faces whose normal turned by >= 90 degrees.
-struct Flip_counter : SMF::Fairing_visitor_base
-{
-  std::vector<std::array<std::size_t, 3> > faces;
-  std::vector<SMF::Vector_3d> previous;
-  std::size_t flips = 0;
-
-  void after_iteration(const SMF::Iteration_report& r)
-  {
-    std::vector<SMF::Vector_3d> x(r.number_of_positions());
-    for(std::size_t i = 0; i < x.size(); ++i)
-      x[i] = r.position(i);
-    for(const auto& t : faces)
-    {
-      const SMF::Vector_3d n0 = (previous[t[1]] - previous[t[0]]).cross(previous[t[2]] - previous[t[0]]);
-      const SMF::Vector_3d n1 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-      if(n0.squaredNorm() > 0. && n0.dot(n1) <= 0.)
-        ++flips;
-    }
-    previous.swap(x);
-  }
-};
 
 int main(int argc, char* argv[])
 {
@@ -69,17 +45,7 @@ int main(int argc, char* argv[])
       std::cout << "| " << f.filename().string() << " | | | unreadable | | | | | |\n";
       continue;
     }
-    Flip_counter counter;
-    for(auto fd : faces(m))
-    {
-      std::array<std::size_t, 3> t;
-      std::size_t k = 0;
-      for(auto v : vertices_around_face(halfedge(fd, m), m))
-        t[k++] = std::size_t(v);
-      counter.faces.push_back(t);
-    }
-    for(auto v : vertices(m))
-      counter.previous.push_back(SMF::Vector_3d(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+    smf_test::Flip_counter counter(m);
     std::string result = "ok";
     SMF::Fairing_statistics s;
     try

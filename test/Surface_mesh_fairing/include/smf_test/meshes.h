@@ -4,6 +4,7 @@
 #define SMF_TEST_MESHES_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -242,6 +243,47 @@ std::vector<Point> positions(const TM& tm)
     p.push_back(get(CGAL::vertex_point, tm, v));
   return p;
 }
+
+/// A visitor that counts, after each iteration, the faces whose normal turned
+/// by 90 degrees or more since the previous one (faces of zero area before
+/// are not counted: they had no orientation).
+struct Flip_counter : CGAL::Surface_mesh_fairing::Fairing_visitor_base
+{
+  typedef CGAL::Surface_mesh_fairing::Vector_3d V3;
+  std::vector<std::array<std::size_t, 3> > faces;
+  std::vector<V3> previous;
+  std::size_t flips = 0;
+
+  template <typename TM>
+  explicit Flip_counter(const TM& tm)
+  {
+    for(auto f : CGAL::faces(tm))
+    {
+      std::array<std::size_t, 3> t;
+      std::size_t k = 0;
+      for(auto v : vertices_around_face(halfedge(f, tm), tm))
+        t[k++] = std::size_t(v);
+      faces.push_back(t);
+    }
+    for(const Point& p : positions(tm))
+      previous.push_back(V3(p.x(), p.y(), p.z()));
+  }
+
+  void after_iteration(const CGAL::Surface_mesh_fairing::Iteration_report& r)
+  {
+    std::vector<V3> x(r.number_of_positions());
+    for(std::size_t i = 0; i < x.size(); ++i)
+      x[i] = r.position(i);
+    for(const auto& t : faces)
+    {
+      const V3 n0 = (previous[t[1]] - previous[t[0]]).cross(previous[t[2]] - previous[t[0]]);
+      const V3 n1 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+      if(n0.squaredNorm() > 0. && n0.dot(n1) <= 0.)
+        ++flips;
+    }
+    previous.swap(x);
+  }
+};
 
 } // namespace smf_test
 
