@@ -306,8 +306,9 @@ void equivariance()
   }
 }
 
-// With the safety (default) no face normal turns by 90 degrees or more in an
-// iteration; without it, the same input does flip faces.
+// With the safety (default) no move folds the surface: no face that agreed
+// with its surroundings turns by 90 degrees or more in an iteration, while
+// faces folded by the noise may flip back. Without it, the same input folds.
 void flip_safety()
 {
   for(bool safety : {true, false})
@@ -317,12 +318,12 @@ void flip_safety()
     Flip_counter flips(m);
     const auto s = SMF::fair_mesh(
         m, P::number_of_iterations(30).visitor(std::ref(flips)).use_safety_constraints(safety));
-    std::cout << "  safety " << safety << ": " << flips.flips << " flips, " << s.number_of_reverted_moves
-              << " moves undone" << std::endl;
+    std::cout << "  safety " << safety << ": " << flips.flips << " flips, " << flips.folds << " of them new folds, "
+              << s.number_of_reverted_moves << " moves undone" << std::endl;
     if(safety)
-      SMF_CHECK(flips.flips == 0 && s.number_of_reverted_moves > 0);
+      SMF_CHECK(flips.folds == 0 && flips.flips > 0 && s.number_of_reverted_moves > 0);
     else
-      SMF_CHECK(flips.flips > 0 && s.number_of_reverted_moves == 0);
+      SMF_CHECK(flips.folds > 0 && s.number_of_reverted_moves == 0);
   }
 }
 

@@ -65,10 +65,11 @@ the vertices by less than \f$ \theta_{mov} \f$ on average (step 10).
   of boundary loops of fewer than 3 vertices never move.
 - No NaN or infinite value is written: such a move is counted as degenerate
   and not made; input with a non-finite coordinate is rejected.
-- No face flips (unless `use_safety_constraints` is `false`): after each
-  sweep, the vertices of a face whose normal turned by 90 degrees or more go
-  back to their previous position, until no face flips. This goes beyond the
-  paper, which does not guard against flips.
+- No move folds the surface (unless `use_safety_constraints` is `false`):
+  after each sweep, the vertices of a face that agreed with its surroundings
+  and whose normal turned by 90 degrees or more go back to their previous
+  position, until no such face is left; faces already folded may unfold.
+  This goes beyond the paper, which does not guard against folds.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
@@ -117,9 +118,11 @@ are written.
     \cgalParamDefault{`Fairing_schedule{1, 1}`: the criteria alternate}
   \cgalParamNEnd
   \cgalParamNBegin{use_safety_constraints}
-    \cgalParamDescription{if `true`, a move that would flip a face (its normal turning by 90 degrees or more,
-      or vanishing, within one iteration) is undone, with the moves of that face's other vertices, until no face
-      flips; the undone moves are counted in the statistics. Faces of zero area in the input are not tested.}
+    \cgalParamDescription{if `true`, no move folds the surface: when a face that agreed with the surface
+      around it (the normals of the rings of its inner vertices) would turn by 90 degrees or more within one
+      iteration, the moves of its inner vertices (of its boundary vertices if none of those moved) are undone,
+      until no such face is left. Faces folded in the input (by noise) may flip back. Undone moves are
+      counted in the statistics.}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -263,13 +263,15 @@ private:
     return t;
   }
 
-  // Safety: a face whose normal at x^{k+1} points against its normal at x^k
-  // (or vanishes) has flipped. Its moved inner vertices go back to x^k; only a
-  // face flipped by boundary vertices alone sends those back, so that the
-  // surface constrains the boundary curves as little as it can (Sec. 4). The
-  // test is repeated until no face flips. Faces of zero area at x^k have no
-  // orientation to keep and are not tested. Ends: a face all of whose
-  // vertices are back is unchanged.
+  // Safety: a move must not fold the surface. A face flips when its normal at
+  // x^{k+1} points against (or loses) its normal at x^k; that is undone only
+  // if the face agreed at x^k with the surface around it (the normals of the
+  // rings of its inner vertices), so that faces folded by noise may flip back.
+  // A flipped face sends its moved inner vertices back to x^k; only a face
+  // flipped by boundary vertices alone sends those back, so that the surface
+  // constrains the boundary curves as little as it can (Sec. 4). The test is
+  // repeated until no face flips. Faces of zero area at x^k have no
+  // orientation to keep. Ends: a face all of whose vertices are back is unchanged.
   std::size_t undo_flips()
   {
     std::size_t reverted = 0;
@@ -282,7 +284,7 @@ private:
           return;
         const Vector_3d n_old = (rc_.x[v[1]] - rc_.x[v[0]]).cross(rc_.x[v[2]] - rc_.x[v[0]]);
         const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
-        if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0.)
+        if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0. || !agrees_with_surface(v, n_old))
           return;
         const bool inner_moved = (moved[0] && rc_.is_inner[v[0]]) || (moved[1] && rc_.is_inner[v[1]]) ||
                                  (moved[2] && rc_.is_inner[v[2]]);
@@ -302,6 +304,38 @@ private:
         return reverted;
       reverted += t.reverted;
     }
+  }
+
+  // Whether the face `v` with normal `n` at x^k lies on the side its
+  // surroundings face: n against the ring normals of its inner vertices, each
+  // oriented like the face where the ring passes through it (a local
+  // orientation: rings need not agree, as in a soup or on a Moebius strip).
+  bool agrees_with_surface(const std::array<Index, 3>& v, const Vector_3d& n) const
+  {
+    Vector_3d around = Vector_3d::Zero();
+    bool any = false;
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index u = v[k], a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+      if(!rc_.is_inner[u])
+        continue;
+      const Ring ring = rc_.ring_of(u, rc_.x);
+      const std::size_t m = ring.size();
+      Vector_3d normal = Vector_3d::Zero();
+      double side = 0.;
+      for(std::size_t i = 0; i < m; ++i)
+      {
+        const std::size_t j = i + 1 == m ? 0 : i + 1;
+        normal += (ring[i] - rc_.x[u]).cross(ring[j] - rc_.x[u]);
+        if(ring.index(i) == a && ring.index(j) == b)
+          side = 1.;  // the triangle (u, ring[i], ring[j]) is the face, same order
+        else if(ring.index(i) == b && ring.index(j) == a)
+          side = -1.;
+      }
+      around += side * normal;
+      any = any || side != 0.;
+    }
+    return !any || n.dot(around) > 0.;
   }
 
   double moved_distance()

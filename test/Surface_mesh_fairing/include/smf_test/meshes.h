@@ -245,28 +245,41 @@ std::vector<Point> positions(const TM& tm)
 }
 
 /// A visitor that counts, after each iteration, the faces whose normal turned
-/// by 90 degrees or more since the previous one (faces of zero area before
-/// are not counted: they had no orientation).
+/// by 90 degrees or more since the previous one (`flips`; faces of zero area
+/// before are not counted), and among them the new folds (`folds`): faces
+/// that agreed before with the surface around them, the sum of the normals of
+/// the faces around their inner vertices.
 struct Flip_counter : CGAL::Surface_mesh_fairing::Fairing_visitor_base
 {
   typedef CGAL::Surface_mesh_fairing::Vector_3d V3;
   std::vector<std::array<std::size_t, 3> > faces;
+  std::vector<std::vector<std::size_t> > faces_around;  // of inner vertices only
   std::vector<V3> previous;
-  std::size_t flips = 0;
+  std::size_t flips = 0, folds = 0;
 
   template <typename TM>
-  explicit Flip_counter(const TM& tm)
+  explicit Flip_counter(const TM& tm) : faces_around(num_vertices(tm))
   {
     for(auto f : CGAL::faces(tm))
     {
       std::array<std::size_t, 3> t;
       std::size_t k = 0;
       for(auto v : vertices_around_face(halfedge(f, tm), tm))
+      {
         t[k++] = std::size_t(v);
+        if(!CGAL::is_border(v, tm))
+          faces_around[std::size_t(v)].push_back(faces.size());
+      }
       faces.push_back(t);
     }
     for(const Point& p : positions(tm))
       previous.push_back(V3(p.x(), p.y(), p.z()));
+  }
+
+  V3 normal(std::size_t f, const std::vector<V3>& x) const
+  {
+    const auto& t = faces[f];
+    return (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
   }
 
   void after_iteration(const CGAL::Surface_mesh_fairing::Iteration_report& r)
@@ -274,12 +287,21 @@ struct Flip_counter : CGAL::Surface_mesh_fairing::Fairing_visitor_base
     std::vector<V3> x(r.number_of_positions());
     for(std::size_t i = 0; i < x.size(); ++i)
       x[i] = r.position(i);
-    for(const auto& t : faces)
+    for(std::size_t f = 0; f < faces.size(); ++f)
     {
-      const V3 n0 = (previous[t[1]] - previous[t[0]]).cross(previous[t[2]] - previous[t[0]]);
-      const V3 n1 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-      if(n0.squaredNorm() > 0. && n0.dot(n1) <= 0.)
-        ++flips;
+      const V3 n0 = normal(f, previous), n1 = normal(f, x);
+      if(!(n0.squaredNorm() > 0.) || n0.dot(n1) > 0.)
+        continue;
+      ++flips;
+      V3 around = V3::Zero();
+      bool any = false;
+      for(std::size_t v : faces[f])
+        for(std::size_t g : faces_around[v])
+        {
+          around += normal(g, previous);
+          any = true;
+        }
+      folds += !any || n0.dot(around) > 0.;
     }
     previous.swap(x);
   }
