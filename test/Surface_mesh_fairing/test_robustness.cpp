@@ -210,6 +210,9 @@ std::vector<Case> cases()
          return m;
        },
        Outcome::RUNS, nullptr},
+      {"a coordinate near the largest double (1e308)",
+       [] { return make_mesh({Point(0, 0, 0), Point(1e308, 0, 0), Point(0, 1, 0)}, {{0, 1, 2}}); }, Outcome::RUNS,
+       nullptr},
       {"extreme noise (folded triangles)",
        [] {
          Mesh m = make_sphere(2, 1.);

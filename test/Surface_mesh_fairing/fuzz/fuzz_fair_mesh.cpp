@@ -24,6 +24,10 @@
 // With SMF_FUZZ_STRICT=1 in the environment it also aborts when a call on a
 // finite triangle mesh with valid parameters throws, or returns non-finite
 // statistics (not part of the hard contract, useful to explore).
+// SMF_FUZZ_VERBOSE=1 prints the canonical OFF and the outcome of each call.
+//
+// Reproduce a finding: fuzz_fair_mesh FILE (runs it once). Seeds: corpus/
+// (make_corpus.py); known findings: crashes/ (see crashes/README.md).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF.h>
@@ -365,6 +369,7 @@ struct Checking_visitor
   std::vector<std::uint8_t> fixed;
   std::size_t k_max = 0;
   std::size_t calls = 0;
+  std::string non_finite_report;  // the first non-finite position reported, if any
 
   void after_iteration(const SMF::Iteration_report& r)
   {
@@ -375,14 +380,15 @@ struct Checking_visitor
     FUZZ_CHECK(x.size() == input.size());
     for(std::size_t i = 0; i < input.size(); ++i)
     {
-      if(!x[i].allFinite())
+      if(!x[i].allFinite() && non_finite_report.empty())
       {
+        // Reported after the call, so that a non-finite mesh is reported first.
         std::ostringstream os;
         os.precision(17);
         os << "iteration " << r.iteration << " reports a non-finite position of vertex " << i << ": (" << x[i][0]
            << ", " << x[i][1] << ", " << x[i][2] << "), input (" << input[i][0] << ", " << input[i][1] << ", "
            << input[i][2] << ")" << (fixed[i] ? ", a fixed vertex" : "");
-        fail(os.str());
+        non_finite_report = os.str();
       }
       // A report may rescale positions by a power of two: exact except for
       // subnormal coordinates, which are not checked.
@@ -449,6 +455,8 @@ Outcome run_guarded(const F& call, SMF::Fairing_statistics& stats)
 
 void check_statistics(const SMF::Fairing_statistics& s, const Parameters& p, const Checking_visitor& v)
 {
+  if(!v.non_finite_report.empty())
+    fail(v.non_finite_report);
   FUZZ_CHECK(s.number_of_iterations <= p.k_max);
   FUZZ_CHECK(v.calls == s.number_of_iterations);
   if(strict_mode())
@@ -534,6 +542,8 @@ void fuzz_mesh(const std::string& off, const Parameters& p)
                     {
                       if(!(after == before))
                         fail("fair_mesh threw and the mesh changed");
+                      if(!visitor.non_finite_report.empty())
+                        fail(visitor.non_finite_report);
                       if(strict_mode() && must_return)
                         fail("fair_mesh threw on a finite triangle mesh with valid parameters");
                       return;
@@ -547,7 +557,13 @@ void fuzz_mesh(const std::string& off, const Parameters& p)
                     {
                       const Point& x = m.point(v);
                       if(!finite(x))
-                        fail("fair_mesh wrote a non-finite coordinate");
+                      {
+                        std::ostringstream os;
+                        os.precision(17);
+                        os << "fair_mesh wrote a non-finite coordinate: vertex " << i << " (" << x << "), input ("
+                           << visitor.input[i].transpose() << ")";
+                        fail(os.str());
+                      }
                       if(visitor.fixed[i])
                         FUZZ_CHECK(bits(x.x()) == bits(visitor.input[i][0]) && bits(x.y()) == bits(visitor.input[i][1])
                                    && bits(x.z()) == bits(visitor.input[i][2]));
@@ -626,6 +642,8 @@ void fuzz_soup(const std::string& off, const Parameters& p)
                     {
                       if(!same_bits(points, before))
                         fail("fair_triangle_soup threw and the points changed");
+                      if(!visitor.non_finite_report.empty())
+                        fail(visitor.non_finite_report);
                       if(strict_mode() && must_return)
                         fail("fair_triangle_soup threw on a finite manifold soup with valid parameters");
                       return;
@@ -635,7 +653,13 @@ void fuzz_soup(const std::string& off, const Parameters& p)
                     for(std::size_t i = 0; i < points.size(); ++i)
                     {
                       if(!finite(points[i]))
-                        fail("fair_triangle_soup wrote a non-finite coordinate");
+                      {
+                        std::ostringstream os;
+                        os.precision(17);
+                        os << "fair_triangle_soup wrote a non-finite coordinate: point " << i << " (" << points[i]
+                           << "), input (" << before[i] << ")";
+                        fail(os.str());
+                      }
                       if(visitor.fixed[i])
                         FUZZ_CHECK(bits(points[i].x()) == bits(before[i].x()) && bits(points[i].y()) == bits(before[i].y())
                                    && bits(points[i].z()) == bits(before[i].z()));

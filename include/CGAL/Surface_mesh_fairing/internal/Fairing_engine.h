@@ -18,6 +18,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -57,6 +58,7 @@ public:
       S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
       slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
       revert_(settings.prevent_flips ? rc.number_of_vertices() : 0),
+      largest_coordinate_(std::numeric_limits<double>::max() / rc.scale),
       executor_(std::max({rc.number_of_vertices(), rc.loop.size(), rc.triangles.size()}))
   {
     for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
@@ -193,12 +195,14 @@ private:
     return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (1)
   }
 
-  // Writes x^{k+1}_v. A kept vertex, or a move to a non-finite position
-  // (possible with a user's traits, counted as degenerate), keeps x^k_v.
+  // Writes x^{k+1}_v. A kept vertex keeps x^k_v, and so does a move to a
+  // position that is not finite or would not be once back in mesh units
+  // (possible with a user's traits, or coordinates near the largest double):
+  // it counts as degenerate.
   void record(Index v, const Move_result& r, Sweep_tally& t)
   {
     Move_status status = r.status;
-    if(status == Move_status::MOVED && !r.position.allFinite())
+    if(status == Move_status::MOVED && !(r.position.cwiseAbs().maxCoeff() <= largest_coordinate_))
       status = Move_status::DEGENERATE;
     switch(status)
     {
@@ -372,6 +376,7 @@ private:
   std::vector<Vector_3d> y_;          // x^{k+1}
   std::vector<Index> slot_prev_, slot_next_;
   std::vector<std::atomic<std::uint8_t> > revert_;  // set by any of a vertex's faces
+  double largest_coordinate_;  // in engine units, so that scale times it is finite
   Sweep_executor<ConcurrencyTag> executor_;
 };
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -98,6 +99,7 @@ inline void normalize_positions(Ring_complex& rc)
   int exponent = 0;
   if(largest > 0.)
     std::frexp(largest, &exponent);
+  exponent = std::min(exponent, std::numeric_limits<double>::max_exponent - 1);  // 2^1024 is inf
   rc.scale = std::ldexp(1., exponent);
   for(Vector_3d& p : rc.x)
     for(int c = 0; c < 3; ++c)

@@ -74,10 +74,13 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
                               default_curvature_diffusion_rate);
   s.lambda_u = choose_parameter(get_parameter(np, fairing_np::irregularity_diffusion_rate),
                                 default_irregularity_diffusion_rate);
+  // theta_mov in engine units: an absolute one is divided by the scale, a
+  // relative one multiplies E_avg, which is in engine units already.
   const double relative_theta = choose_parameter(
       get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
-  s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move),
-                                 relative_theta * mean_edge_length * scale) / scale;
+  s.theta_mov = relative_theta * mean_edge_length;
+  if(!CGAL::parameters::is_default_parameter<NamedParameters, fairing_np::minimal_average_move_t>::value)
+    s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.) / scale;
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
   s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
   check_settings(s);
