@@ -8,19 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash .ci/install_dependencies.sh
-# clang and its sanitizer/fuzzer runtimes, which the base set does not hold.
-packages=(clang libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# clang and its sanitizer/fuzzer runtimes, besides the base set.
+bash .ci/install_dependencies.sh clang libclang-rt-14-dev
 
 build="${SMF_ASAN_BUILD_DIR:-build-asan}"
 fuzz_seconds="${SMF_FUZZ_SECONDS:-60}"
