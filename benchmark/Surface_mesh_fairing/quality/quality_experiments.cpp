@@ -311,7 +311,7 @@ std::string csv_row(const std::string& set, const Row& r)
 {
   const Metrics& m = r.m;
   std::ostringstream os;
-  os << std::setprecision(8) << set << "," << r.method << ",\"" << r.setting << "\"," << r.iterations << ","
+  os << std::setprecision(8) << set << ",\"" << r.method << "\",\"" << r.setting << "\",\"" << r.iterations << "\","
      << r.seconds << "," << m.mean_distance << "," << m.max_distance << "," << m.hausdorff << ","
      << m.normal_error_deg << "," << m.volume_ratio << "," << m.area_ratio << "," << m.boundary_length_ratio << ","
      << m.edge_cv << "," << m.thin_share << "," << m.flipped_faces << "," << m.flipped_boundary_faces << "," << m.new_folds << "," << m.K_agreement << ","
@@ -334,7 +334,7 @@ void write_table(const std::string& set, const std::string& title, const std::st
 
 struct Target
 {
-  std::string set, target, value, threshold;
+  std::string set, config, target, value, threshold;
   bool met;
 };
 
@@ -342,15 +342,25 @@ void write_targets(const std::string& set, const std::vector<Target>& t)
 {
   std::ofstream os(opt.out + "/" + set + ".targets.csv");
   for(const Target& x : t)
-    os << x.set << "\t" << x.target << "\t" << x.value << "\t" << x.threshold << "\t" << (x.met ? "met" : "MISSED")
+    os << x.set << "\t" << x.config << "\t" << x.target << "\t" << x.value << "\t" << x.threshold << "\t" << (x.met ? "met" : "MISSED")
        << "\n";
 }
 
 // The checks of issue 4 on the primary fair_mesh row; `peers` are the peers at their best count.
 std::vector<Target> check_targets(const std::string& set, const Row& fairrow, const Row& input,
-                                  const std::vector<Row>& peers)
+                                  const std::vector<Row>& peers, const std::string& config = "package defaults")
 {
   std::vector<Target> t;
+  struct Adder
+  {
+    std::vector<Target>& t;
+    std::string config;
+    void push_back(Target x)
+    {
+      x.config = config;
+      t.push_back(x);
+    }
+  } add{t, config};
   const Metrics& m = fairrow.m;
   const std::string who = fairrow.method + " " + fairrow.iterations;
   if(!peers.empty())
@@ -362,33 +372,33 @@ std::vector<Target> check_targets(const std::string& set, const Row& fairrow, co
       if(p.m.mean_distance < bd->m.mean_distance) bd = &p;
       if(p.m.normal_error_deg < bn->m.normal_error_deg) bn = &p;
     }
-    t.push_back({set, "mean vertex-to-surface distance below every peer's best (" + who + ")",
+    add.push_back({set, "", "mean vertex-to-surface distance below every peer's best (" + who + ")",
                  fixed(m.mean_distance, 4) + " E", "< " + fixed(bd->m.mean_distance, 4) + " E (" + bd->method + " " +
                      bd->iterations + ")",
                  m.mean_distance < bd->m.mean_distance});
-    t.push_back({set, "normal error within 10 % of the best peer", fixed(m.normal_error_deg, 2) + "°",
+    add.push_back({set, "", "normal error within 10 % of the best peer", fixed(m.normal_error_deg, 2) + "°",
                  "≤ " + fixed(1.1 * bn->m.normal_error_deg, 2) + "° (1.1 × " + bn->method + " " + bn->iterations + ")",
                  m.normal_error_deg <= 1.1 * bn->m.normal_error_deg});
   }
   if(m.closed)
-    t.push_back({set, "volume change (vs reference)", fixed(100. * (m.volume_ratio - 1.), 3) + " %", "|Δ| < 0.1 %",
+    add.push_back({set, "", "volume change (vs reference)", fixed(100. * (m.volume_ratio - 1.), 3) + " %", "abs(Δ) < 0.1 %",
                  std::abs(m.volume_ratio - 1.) < 1e-3});
   else
-    t.push_back({set, "area change (vs reference)", fixed(100. * (m.area_ratio - 1.), 3) + " %", "|Δ| < 1 %",
+    add.push_back({set, "", "area change (vs reference)", fixed(100. * (m.area_ratio - 1.), 3) + " %", "abs(Δ) < 1 %",
                  std::abs(m.area_ratio - 1.) < 1e-2});
-  t.push_back({set, "edge-length CV better than the input", fixed(m.edge_cv, 3),
+  add.push_back({set, "", "edge-length CV better than the input", fixed(m.edge_cv, 3),
                "< " + fixed(input.m.edge_cv, 3) + " (input; reference " + fixed(m.edge_cv_reference, 3) + ")",
                m.edge_cv < input.m.edge_cv});
-  t.push_back({set, "share of triangles < 20° better than the input", fixed(100. * m.thin_share, 1) + " %",
+  add.push_back({set, "", "share of triangles < 20° better than the input", fixed(100. * m.thin_share, 1) + " %",
                "< " + fixed(100. * input.m.thin_share, 1) + " % (input; reference " +
                    fixed(100. * m.thin_share_reference, 1) + " %)",
                m.thin_share < input.m.thin_share});
-  t.push_back({set, "no flipped face (normal · reference normal < 0)",
+  add.push_back({set, "", "no flipped face (normal · reference normal < 0)",
                std::to_string(m.flipped_faces) + " (" + std::to_string(m.flipped_boundary_faces) + " at the boundary)",
                "0 (input " + std::to_string(input.m.flipped_faces) + ")", m.flipped_faces == 0});
-  t.push_back({set, "no new fold (face against its neighbours' mean normal; information)",
+  add.push_back({set, "", "no new fold (face against its neighbours' mean normal; information)",
                std::to_string(m.new_folds), "0 (input " + std::to_string(input.m.new_folds) + ")", m.new_folds == 0});
-  t.push_back({set, "shape-class agreement at salient vertices", fixed(m.shape_agreement, 3),
+  add.push_back({set, "", "shape-class agreement at salient vertices", fixed(m.shape_agreement, 3),
                "≥ 0.95 (K " + fixed(m.K_agreement, 3) + " / " + std::to_string(m.K_salient) + ", H " +
                    fixed(m.H_agreement, 3) + " / " + std::to_string(m.H_salient) + ")",
                m.shape_agreement >= 0.95});
@@ -511,6 +521,7 @@ struct Set_spec
 struct Set_result
 {
   Mesh noisy;
+  Mesh unsafe;  // fair_mesh at the primary count with use_safety_constraints(false)
   std::map<unsigned int, Fair_result> fair;
   Row input_row;
 };
@@ -552,6 +563,17 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
     rows.push_back(r);
     if(k == s.primary) primary_row = r;
     res.fair.emplace(k, std::move(fr));
+  }
+  // the primary count without the core's flip undo (the paper as printed)
+  Row unsafe_row;
+  {
+    Fair_setting off;
+    off.safety = 0;
+    Fair_result fr = fair(res.noisy, s.primary, off);
+    unsafe_row = Row{"fair_mesh, use_safety_constraints(false)", off.label(), std::to_string(s.primary), fr.seconds,
+                     ref.evaluate(flat_like(conn, fr.mesh))};
+    rows.push_back(unsafe_row);
+    res.unsafe = std::move(fr.mesh);
   }
   // fair_mesh over a grid of counts too (its own best count, for information)
   {
@@ -619,11 +641,15 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
   for(const Row& r : peer_rows) cols.push_back({r.method, r.m});
   write_min_angle_csv(opt.out + "/" + s.name + "_minangle.csv", cols, ref_row.m);
 
-  write_targets(s.name, check_targets(s.title, primary_row, res.input_row, peer_rows));
+  std::vector<Target> targets = check_targets(s.title, primary_row, res.input_row, peer_rows);
+  for(const Target& x : check_targets(s.title, unsafe_row, res.input_row, peer_rows, "use_safety_constraints(false)"))
+    targets.push_back(x);
+  write_targets(s.name, targets);
 
   save_for_render(s.clean, s.name + "_0_clean", s.view);
   save_for_render(res.noisy, s.name + "_1_noisy", s.view);
   save_for_render(res.fair.at(s.primary).mesh, s.name + "_2_fair" + std::to_string(s.primary), s.view);
+  save_for_render(res.unsafe, s.name + "_2_fair" + std::to_string(s.primary) + "_no_safety", s.view);
   std::string peer_stem = overall_best_name;
   std::replace(peer_stem.begin(), peer_stem.end(), ' ', '_');
   save_for_render(overall_best, s.name + "_3_best_peer_" + peer_stem, s.view);
@@ -664,13 +690,22 @@ void saddle(std::ostream& md)
   Set_result r = denoising_set(s, md);
 
   // Fig. 5: H_avg and U_avg against the iteration, one long run.
-  Fair_result hist = fair(r.noisy, 600, Fair_setting(), true);
+  Fair_setting off;
+  off.safety = 0;
+  const Fair_result hist = fair(r.noisy, 600, Fair_setting(), true), hist_off = fair(r.noisy, 600, off, true);
   {
     std::ofstream os(opt.out + "/saddle_history.csv");
-    os << "iteration,criterion,H_avg,U_avg,average_move\n";
-    for(const auto& h : hist.history)
+    os << "iteration,criterion,H_avg,U_avg,average_move,H_avg_no_safety,U_avg_no_safety,average_move_no_safety\n";
+    for(std::size_t i = 0; i < hist.history.size(); ++i)
+    {
+      const auto& h = hist.history[i];
       os << h.iteration << "," << (h.criterion == SMF::Fairing_criterion::CURVATURE ? "H" : "U") << ","
-         << h.H_avg << "," << h.U_avg << "," << h.average_move << "\n";
+         << h.H_avg << "," << h.U_avg << "," << h.average_move;
+      if(i < hist_off.history.size())
+        os << "," << hist_off.history[i].H_avg << "," << hist_off.history[i].U_avg << ","
+           << hist_off.history[i].average_move;
+      os << "\n";
+    }
   }
   // qualitative shape at the centre: total angle defect of the disc r < 0.3
   const Flat_mesh conn = smf_quality::flatten(s.clean);
@@ -685,6 +720,8 @@ void saddle(std::ostream& md)
   for(const auto& f : r.fair)
     md << "| fair_mesh " << f.first << " it | "
        << fixed(smf_quality::total_angle_defect(flat_like(conn, f.second.mesh), centre), 4) << " |\n";
+  md << "| fair_mesh 150 it, use_safety_constraints(false) | "
+     << fixed(smf_quality::total_angle_defect(flat_like(conn, r.unsafe), centre), 4) << " |\n";
   md << "\nH_avg, U_avg per iteration: saddle_history.csv, plot saddle_history.png.\n\n";
   save_for_render(r.fair.at(600).mesh, "saddle_4_fair600", s.view);
 }
@@ -716,10 +753,26 @@ void vase(std::ostream& md)
       {"A + N(E/2) (seed 12)", "", "—", 0., ref_clean.evaluate(flat_like(conn, noisy2))},
       {"B = fair_mesh(A + N(E/2), 50)", "", "50", B.seconds, ref_clean.evaluate(flat_like(conn, B.mesh))},
   };
-  std::vector<Row> rowsA = {
+  std::vector<Row> rowsA{
       {"A + N(E/2) vs A", "", "—", 0., ref_A.evaluate(flat_like(conn, noisy2))},
       {"B vs A", "", "50", B.seconds, ref_A.evaluate(flat_like(conn, B.mesh))},
   };
+  {
+    Fair_setting off;
+    off.safety = 0;
+    const Fair_result A0 = fair(r.noisy, 100, off);
+    Mesh noisy2b = A0.mesh;
+    smf_test::add_noise(noisy2b, 0.5 * E, 12);
+    const Fair_result B0 = fair(noisy2b, 50, off);
+    const Reference ref_A0(flat_like(conn, A0.mesh));
+    rows.push_back({"A' = same as A, use_safety_constraints(false)", "", "100", A0.seconds,
+                    ref_clean.evaluate(flat_like(conn, A0.mesh))});
+    rows.push_back({"B' = same as B, use_safety_constraints(false)", "", "50", B0.seconds,
+                    ref_clean.evaluate(flat_like(conn, B0.mesh))});
+    rowsA.push_back({"B' vs A' (use_safety_constraints(false))", "", "50", B0.seconds,
+                     ref_A0.evaluate(flat_like(conn, B0.mesh))});
+    save_for_render(B0.mesh, "vase_6_B_no_safety", s.view);
+  }
   write_table("vase_stability", "Vase stability (Fig. 6): against the clean vase", "", rows, md);
   write_table("vase_stability_vs_A", "Vase stability (Fig. 6): B against A (distances / E_avg of A)",
               "How close the second fairing B comes back to the first result A.", rowsA, md);
@@ -808,6 +861,11 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
   Fair_result fr = fair(in, k);
   rows.push_back({"fair_mesh", Fair_setting().label(), std::to_string(k), fr.seconds,
                   ref.evaluate(flat_like(conn, fr.mesh))});
+  Fair_setting off;
+  off.safety = 0;
+  const Fair_result unsafe = fair(in, k, off);
+  rows.push_back({"fair_mesh, use_safety_constraints(false)", off.label(), std::to_string(k), unsafe.seconds,
+                  ref.evaluate(flat_like(conn, unsafe.mesh))});
   for(std::size_t i = 1; i < counts.size(); ++i)
   {
     const Fair_result more = fair(in, counts[i]);
@@ -821,6 +879,7 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
        << ", degenerate: " << fr.stats.number_of_degenerate_moves << ".";
   write_table(name, title, note.str(), rows, md);
   std::vector<Target> t = check_targets(title, rows[1], rows[0], {});
+  for(const Target& x : check_targets(title, rows[2], rows[0], {}, "use_safety_constraints(false)")) t.push_back(x);
   write_targets(name, t);
   save_for_render(in, name + "_0_input", view);
   save_for_render(fr.mesh, name + "_1_fair" + std::to_string(k), view);
@@ -876,7 +935,9 @@ void diagnosis(std::ostream& md)
 {
   md << "### Diagnosis: schedule, λ, λu, iterations, step-4 guards (public parameters only)\n\n"
         "Same noisy inputs (and seeds) as above; `clean` runs fair the clean mesh itself (drift of the method). "
-        "{nH,nU}: curvature iterations then irregularity iterations per cycle. Guards are "
+        "{nH,nU}: curvature iterations then irregularity iterations per cycle. `default` rows use the package's "
+        "defaults; every {nH,nU}, λ, λu and guard variant runs with use_safety_constraints(false), i.e. the "
+        "paper's algorithm as printed (compare with the use_safety_constraints(false) rows). Guards are "
         "smf_quality::Guarded_curvature_traits passed as `curvature_traits` (diagnosis only, see its header).\n\n";
   struct Case
   {
@@ -916,6 +977,7 @@ void diagnosis(std::ostream& md)
   };
   auto sched = [](std::size_t h, std::size_t u, double l = paper_lambda, double lu = paper_lambda_u) {
     Fair_setting s;
+    s.safety = 0;  // the paper as printed, so that the variants compare the method itself
     s.lambda = l;
     s.lambda_u = lu;
     s.has_schedule = true;
@@ -925,6 +987,7 @@ void diagnosis(std::ostream& md)
   };
   auto guard = [](smf_quality::Guard g, double f) {
     Fair_setting s;
+    s.safety = 0;
     s.has_guard = true;
     s.guard = g;
     s.guard_fraction = f;
@@ -1039,9 +1102,13 @@ void merge()
     if(file_exists(f)) sum << slurp(f) << "\n";
   }
   std::ofstream tg(opt.out + "/targets.md");
-  tg << "# Targets at the paper's parameters (λ = 0.1, λu = 0.01)\n\n| set | target | value | threshold | result |\n"
-        "|---|---|---|---|---|\n";
+  tg << "# Targets at the paper's parameters (λ = 0.1, λu = 0.01)\n\n"
+        "`package defaults`: everything else at the package's defaults (whatever the core sets, e.g. its flip "
+        "safety); `use_safety_constraints(false)`: the same without the core's flip undo, i.e. the paper's "
+        "algorithm as printed.\n\n| set | configuration | target | value | threshold | result |\n"
+        "|---|---|---|---|---|---|\n";
   std::size_t met = 0, missed = 0;
+  std::map<std::string, std::pair<std::size_t, std::size_t> > by_config;
   for(const std::string& n :
       {"saddle", "vase", "bunny", "horse", "open_scan", "face_scan", "rangescan", "nicolo_scan", "dragon50k"})
   {
@@ -1053,16 +1120,21 @@ void merge()
       std::string cell;
       tg << "|";
       bool last_met = false;
-      while(std::getline(ls, cell, '\t'))
+      std::string config;
+      for(int c = 0; std::getline(ls, cell, '\t'); ++c)
       {
         tg << " " << cell << " |";
         last_met = cell == "met";
+        if(c == 1) config = cell;
       }
       tg << "\n";
       (last_met ? met : missed)++;
+      (last_met ? by_config[config].first : by_config[config].second)++;
     }
   }
-  tg << "\n" << met << " met, " << missed << " missed.\n";
+  tg << "\n" << met << " met, " << missed << " missed";
+  for(const auto& c : by_config) tg << "; " << c.first << ": " << c.second.first << " met, " << c.second.second << " missed";
+  tg << ".\n";
 }
 
 } // namespace

@@ -43,7 +43,9 @@ if command -v gnuplot > /dev/null; then
       set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
       set logscale y; set logscale y2;
       plot '$out/saddle_history.csv' every ::1 using 1:3 with lines lw 2 title 'H_avg',
-           '' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'U_avg'"
+           '' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'U_avg',
+           '' every ::1 using 1:6 with lines lw 1 dt 2 title 'H_avg, no safety',
+           '' every ::1 using 1:7 axes x1y2 with lines lw 1 dt 2 title 'U_avg, no safety'"
   fi
   for grid in "$out"/*_grid.csv; do
     [ -f "$grid" ] || continue
@@ -91,11 +93,10 @@ if command -v xvfb-run > /dev/null && command -v f3d > /dev/null && [ -f "$meshe
     xvfb-run -a f3d "$ply" $view --output="$tiles/$name.png" --resolution=800,600 > /dev/null 2>&1 \
       || echo "render of $name failed" >&2
   done < "$meshes/renders.txt"
-  rm -f "$out"/*_renders.png "$out"/renders/*.png
   for prefix in $(ls "$tiles" | sed -E 's/_[0-9]_.*//' | sort -u); do
     if command -v montage > /dev/null; then
-      montage -label '%t' -pointsize 16 "$tiles/${prefix}"_[0-9]_*.png -tile x1 -geometry 560x420+4+4 \
-        "$out/${prefix}_renders.png"
+      montage -label '%t' -pointsize 14 "$tiles/${prefix}"_[0-9]_*.png -tile x1 -geometry 400x300+3+3 \
+        -colorspace Gray -depth 8 "$out/${prefix}_renders.png"
     else
       mkdir -p "$out/renders" && cp "$tiles/${prefix}"_[0-9]_*.png "$out/renders/"
     fi
