@@ -14,6 +14,8 @@ add_executable(quality_experiments quality_experiments.cpp)
 target_include_directories(quality_experiments PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/../../../test/Surface_mesh_fairing/include)
 target_link_libraries(quality_experiments PRIVATE Surface_mesh_fairing smf_quality_metrics)
+target_compile_definitions(quality_experiments PRIVATE
+                           SMF_DEFAULT_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 if(TARGET OpenMeshCore AND TARGET OpenMeshTools)
   message(STATUS "quality_experiments: OpenMesh peers enabled")
   target_compile_definitions(quality_experiments PRIVATE SMF_QUALITY_WITH_OPENMESH _USE_MATH_DEFINES)

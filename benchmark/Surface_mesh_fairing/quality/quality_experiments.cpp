@@ -46,7 +46,7 @@ struct Options
 {
   std::string out = "results";
   std::string meshes = "quality_meshes";
-  std::string data = "/work/shared/data/meshes";
+  std::string data = SMF_DEFAULT_MESH_DIR;  // ../shared/data/meshes beside the repository
   std::set<std::string> only;
   bool selected(const std::string& name) const { return only.empty() || only.count(name) > 0; }
 } opt;

@@ -7,7 +7,7 @@
 #   run_quality_experiments.sh [extra quality_experiments options, e.g. --only bunny,vase]
 #
 # Environment: BUILD_DIR (default /tmp/build_quality), JOBS (default 1),
-# SMF_DATA (default /work/shared/data/meshes; missing meshes are skipped).
+# SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped).
 # Optional tools: gnuplot (plots), xvfb-run + f3d (renders), montage (render sheets).
 set -euo pipefail
 
@@ -15,7 +15,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
 build="${BUILD_DIR:-/tmp/build_quality}"
 jobs="${JOBS:-1}"
-data="${SMF_DATA:-/work/shared/data/meshes}"
+data="${SMF_DATA:-$(cd "$(dirname "$0")/../../.." && pwd)/../shared/data/meshes}"
 out="$here/results"
 meshes="$build/quality_meshes"
 start=$(date +%s)
