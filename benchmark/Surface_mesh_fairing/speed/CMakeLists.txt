@@ -2,9 +2,13 @@
 # smoothers (issue 3). Built only with -DSMF_BUILD_BENCHMARKS=ON.
 # Full run: benchmark/Surface_mesh_fairing/speed/run_speed_benchmark.sh
 
-option(SMF_SPEED_BENCHMARK_PARALLEL
-       "Also time CGAL::Parallel_tag rows (needs fair_mesh() to take a concurrency tag, and TBB)" OFF)
-set(SMF_SHARED_MESH_DIR "/work/shared/data/meshes" CACHE PATH
+if(TARGET CGAL::TBB_support)
+  set(_smf_parallel_default ON)
+else()
+  set(_smf_parallel_default OFF)
+endif()
+option(SMF_SPEED_BENCHMARK_PARALLEL "Also time CGAL::Parallel_tag rows (needs TBB)" ${_smf_parallel_default})
+set(SMF_SHARED_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH
     "Folder with horse_cyberware.off and igea_cyberware.off (used only when present)")
 
 add_executable(fairing_speed_benchmark fairing_speed_benchmark.cpp)

@@ -64,12 +64,9 @@
 #include <vector>
 
 // ---------------------------------------------------------------------------
-// Concurrency switch. Today only the sequential path is timed. When fair_mesh()
-// takes a concurrency tag (issue 3, engine part), configure with
-// -DSMF_SPEED_BENCHMARK_PARALLEL=ON (or set the macro to 1 here) and adapt the
-// single line marked TODO(parallel engine) in call_fair_mesh(): every mesh then
-// also gets the CGAL::Parallel_tag rows (floor, Taubin, fair_mesh) with
-// --threads threads (default 2).
+// Concurrency switch: with -DSMF_SPEED_BENCHMARK_PARALLEL=ON (the default
+// when TBB is found) every mesh also gets the CGAL::Parallel_tag rows (floor,
+// Taubin, fair_mesh) with --threads threads (default 2).
 #ifndef SMF_SPEED_BENCHMARK_PARALLEL
 #define SMF_SPEED_BENCHMARK_PARALLEL 0
 #endif
@@ -78,7 +75,7 @@
 #endif
 
 #ifndef SMF_SHARED_MESH_DIR
-#define SMF_SHARED_MESH_DIR "/work/shared/data/meshes"
+#define SMF_SHARED_MESH_DIR "../shared/data/meshes"
 #endif
 
 namespace SMF = CGAL::Surface_mesh_fairing;
@@ -446,7 +443,7 @@ std::vector<Mesh_case> mesh_cases(const Options& o, std::vector<std::string>& sk
       }
       Mesh_case c;
       c.name = f.first;
-      c.description = std::string("real scan ") + f.first + ".off (closed; /work/shared/data/README.md)";
+      c.description = std::string("real scan ") + f.first + ".off (closed; shared/data/README.md)";
       c.expected_vertices = f.second;
       c.make = [file] { return read_mesh(file); };
       cases.push_back(c);
@@ -476,12 +473,15 @@ struct Method_row
   unsigned reps = 0;
   double ms = std::numeric_limits<double>::quiet_NaN();      // median wall time
   double cpu_ms = std::numeric_limits<double>::quiet_NaN();  // median CPU time (all threads)
+  double best_ms = std::numeric_limits<double>::quiet_NaN(); // fastest wall time
   std::string note;
 
   void set(const Samples& s)
   {
     ms = median(s.wall);
     cpu_ms = median(s.cpu);
+    if(!s.wall.empty())
+      best_ms = *std::min_element(s.wall.begin(), s.wall.end());
   }
 };
 
@@ -535,7 +535,7 @@ std::string serialize(const Case_result& c)
      << "load_average\t" << c.load_average << "\n";
   for(const Method_row& r : c.rows)
     os << "row\t" << r.id << "\t" << r.method << "\t" << r.tag << "\t" << r.threads << "\t" << r.reps
-       << "\t" << r.ms << "\t" << r.cpu_ms << "\t" << r.note << "\n";
+       << "\t" << r.ms << "\t" << r.cpu_ms << "\t" << r.best_ms << "\t" << r.note << "\n";
   return os.str();
 }
 
@@ -575,7 +575,7 @@ Case_result deserialize(const std::string& text)
     else if(k == "mesh_bytes") c.mesh_bytes = to_double(v);
     else if(k == "load_ms") c.load_ms = to_double(v);
     else if(k == "load_average") c.load_average = to_double(v);
-    else if(k == "row" && f.size() >= 8)
+    else if(k == "row" && f.size() >= 9)
     {
       Method_row r;
       r.id = f[1];
@@ -585,7 +585,8 @@ Case_result deserialize(const std::string& text)
       r.reps = unsigned(std::stoul(f[5]));
       r.ms = to_double(f[6]);
       r.cpu_ms = to_double(f[7]);
-      r.note = f.size() > 8 ? f[8] : "";
+      r.best_ms = to_double(f[8]);
+      r.note = f.size() > 9 ? f[9] : "";
       c.rows.push_back(r);
     }
   }
@@ -762,26 +763,11 @@ struct Timing_visitor
   }
 };
 
-template <typename T>
-struct dependent_false : std::false_type {};
-
 /// fair_mesh() with the concurrency tag of the row.
 template <typename ConcurrencyTag, typename NamedParameters>
 SMF::Fairing_statistics call_fair_mesh(Mesh& m, const NamedParameters& np)
 {
-  if constexpr(std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value)
-    return SMF::fair_mesh(m, np);
-  else
-  {
-#if SMF_SPEED_BENCHMARK_PARALLEL
-    // TODO(parallel engine): the one line to adapt to the engine's API, e.g.
-    // SMF::fair_mesh<ConcurrencyTag>(m, np) or a concurrency named parameter.
-    return SMF::fair_mesh<ConcurrencyTag>(m, np);
-#else
-    static_assert(dependent_false<ConcurrencyTag>::value, "parallel rows are disabled");
-    return SMF::Fairing_statistics();
-#endif
-  }
+  return SMF::fair_mesh<ConcurrencyTag>(m, np);
 }
 
 const char* criterion_id(const SMF::Fairing_schedule& s)
@@ -805,7 +791,7 @@ Method_row time_fair_visitor(const Mesh& original, const SMF::Fairing_schedule& 
               schedule, SMF::parameters::number_of_iterations(k).visitor(std::ref(vis))));
   const Stamp t0 = Stamp::now();
   const SMF::Fairing_statistics stats = call_fair_mesh<ConcurrencyTag>(m, np);
-  const double total = Stamp::now().wall - t0.wall;
+  const Stamp t_end = Stamp::now();
   check(stats.number_of_iterations == k && vis.stamps.size() == k, "fair_mesh ran every iteration");
   check(all_finite(m), "fair_mesh output finite");
   Samples dt;
@@ -823,8 +809,9 @@ Method_row time_fair_visitor(const Mesh& original, const SMF::Fairing_schedule& 
        << "}, " << k << " iterations in one call, median of iterations 2.." << k
        << "; a non-default visitor also fills the report's other average";
   row.note = note.str();
+  // The first stamp holds extraction + iteration 1, the end holds the write-back.
   if(one_time_ms != nullptr)
-    *one_time_ms = total - double(k) * row.ms;
+    *one_time_ms = (vis.stamps.front().wall - t0.wall) + (t_end.wall - vis.stamps.back().wall) - row.ms;
   return row;
 }
 
@@ -864,13 +851,14 @@ Method_row time_fair_difference(const Mesh& original, const SMF::Fairing_schedul
   row.threads = threads;
   row.reps = reps;
   row.set(d);
+  row.best_ms = std::numeric_limits<double>::quiet_NaN();  // the smallest difference means nothing
   const bool below_noise = !(row.ms > 0.) || !(row.cpu_ms > 0.);
   std::ostringstream note;
   note << "(T(" << 1 + K << " it.) - T(1 it.)) / " << K << ", whole calls after a warm-up call, median of " << reps << " pairs";
   if(below_noise)
   {
     note << "; difference below the noise (" << fmt(row.ms) << " ms wall, " << fmt(row.cpu_ms) << " ms CPU), not reported";
-    row.ms = row.cpu_ms = std::numeric_limits<double>::quiet_NaN();
+    row.ms = row.cpu_ms = row.best_ms = std::numeric_limits<double>::quiet_NaN();
   }
   row.note = note.str();
   return row;
@@ -1137,7 +1125,7 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
     std::ofstream csv(csv_path);
     csv.precision(6);
     csv << "mesh,description,series,vertices,faces,boundary_loops,method_id,method,concurrency,threads,reps,"
-           "ms_per_iteration,cpu_ms_per_iteration,ns_per_vertex,ratio_to_floor,ratio_to_fair_curvature,note,"
+           "ms_per_iteration,cpu_ms_per_iteration,best_ms_per_iteration,ns_per_vertex,ratio_to_floor,ratio_to_fair_curvature,note,"
            "fair_one_time_ms,fair_extra_heap_peak_bytes_per_vertex,fair_extra_heap_visitor_bytes_per_vertex,"
            "mesh_heap_bytes_per_vertex,peak_rss_mib,load_average_at_start\n";
     for(const Case_result& c : results)
@@ -1149,7 +1137,7 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
         auto num = [&](double x) { return std::isfinite(x) ? std::to_string(x) : std::string(); };
         csv << c.name << ",\"" << c.description << "\"," << c.in_series << "," << c.V << "," << c.F << ","
             << c.boundary_loops << "," << r.id << ",\"" << r.method << "\"," << r.tag << "," << r.threads
-            << "," << r.reps << "," << num(r.ms) << "," << num(r.cpu_ms) << "," << num(per_vertex_ns(c, r)) << ","
+            << "," << r.reps << "," << num(r.ms) << "," << num(r.cpu_ms) << "," << num(r.best_ms) << "," << num(per_vertex_ns(c, r)) << ","
             << num(fl ? r.ms / fl->ms : NAN) << "," << num(fc ? r.ms / fc->ms : NAN) << ",\"" << r.note
             << "\"," << num(c.fair_setup_ms) << "," << num(c.heap_peak_bytes / double(c.V)) << ","
             << num(c.heap_visitor_bytes / double(c.V)) << "," << num(c.mesh_bytes / double(c.V)) << ","
@@ -1187,7 +1175,7 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
      << "× floor and × fair curv. are the ratios to the floor and to the visitor-timed fair_mesh curvature "
      << "iteration of the same mesh and concurrency, all from wall times. CPU ms is the median CPU time of the process "
      << "(all threads) over the same runs: for a sequential row, CPU ms well below ms/iter means the "
-     << "process was preempted (the machine is shared).\n\n";
+     << "process was preempted (the machine is shared); best ms is the fastest run (not given for the default-visitor rows, which are differences).\n\n";
 
   md << "## Meshes and memory\n\n";
   md << "| mesh | description | V | F | boundary loops | reps | fair_mesh one-time ms | extra heap B/V (peak, operator new) | extra heap B/V (in visitor, mallinfo2) | mesh heap B/V | peak RSS MiB | load avg at start |\n";
@@ -1201,8 +1189,8 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
   md << "\n";
 
   md << "## Time per iteration\n\n";
-  md << "| mesh | V | method | conc. | ms/iter | CPU ms | ns/V | × floor | × fair curv. | note |\n";
-  md << "|---|--:|---|---|--:|--:|--:|--:|--:|---|\n";
+  md << "| mesh | V | method | conc. | ms/iter | CPU ms | best ms | ns/V | × floor | × fair curv. | note |\n";
+  md << "|---|--:|---|---|--:|--:|--:|--:|--:|--:|---|\n";
   for(const Case_result& c : results)
     for(const Method_row& r : c.rows)
     {
@@ -1210,7 +1198,7 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
       const Method_row* fc = c.reference("fair_curvature", r.tag);
       md << "| " << c.name << " | " << with_thousands(c.V) << " | " << r.method << " | " << r.tag
          << (r.tag == "par" ? " ×" + std::to_string(r.threads) : std::string()) << " | " << fmt(r.ms) << " | "
-         << fmt(r.cpu_ms) << " | " << fmt(per_vertex_ns(c, r)) << " | " << fmt(fl ? r.ms / fl->ms : NAN) << " | "
+         << fmt(r.cpu_ms) << " | " << fmt(r.best_ms) << " | " << fmt(per_vertex_ns(c, r)) << " | " << fmt(fl ? r.ms / fl->ms : NAN) << " | "
          << fmt(fc ? r.ms / fc->ms : NAN) << " | " << r.note << " |\n";
     }
   md << "\n";
@@ -1341,8 +1329,8 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
         "copies, K = 2 max(reps, 2), after one warm-up call, median over reps pairs (alternating which call "
         "runs first): the per-iteration cost of the plain call, noisier than the visitor rows because the "
         "one-time extraction is in both calls.\n"
-     << "- **fair_mesh one-time ms**: total time of the visitor-timed curvature call minus (1+reps) × its "
-        "iteration time: extraction, checks, copies, write-back.\n"
+     << "- **fair_mesh one-time ms**: in the visitor-timed curvature call, (first stamp − call start) + "
+        "(call end − last stamp) − the median iteration: extraction, checks, copies, write-back.\n"
      << "- **floor**: one Jacobi uniform-Laplacian pass (y = x/2 + mean(neighbours)/2) over CSR arrays "
         "(uint32 neighbour lists, double[3] positions), every vertex, no branches besides the ring loop.\n"
      << "- **Taubin**: λ = 0.5 then μ = −0.53, uniform weights, written on Surface_mesh with "
@@ -1418,10 +1406,23 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
   write_dat(series_path, true);
   write_dat(meshes_path, false);
 
+  double x_lo = 1e3, x_hi = 1e6;
+  if(!results.empty())
+  {
+    std::size_t vmin = results.front().V, vmax = results.front().V;
+    for(const Case_result& c : results)
+    {
+      vmin = std::min(vmin, c.V);
+      vmax = std::max(vmax, c.V);
+    }
+    x_lo = double(vmin) / 1.4;
+    x_hi = double(vmax) * 1.8;
+  }
   auto write_gp = [&](const char* terminal) {
     std::ofstream gp(gp_path);
     gp << "set terminal " << terminal << " size 1100,900\n"
-       << "set output '" << fs::absolute(png_path).string() << "'\n"
+       << "set output '" << png_path.filename().string() << "'\n"
+       << "set xrange [" << x_lo << ":" << x_hi << "]\n"
        << "set title 'One iteration per vertex (lines: generated patch series; filled dots: other meshes)'\n"
        << "set xlabel 'number of vertices'\nset ylabel 'ns per vertex per iteration'\n"
        << "set logscale xy\nset grid\nset key outside below left Left reverse maxrows 5\nset datafile missing 'NaN'\n"
@@ -1436,9 +1437,9 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
       std::replace(title.begin(), title.end(), '\'', ' ');
       const std::string style = std::string("lc rgb '") + colours[i % 12] + "' lw 2 dt "
                               + std::to_string(1 + i / 12);
-      gp << "  '" << fs::absolute(series_path).string() << "' using 1:" << i + 2 << " with linespoints " << style
+      gp << "  '" << series_path.filename().string() << "' using 1:" << i + 2 << " with linespoints " << style
          << " pt 6 title '" << title << "', \\\n"
-         << "  '" << fs::absolute(meshes_path).string() << "' using 1:" << i + 2 << " with points " << style
+         << "  '" << meshes_path.filename().string() << "' using 1:" << i + 2 << " with points " << style
          << " pt 7 ps 1.3 notitle, \\\n";
     }
     // Name the other meshes next to their fair_mesh curvature point (column of "fair_curvature_seq").
@@ -1446,11 +1447,13 @@ void write_outputs(const std::vector<Case_result>& results, const std::vector<st
     for(std::size_t i = 0; i < columns.size(); ++i)
       if(columns[i].first == "fair_curvature_seq")
         label_column = i + 2;
-    gp << "  '" << fs::absolute(meshes_path).string() << "' using 1:" << label_column << ":" << columns.size() + 2
+    gp << "  '" << meshes_path.filename().string() << "' using 1:" << label_column << ":" << columns.size() + 2
        << " with labels left offset 1,0 font ',9' notitle\n";
   };
   write_gp("pngcairo");
-  const std::string cmd = "gnuplot '" + fs::absolute(gp_path).string() + "' 2>/dev/null";
+  // Paths in the script are relative to the output directory (the files can be moved together).
+  const std::string cmd = "cd '" + fs::absolute(o.out_dir).string() + "' && gnuplot '" + gp_path.filename().string()
+                        + "' 2>/dev/null";
   if(std::system(cmd.c_str()) != 0)
   {
     write_gp("png");
