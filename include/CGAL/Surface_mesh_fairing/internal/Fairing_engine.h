@@ -64,8 +64,8 @@ public:
     for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
       for(Index j = rc.loop_begin[l]; j < rc.loop_begin[l + 1]; ++j)
       {
-        slot_prev_[j] = j == rc.loop_begin[l] ? rc.loop_begin[l + 1] - 1 : j - 1;
-        slot_next_[j] = j + 1 == rc.loop_begin[l + 1] ? rc.loop_begin[l] : j + 1;
+        slot_prev_[j] = rc.prev_slot(j, Index(l));
+        slot_next_[j] = rc.next_slot(j, Index(l));
       }
   }
 
