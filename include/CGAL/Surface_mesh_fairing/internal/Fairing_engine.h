@@ -146,6 +146,17 @@ private:
 
   static double sign(double a) { return a < 0. ? -1. : 1.; }
 
+  // Twice the area vector of the fan of inner vertex v, oriented by its ring.
+  Vector_3d ring_normal(Index v) const
+  {
+    const Ring ring = rc_.ring_of(v, rc_.x);
+    const Vector_3d& x = rc_.x[v];
+    Vector_3d normal = Vector_3d::Zero();
+    for(std::size_t i = 0, n = ring.size(); i < n; ++i)
+      normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
+    return normal;
+  }
+
   // Step 3 of Alg. 2 with the coupling of Sec. 4: H_bar averages the signed
   // curvatures of the inner, non-degenerate neighbours. A neighbour's flow is
   // transferred to x by comparing both flows with the normal of x's own ring
@@ -154,10 +165,7 @@ private:
   double surface_target(Index v) const
   {
     const Ring ring = rc_.ring_of(v, rc_.x);
-    const Vector_3d& x = rc_.x[v];
-    Vector_3d normal = Vector_3d::Zero();
-    for(std::size_t i = 0, n = ring.size(); i < n; ++i)
-      normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
+    const Vector_3d normal = ring_normal(v);
     const Vector_3d& Hv = S_[v].flow();
     const double H = Hv.norm();
     const double side = sign(Hv.dot(normal));
@@ -325,18 +333,17 @@ private:
         continue;
       const Ring ring = rc_.ring_of(u, rc_.x);
       const std::size_t m = ring.size();
-      Vector_3d normal = Vector_3d::Zero();
       double side = 0.;
       for(std::size_t i = 0; i < m; ++i)
       {
         const std::size_t j = i + 1 == m ? 0 : i + 1;
-        normal += (ring[i] - rc_.x[u]).cross(ring[j] - rc_.x[u]);
         if(ring.index(i) == a && ring.index(j) == b)
           side = 1.;  // the triangle (u, ring[i], ring[j]) is the face, same order
         else if(ring.index(i) == b && ring.index(j) == a)
           side = -1.;
       }
-      around += side * normal;
+      if(side != 0.)
+        around += side * ring_normal(u);
       any = any || side != 0.;
     }
     return !any || n.dot(around) > 0.;
