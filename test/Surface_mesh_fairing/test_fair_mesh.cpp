@@ -18,17 +18,6 @@ namespace SMF = CGAL::Surface_mesh_fairing;
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace P = SMF::parameters;
 
-double rms_sphere_distance(const Mesh& m, double r)
-{
-  double sum = 0.;
-  for(const Point& p : positions(m))
-  {
-    const double e = std::sqrt((p - CGAL::ORIGIN).squared_length()) - r;
-    sum += e * e;
-  }
-  return std::sqrt(sum / double(num_vertices(m)));
-}
-
 // Faces whose normal points towards the centre of a star-shaped closed mesh.
 std::size_t inward_faces(const Mesh& m)
 {

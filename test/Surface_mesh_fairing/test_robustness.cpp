@@ -312,8 +312,13 @@ void equivariance()
 // With the safety (default) no move folds the surface: no face that agreed
 // with its surroundings turns by 90 degrees or more in an iteration, while
 // faces folded by the noise may flip back. Without it, the same input folds.
+// The safety shortens moves before it undoes them, so that it does not keep
+// the noise: the result stays about as close to the sphere as without it
+// (undoing at once, its first version, left it 2.5 times as far on the
+// saddle of the quality benchmark).
 void flip_safety()
 {
+  double error[2] = {0., 0.};
   for(bool safety : {true, false})
   {
     Mesh m = make_sphere(3, 1.);
@@ -321,13 +326,16 @@ void flip_safety()
     Flip_counter flips(m);
     const auto s = SMF::fair_mesh(
         m, P::number_of_iterations(30).visitor(std::ref(flips)).use_safety_constraints(safety));
+    error[safety] = rms_sphere_distance(m, 1.);
     std::cout << "  safety " << safety << ": " << flips.flips << " flips, " << flips.folds << " of them new folds, "
-              << s.number_of_reverted_moves << " moves undone" << std::endl;
+              << s.number_of_shortened_moves << " moves shortened, " << s.number_of_reverted_moves
+              << " undone, RMS |r - 1| " << error[safety] << std::endl;
     if(safety)
-      SMF_CHECK(flips.folds == 0 && flips.flips > 0 && s.number_of_reverted_moves > 0);
+      SMF_CHECK(flips.folds == 0 && flips.flips > 0 && s.number_of_shortened_moves > 0);
     else
-      SMF_CHECK(flips.folds > 0 && s.number_of_reverted_moves == 0);
+      SMF_CHECK(flips.folds > 0 && s.number_of_shortened_moves == 0 && s.number_of_reverted_moves == 0);
   }
+  SMF_CHECK(error[1] <= 1.1 * error[0]);
 }
 
 int main()

@@ -57,6 +57,18 @@ struct Umbrella_curvature_traits
   }
 };
 
+// Moves every vertex to centroid + factor (x - centroid): a negative factor
+// pushes it through the plane of its ring, folding its faces.
+struct Through_curvature_traits : Umbrella_curvature_traits
+{
+  double factor;
+  explicit Through_curvature_traits(double f) : factor(f) {}
+  SMF::Move_result surface_move(const V3&, const Estimate& e, double) const
+  {
+    return SMF::Move_result::moved(e.centroid + factor * e.flow_);
+  }
+};
+
 // An irregularity that lifts every vertex along +z by lambda_u times its
 // distance to its first ring neighbour (a length, so that the model is
 // equivariant under scaling, as the concept asks).
@@ -142,8 +154,40 @@ void user_irregularity_traits_are_used()
   }
 }
 
+// The flip safety halves a move that would fold a face, up to three times,
+// then undoes it. The octahedron's apex (0, 0, 1) alone moves, to height
+// z = f over its ring's centroid, f the traits' factor; its face towards
+// (1,0,0), (0,1,0) has normal (z, z, 1), which turns by 90 degrees or more
+// from (1, 1, 1) when z <= -0.5. Halving maps z to (z + 1) / 2: -1.5 -> -0.25
+// (one halving); -19 -> -9 -> -4 -> -1.5, still folding after three: undone.
+void safety_shortens_then_undoes_folding_moves()
+{
+  for(const double factor : {-1.5, -19.})
+  {
+    Mesh m = make_octahedron(1.);
+    const Mesh::Vertex_index apex(4);  // (0, 0, 1)
+    auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
+    put(constrained, apex, false);
+    const auto s = SMF::fair_mesh(m, P::curvature_traits(Through_curvature_traits(factor),
+                                                         P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
+    const bool undone = factor < -4.;
+    std::cout << "  factor " << factor << ": apex z " << m.point(apex).z() << ", " << s.number_of_shortened_moves
+              << " shortened, " << s.number_of_reverted_moves << " undone" << std::endl;
+    SMF_CHECK(s.number_of_shortened_moves == (undone ? 0u : 1u) && s.number_of_reverted_moves == (undone ? 1u : 0u));
+    SMF_CHECK_NEAR(m.point(apex).z(), undone ? 1. : -0.25, 1e-15);
+    Mesh unguarded = make_octahedron(1.);
+    auto c2 = unguarded.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
+    put(c2, apex, false);
+    SMF::fair_mesh(unguarded, P::curvature_traits(Through_curvature_traits(factor),
+                                                  P::number_of_iterations(1).vertex_is_constrained_map(c2))
+                                  .use_safety_constraints(false));
+    SMF_CHECK_NEAR(unguarded.point(apex).z(), factor, 1e-15);
+  }
+}
+
 int main()
 {
   return run_tests({{"user curvature traits are used", user_curvature_traits_are_used},
+                    {"the safety shortens, then undoes, folding moves", safety_shortens_then_undoes_folding_moves},
                     {"user irregularity traits are used", user_irregularity_traits_are_used}});
 }

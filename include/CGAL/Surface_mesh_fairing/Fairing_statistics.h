@@ -87,9 +87,12 @@ struct Fairing_statistics
   std::size_t number_of_no_admissible_root_moves = 0;
   /// Vertex moves skipped because the neighbourhood was degenerate.
   std::size_t number_of_degenerate_moves = 0;
-  /// Vertex moves undone because they would have flipped a face
-  /// (only with `use_safety_constraints`, the default).
+  /// Vertex moves undone because even an eighth of them would have folded a
+  /// face (only with `use_safety_constraints`, the default).
   std::size_t number_of_reverted_moves = 0;
+  /// Vertex moves halved (once to three times) so as not to fold a face
+  /// (only with `use_safety_constraints`, the default).
+  std::size_t number_of_shortened_moves = 0;
   /// Inner vertices moved by Alg. 2.
   std::size_t number_of_moving_inner_vertices = 0;
   /// Boundary vertices moved by Alg. 1.
@@ -115,7 +118,8 @@ inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
             << "boundary loops: " << s.number_of_boundary_loops << "\n"
             << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
             << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n"
-            << "moves undone to keep faces from flipping: " << s.number_of_reverted_moves << "\n";
+            << "moves undone to keep faces from folding: " << s.number_of_reverted_moves << "\n"
+            << "moves shortened to keep faces from folding: " << s.number_of_shortened_moves << "\n";
 }
 
 } // namespace Surface_mesh_fairing

@@ -67,9 +67,10 @@ the vertices by less than \f$ \theta_{mov} \f$ on average (step 10).
   and not made; input with a non-finite coordinate is rejected.
 - No move folds the surface (unless `use_safety_constraints` is `false`):
   after each sweep, the vertices of a face that agreed with its surroundings
-  and whose normal turned by 90 degrees or more go back to their previous
-  position, until no such face is left; faces already folded may unfold.
-  This goes beyond the paper, which does not guard against folds.
+  and whose normal turned by 90 degrees or more go half-way back to their
+  previous position; a move halved three times is undone. This repeats until
+  no such face is left; faces already folded may unfold. This goes beyond the
+  paper, which does not guard against folds.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
@@ -120,11 +121,14 @@ are written.
   \cgalParamNBegin{use_safety_constraints}
     \cgalParamDescription{if `true`, no move folds the surface: when a face that agreed with the surface
       around it (the normals of the rings of its inner vertices) would turn by 90 degrees or more within one
-      iteration, the moves of its inner vertices (of its boundary vertices if none of those moved) are undone,
-      until no such face is left. Faces folded in the input (by noise) may flip back. Undone moves are
-      counted in the statistics. It costs about 40 % more time per iteration. Under heavy noise
-      (\f$ \sigma \gtrsim 0.5 E_{avg} \f$, a folded input) the surroundings are noise too and the safety
-      keeps folds the paper's algorithm removes: pass `false` there, as the paper's experiments ran.}
+      iteration, the moves of its inner vertices (of its boundary vertices if none of those moved) are
+      halved, and a move halved three times (to an eighth) is undone, until no such face is left. Faces
+      folded in the input (by noise) may flip back. Shortened and undone moves are counted in the
+      statistics. Shortening rather than undoing keeps noisy regions moving: on the quality benchmark the
+      result stays within a few percent of the paper's (`false`) under noise up to
+      \f$ \sigma = 2 E_{avg} \f$, with fewer flipped faces on real scans. It costs time: 20 iterations on
+      bunny00 took 13 % longer at \f$ \sigma = E_{avg}/5 \f$, 71 % at \f$ \sigma = E_{avg} \f$, 30 % on a
+      raw range scan. Pass `false` for the paper's algorithm as printed.}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

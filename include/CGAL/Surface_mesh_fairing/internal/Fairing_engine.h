@@ -18,6 +18,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -35,6 +36,9 @@ struct Engine_settings
   Fairing_schedule schedule;
   bool prevent_flips = true;
 };
+
+/// How often the safety halves a move that folds a face before undoing it.
+constexpr std::uint8_t max_move_halvings = 3;
 
 /// Jacobi sweeps: every quantity of iteration k is read from the positions
 /// x^k and the new positions are written to a second buffer, so the result
@@ -57,7 +61,8 @@ public:
     : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
       S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
       slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
-      revert_(settings.prevent_flips ? rc.number_of_vertices() : 0),
+      marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
+      halvings_(marked_.size()),
       largest_coordinate_(std::numeric_limits<double>::max() / rc.scale),
       executor_(std::max({rc.number_of_vertices(), rc.loop.size(), rc.triangles.size()}))
   {
@@ -98,7 +103,11 @@ public:
       Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
                                                                        : irregularity_iteration(report);
       if(settings_.prevent_flips)
-        t.reverted = undo_flips();
+      {
+        const Sweep_tally safety = shorten_folding_moves();
+        t.reverted = safety.reverted;
+        t.shortened = safety.shortened;
+      }
       const double average_move = mean(moved_distance());
       rc_.x.swap(y_);
       report.average_move = average_move * scale;
@@ -112,6 +121,7 @@ public:
       stats.number_of_no_admissible_root_moves += t.no_root;
       stats.number_of_degenerate_moves += t.degenerate;
       stats.number_of_reverted_moves += t.reverted;
+      stats.number_of_shortened_moves += t.shortened;
       visitor_.after_iteration(report);
       if(average_move < settings_.theta_mov)  // step 10
       {
@@ -275,47 +285,62 @@ private:
     return t;
   }
 
-  // Safety: a move must not fold the surface. A face flips when its normal at
-  // x^{k+1} points against (or loses) its normal at x^k; that is undone only
-  // if the face agreed at x^k with the surface around it (the normals of the
-  // rings of its inner vertices), so that faces folded by noise may flip back.
-  // A flipped face sends its moved inner vertices back to x^k; only a face
-  // flipped by boundary vertices alone sends those back, so that the surface
-  // constrains the boundary curves as little as it can (Sec. 4). The test is
-  // repeated until no face flips. Faces of zero area at x^k have no
-  // orientation to keep. Ends: a face all of whose vertices are back is unchanged.
-  std::size_t undo_flips()
+  // Safety: a move must not fold the surface. A face folds when its normal at
+  // x^{k+1} points against (or loses) its normal at x^k while it agreed at x^k
+  // with the surface around it (the normals of the rings of its inner
+  // vertices); faces folded by noise may flip back. A folding face sends its
+  // moved inner vertices half-way back to x^k (its boundary vertices if none
+  // of those moved, so that the surface constrains the boundary curves as
+  // little as it can, Sec. 4); a move halved max_move_halvings times is
+  // undone. Repeated until no face folds. Halving, not undoing at once, keeps
+  // the vertices of a noisy region moving: undone moves left them where the
+  // noise had put them (benchmark/.../quality/results/diagnosis.md). Faces of
+  // zero area at x^k have no orientation to keep.
+  Sweep_tally shorten_folding_moves()
   {
-    std::size_t reverted = 0;
+    std::fill(halvings_.begin(), halvings_.end(), std::uint8_t(0));
     for(;;)
     {
-      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) {
-        const std::array<Index, 3>& v = rc_.triangles[f];
-        const bool moved[3] = {y_[v[0]] != rc_.x[v[0]], y_[v[1]] != rc_.x[v[1]], y_[v[2]] != rc_.x[v[2]]};
-        if(!moved[0] && !moved[1] && !moved[2])
+      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_folding(rc_.triangles[f]); });
+      const std::size_t halved = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
+        if(!marked_[v].load(std::memory_order_relaxed))
           return;
-        const Vector_3d n_old = (rc_.x[v[1]] - rc_.x[v[0]]).cross(rc_.x[v[2]] - rc_.x[v[0]]);
-        const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
-        if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0. || !agrees_with_surface(v, n_old))
-          return;
-        const bool inner_moved = (moved[0] && rc_.is_inner[v[0]]) || (moved[1] && rc_.is_inner[v[1]]) ||
-                                 (moved[2] && rc_.is_inner[v[2]]);
-        for(int i = 0; i < 3; ++i)
-          if(moved[i] && (rc_.is_inner[v[i]] || !inner_moved))
-            revert_[v[i]].store(1, std::memory_order_relaxed);
-      });
-      const Sweep_tally t = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-        if(revert_[v].load(std::memory_order_relaxed))
-        {
-          revert_[v].store(0, std::memory_order_relaxed);
-          y_[v] = rc_.x[v];
-          ++s.reverted;
-        }
-      });
-      if(t.reverted == 0)
-        return reverted;
-      reverted += t.reverted;
+        marked_[v].store(0, std::memory_order_relaxed);
+        ++s.shortened;
+        y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
+      }).shortened;
+      if(halved == 0)
+        return count_shortened_moves();
     }
+  }
+
+  void mark_if_folding(const std::array<Index, 3>& v)
+  {
+    const bool moved[3] = {y_[v[0]] != rc_.x[v[0]], y_[v[1]] != rc_.x[v[1]], y_[v[2]] != rc_.x[v[2]]};
+    if(!moved[0] && !moved[1] && !moved[2])
+      return;
+    const Vector_3d n_old = (rc_.x[v[1]] - rc_.x[v[0]]).cross(rc_.x[v[2]] - rc_.x[v[0]]);
+    const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
+    if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0. || !agrees_with_surface(v, n_old))
+      return;
+    const bool inner_moved = (moved[0] && rc_.is_inner[v[0]]) || (moved[1] && rc_.is_inner[v[1]]) ||
+                             (moved[2] && rc_.is_inner[v[2]]);
+    for(int i = 0; i < 3; ++i)
+      if(moved[i] && (rc_.is_inner[v[i]] || !inner_moved))
+        marked_[v[i]].store(1, std::memory_order_relaxed);
+  }
+
+  // Of the moves the safety touched, those it undid and those it shortened.
+  Sweep_tally count_shortened_moves()
+  {
+    return executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
+      if(halvings_[v] == 0)
+        return;
+      if(halvings_[v] > max_move_halvings)
+        ++s.reverted;
+      else
+        ++s.shortened;
+    });
   }
 
   // Whether the face `v` with normal `n` at x^k lies on the side its
@@ -382,7 +407,8 @@ private:
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> y_;          // x^{k+1}
   std::vector<Index> slot_prev_, slot_next_;
-  std::vector<std::atomic<std::uint8_t> > revert_;  // set by any of a vertex's faces
+  std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces
+  std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration
   double largest_coordinate_;  // in engine units, so that scale times it is finite
   Sweep_executor<ConcurrencyTag> executor_;
 };

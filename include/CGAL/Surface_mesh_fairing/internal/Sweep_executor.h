@@ -32,12 +32,13 @@ struct Sweep_tally
   double U = 0.;                // sum of irregularity magnitudes
   std::size_t no_root = 0;      // vertices kept: no admissible root
   std::size_t degenerate = 0;   // vertices kept: degenerate neighbourhood
-  std::size_t reverted = 0;     // moves undone: they would have flipped a face
+  std::size_t reverted = 0;     // moves undone: they would have folded a face
+  std::size_t shortened = 0;    // moves shortened so as not to fold a face
 
   Sweep_tally& operator+=(const Sweep_tally& o)
   {
     move += o.move; H += o.H; U += o.U; no_root += o.no_root; degenerate += o.degenerate;
-    reverted += o.reverted;
+    reverted += o.reverted; shortened += o.shortened;
     return *this;
   }
 };

@@ -244,6 +244,18 @@ std::vector<Point> positions(const TM& tm)
   return p;
 }
 
+// RMS distance of the vertices to the sphere of radius r about the origin.
+inline double rms_sphere_distance(const Mesh& m, double r)
+{
+  double sum = 0.;
+  for(const Point& p : positions(m))
+  {
+    const double e = std::sqrt((p - CGAL::ORIGIN).squared_length()) - r;
+    sum += e * e;
+  }
+  return std::sqrt(sum / double(num_vertices(m)));
+}
+
 /// A visitor that counts, after each iteration, the faces whose normal turned
 /// by 90 degrees or more since the previous one (`flips`; faces of zero area
 /// before are not counted), and among them the new folds (`folds`): faces
