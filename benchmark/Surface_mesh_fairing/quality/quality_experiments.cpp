@@ -193,6 +193,28 @@ Fair_result fair(const Mesh& input, unsigned int k, const Fair_setting& s = Fair
   return r;
 }
 
+// The parameter options of the manual (section "Choosing parameters"): for
+// noisy input at the paper's iteration counts, and for the regularity of
+// clean scans. Safety and schedule stay the package defaults.
+struct Documented_option
+{
+  std::string name;
+  Fair_setting setting;
+};
+Documented_option noise_option()
+{
+  Fair_setting s;
+  s.lambda = 0.3;
+  s.lambda_u = 0.1;
+  return {"option for noise (λ=0.3, λu=0.1)", s};
+}
+Documented_option regularity_option()
+{
+  Fair_setting s;
+  s.lambda_u = 0.1;
+  return {"option for regularity (λu=0.1)", s};
+}
+
 // Diagnosis of a proposal for the engine, through the public API only: one
 // iteration per call, criteria alternating as the schedule {1,1} (a call with
 // {1,0}, then one with {0,1}), use_safety_constraints(false), and after each
@@ -253,9 +275,9 @@ Fair_result fair_emulated_fold_guard(const Mesh& input, unsigned int k, const Fa
 }
 
 template <typename S>
-auto undone_impl(const S& s, int) -> decltype(s.number_of_reverted_moves, std::string())
+auto undone_impl(const S& s, int) -> decltype(s.number_of_shortened_moves, std::string())
 {
-  return std::to_string(s.number_of_reverted_moves);
+  return std::to_string(s.number_of_shortened_moves) + " / " + std::to_string(s.number_of_reverted_moves);
 }
 template <typename S>
 std::string undone_impl(const S&, long)
@@ -264,7 +286,7 @@ std::string undone_impl(const S&, long)
 }
 std::string undone_moves(const Fair_result& r)
 {
-  return r.emulated_undone ? std::to_string(r.emulated_undone) : undone_impl(r.stats, 0);
+  return r.emulated_undone ? "0 / " + std::to_string(r.emulated_undone) : undone_impl(r.stats, 0);
 }
 
 Flat_mesh flat_like(const Flat_mesh& connectivity, const Mesh& m)
@@ -394,7 +416,8 @@ std::vector<Target> check_targets(const std::string& set, const Row& fairrow, co
                    fixed(100. * m.thin_share_reference, 1) + " %)",
                m.thin_share < input.m.thin_share});
   add.push_back({set, "", "no flipped face (normal · reference normal < 0)",
-               std::to_string(m.flipped_faces) + " (" + std::to_string(m.flipped_boundary_faces) + " at the boundary)",
+               std::to_string(m.flipped_faces) + " (" + std::to_string(m.flipped_boundary_faces) + " at the boundary, " +
+                   std::to_string(m.flipped_creased_faces) + " at creases of the reference)",
                "0 (input " + std::to_string(input.m.flipped_faces) + ")", m.flipped_faces == 0});
   add.push_back({set, "", "no new fold (face against its neighbours' mean normal; information)",
                std::to_string(m.new_folds), "0 (input " + std::to_string(input.m.new_folds) + ")", m.new_folds == 0});
@@ -575,6 +598,11 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
     rows.push_back(unsafe_row);
     res.unsafe = std::move(fr.mesh);
   }
+  const Documented_option option = noise_option();
+  const Fair_result option_result = fair(res.noisy, s.primary, option.setting);
+  const Row option_row{"fair_mesh, " + option.name, option.setting.label(), std::to_string(s.primary),
+                       option_result.seconds, ref.evaluate(flat_like(conn, option_result.mesh))};
+  rows.push_back(option_row);
   // fair_mesh over a grid of counts too (its own best count, for information)
   {
     Grid_point best{0, 0., Metrics()};
@@ -643,6 +671,8 @@ Set_result denoising_set(const Set_spec& s, std::ostream& md)
 
   std::vector<Target> targets = check_targets(s.title, primary_row, res.input_row, peer_rows);
   for(const Target& x : check_targets(s.title, unsafe_row, res.input_row, peer_rows, "use_safety_constraints(false)"))
+    targets.push_back(x);
+  for(const Target& x : check_targets(s.title, option_row, res.input_row, peer_rows, option.name))
     targets.push_back(x);
   write_targets(s.name, targets);
 
@@ -866,6 +896,10 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
   const Fair_result unsafe = fair(in, k, off);
   rows.push_back({"fair_mesh, use_safety_constraints(false)", off.label(), std::to_string(k), unsafe.seconds,
                   ref.evaluate(flat_like(conn, unsafe.mesh))});
+  const Documented_option option = regularity_option();
+  const Fair_result regular = fair(in, k, option.setting);
+  rows.push_back({"fair_mesh, " + option.name, option.setting.label(), std::to_string(k), regular.seconds,
+                  ref.evaluate(flat_like(conn, regular.mesh))});
   for(std::size_t i = 1; i < counts.size(); ++i)
   {
     const Fair_result more = fair(in, counts[i]);
@@ -880,6 +914,7 @@ void raw_scan(const std::string& name, const std::string& file, const std::strin
   write_table(name, title, note.str(), rows, md);
   std::vector<Target> t = check_targets(title, rows[1], rows[0], {});
   for(const Target& x : check_targets(title, rows[2], rows[0], {}, "use_safety_constraints(false)")) t.push_back(x);
+  for(const Target& x : check_targets(title, rows[3], rows[0], {}, option.name)) t.push_back(x);
   write_targets(name, t);
   save_for_render(in, name + "_0_input", view);
   save_for_render(fr.mesh, name + "_1_fair" + std::to_string(k), view);
@@ -1028,7 +1063,7 @@ void diagnosis(std::ostream& md)
   std::ofstream csv(opt.out + "/diagnosis.csv");
   csv << csv_header;
   md << "| set | input | variant | iterations | mean d/E | normal err ° | vol/area ratio | edge CV | <20° % | "
-        "flipped (at boundary) | new folds | shape agr | no-root moves | undone moves |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "flipped (at boundary) | new folds | shape agr | no-root moves | shortened / undone moves |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto line = [&](const std::string& set, const std::string& input, const std::string& variant,
                   const std::string& k, const Metrics& m, const std::string& noroot,
                   const std::string& undone = "—") {
@@ -1102,10 +1137,12 @@ void merge()
     if(file_exists(f)) sum << slurp(f) << "\n";
   }
   std::ofstream tg(opt.out + "/targets.md");
-  tg << "# Targets at the paper's parameters (λ = 0.1, λu = 0.01)\n\n"
+  tg << "# Targets at the paper's parameters (λ = 0.1, λu = 0.01), and at the documented options\n\n"
         "`package defaults`: everything else at the package's defaults (whatever the core sets, e.g. its flip "
-        "safety); `use_safety_constraints(false)`: the same without the core's flip undo, i.e. the paper's "
-        "algorithm as printed.\n\n| set | configuration | target | value | threshold | result |\n"
+        "safety); `use_safety_constraints(false)`: the same without the core's flip safety, i.e. the paper's "
+        "algorithm as printed; `option ...`: the parameter options of the manual (Choosing parameters), the "
+        "one for noise on the noisy sets, the one for regularity on the raw scans, other parameters at the "
+        "package defaults.\n\n| set | configuration | target | value | threshold | result |\n"
         "|---|---|---|---|---|---|\n";
   std::size_t met = 0, missed = 0;
   std::map<std::string, std::pair<std::size_t, std::size_t> > by_config;

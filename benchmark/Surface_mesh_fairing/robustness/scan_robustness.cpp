@@ -34,8 +34,8 @@ int main(int argc, char* argv[])
     std::cerr << "no .off mesh in " << dir << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "| mesh | V | loops | result | non-finite | flips | new folds | no root | degenerate | undone |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| mesh | V | loops | result | non-finite | flips | new folds | no root | degenerate | shortened | undone |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   int failures = 0;
   for(const auto& f : files)
   {
@@ -64,7 +64,8 @@ int main(int argc, char* argv[])
     std::cout << "| " << f.filename().string() << " | " << num_vertices(m) << " | " << s.number_of_boundary_loops
               << " | " << (failed && result == "ok" ? "FAILED" : result) << " | " << non_finite << " | "
               << counter.flips << " | " << counter.folds << " | " << s.number_of_no_admissible_root_moves << " | "
-              << s.number_of_degenerate_moves << " | " << s.number_of_reverted_moves << " |" << std::endl;
+              << s.number_of_degenerate_moves << " | " << s.number_of_shortened_moves << " | "
+              << s.number_of_reverted_moves << " |" << std::endl;
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -7,7 +7,9 @@
 //  normal_error_deg   mean over faces of the angle between the face normals of
 //                     the faired and the reference mesh (degenerate faces skipped)
 //  flipped_faces      faces whose faired normal has a negative dot product with
-//                     the reference normal
+//                     the reference normal; among them, those at a crease of the
+//                     reference (a normal against the normal of a face across an
+//                     edge: pleats of a scan, which smoothing unfolds)
 //  new_folds          faces whose normal points against the mean normal of the faces
 //                     around them, and did not in the reference (the reference's own
 //                     folds, e.g. scan artefacts, straightened by smoothing count as
@@ -354,6 +356,22 @@ inline std::vector<char> folded_faces(const Flat_mesh& m)
   return folded;
 }
 
+/// Faces whose normal points against the normal of a face across one of their edges.
+inline std::vector<char> creased_faces(const Flat_mesh& m)
+{
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edge_faces;
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+    for(int k = 0; k < 3; ++k)
+      edge_faces[std::minmax(m.f[fi][k], m.f[fi][(k + 1) % 3])].push_back(fi);
+  std::vector<char> creased(m.f.size(), 0);
+  for(const auto& e : edge_faces)
+    for(std::size_t a : e.second)
+      for(std::size_t b : e.second)
+        if(a < b && m.face_normal(a) * m.face_normal(b) < 0.)
+          creased[a] = creased[b] = 1;
+  return creased;
+}
+
 /// Integrated Gaussian curvature (sum of angle defects) over a set of inner vertices.
 inline double total_angle_defect(const Flat_mesh& m, const std::vector<std::size_t>& vs)
 {
@@ -377,6 +395,7 @@ struct Metrics
   double normal_error_deg = 0.;
   std::size_t flipped_faces = 0;
   std::size_t flipped_boundary_faces = 0;  // flipped faces with a boundary vertex
+  std::size_t flipped_creased_faces = 0;   // flipped faces at a crease of the reference
   std::size_t new_folds = 0;  // faces folded against their neighbours that are not so in the reference
   double mean_distance = 0., max_distance = 0., hausdorff = 0.;  // / E_ref
   double volume_ratio = std::numeric_limits<double>::quiet_NaN();
@@ -407,6 +426,7 @@ public:
     edge_cv_ = coefficient_of_variation(edge_lengths(m_));
     const std::vector<double> ma = minimum_angles(m_);
     ref_folded_ = folded_faces(m_);
+    ref_creased_ = creased_faces(m_);
     thin_ = double(std::count_if(ma.begin(), ma.end(), [](double a) { return a < 20.; })) /
             double(std::max<std::size_t>(1, ma.size()));
     curv_ = curvature_field(m_, so_.rings);
@@ -455,6 +475,8 @@ public:
         ++r.flipped_faces;
         if(m_.on_boundary[m_.f[fi][0]] || m_.on_boundary[m_.f[fi][1]] || m_.on_boundary[m_.f[fi][2]])
           ++r.flipped_boundary_faces;
+        if(ref_creased_[fi])
+          ++r.flipped_creased_faces;
       }
       err += std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), dot);
       ++counted;
@@ -535,6 +557,7 @@ private:
   Curvature_field curv_;
   std::vector<std::size_t> K_salient_, H_salient_;
   std::vector<char> ref_folded_;
+  std::vector<char> ref_creased_;
 };
 
 /// `name: value` lines.
@@ -544,7 +567,8 @@ inline void print(std::ostream& os, const Metrics& m)
      << "faces: " << m.faces << "\n"
      << "closed: " << (m.closed ? "yes" : "no") << "\n"
      << "mean normal angle error (deg): " << m.normal_error_deg << "\n"
-     << "flipped faces: " << m.flipped_faces << " (" << m.flipped_boundary_faces << " with a boundary vertex)\n"
+     << "flipped faces: " << m.flipped_faces << " (" << m.flipped_boundary_faces << " with a boundary vertex, "
+     << m.flipped_creased_faces << " at creases of the reference)\n"
      << "new folds (face against its neighbours' mean normal, not so in the reference): " << m.new_folds << "\n"
      << "mean vertex-to-reference distance / E_ref: " << m.mean_distance << "\n"
      << "max vertex-to-reference distance / E_ref: " << m.max_distance << "\n"
