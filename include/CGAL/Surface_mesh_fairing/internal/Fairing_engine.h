@@ -306,7 +306,7 @@ private:
         if(!marked_[v].load(std::memory_order_relaxed))
           return;
         marked_[v].store(0, std::memory_order_relaxed);
-        ++s.shortened;
+        ++s.shortened;  // here: the moves halved in this round
         y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
       }).shortened;
       if(halved == 0)

@@ -363,11 +363,14 @@ inline std::vector<char> creased_faces(const Flat_mesh& m)
   for(std::size_t fi = 0; fi < m.f.size(); ++fi)
     for(int k = 0; k < 3; ++k)
       edge_faces[std::minmax(m.f[fi][k], m.f[fi][(k + 1) % 3])].push_back(fi);
+  std::vector<Vector> n(m.f.size());
+  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
+    n[fi] = m.face_normal(fi);
   std::vector<char> creased(m.f.size(), 0);
   for(const auto& e : edge_faces)
     for(std::size_t a : e.second)
       for(std::size_t b : e.second)
-        if(a < b && m.face_normal(a) * m.face_normal(b) < 0.)
+        if(a < b && n[a] * n[b] < 0.)
           creased[a] = creased[b] = 1;
   return creased;
 }
