@@ -33,3 +33,8 @@ if(BUILD_TESTING)
            COMMAND fairing_speed_benchmark --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick_results)
   set_tests_properties(fairing_speed_benchmark_quick PROPERTIES TIMEOUT 900 LABELS benchmark)
 endif()
+
+# Cost of the flip safety on noisy input (see the header of safety_cost.cpp).
+add_executable(safety_cost safety_cost.cpp)
+target_include_directories(safety_cost PRIVATE ${PROJECT_SOURCE_DIR}/test/Surface_mesh_fairing/include)
+target_link_libraries(safety_cost PRIVATE Surface_mesh_fairing)

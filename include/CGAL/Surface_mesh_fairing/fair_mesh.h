@@ -127,8 +127,8 @@ are written.
       statistics. Shortening rather than undoing keeps noisy regions moving: on the quality benchmark the
       result stays within a few percent of the paper's (`false`) under noise up to
       \f$ \sigma = 2 E_{avg} \f$, with fewer flipped faces on real scans. It costs time: 20 iterations on
-      bunny00 took 13 % longer at \f$ \sigma = E_{avg}/5 \f$, 71 % at \f$ \sigma = E_{avg} \f$, 30 % on a
-      raw range scan. Pass `false` for the paper's algorithm as printed.}
+      bunny00 took 13 to 23 % longer at \f$ \sigma = E_{avg}/5 \f$, 30 to 44 % at \f$ \sigma = E_{avg} \f$,
+      16 to 22 % on a raw range scan (`benchmark/Surface_mesh_fairing/speed/results/safety_cost.md`). Pass `false` for the paper's algorithm as printed.}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

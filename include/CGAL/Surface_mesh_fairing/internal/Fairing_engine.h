@@ -62,7 +62,7 @@ public:
       S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
       slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
-      halvings_(marked_.size()),
+      halvings_(marked_.size()), changed_(marked_.size()),
       largest_coordinate_(std::numeric_limits<double>::max() / rc.scale),
       executor_(std::max({rc.number_of_vertices(), rc.loop.size(), rc.triangles.size()}))
   {
@@ -295,15 +295,18 @@ private:
   // undone. Repeated until no face folds. Halving, not undoing at once, keeps
   // the vertices of a noisy region moving: undone moves left them where the
   // noise had put them (benchmark/.../quality/results/diagnosis.md). Faces of
-  // zero area at x^k have no orientation to keep.
+  // zero area at x^k have no orientation to keep. After the first round only
+  // the faces of the vertices the last round changed can have changed.
   Sweep_tally shorten_folding_moves()
   {
     std::fill(halvings_.begin(), halvings_.end(), std::uint8_t(0));
+    std::fill(changed_.begin(), changed_.end(), std::uint8_t(1));
     for(;;)
     {
       executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_folding(rc_.triangles[f]); });
       const std::size_t halved = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-        if(!marked_[v].load(std::memory_order_relaxed))
+        changed_[v] = marked_[v].load(std::memory_order_relaxed);
+        if(!changed_[v])
           return;
         marked_[v].store(0, std::memory_order_relaxed);
         ++s.shortened;  // here: the moves halved in this round
@@ -316,6 +319,8 @@ private:
 
   void mark_if_folding(const std::array<Index, 3>& v)
   {
+    if(!changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
+      return;
     const bool moved[3] = {y_[v[0]] != rc_.x[v[0]], y_[v[1]] != rc_.x[v[1]], y_[v[2]] != rc_.x[v[2]]};
     if(!moved[0] && !moved[1] && !moved[2])
       return;
@@ -409,6 +414,7 @@ private:
   std::vector<Index> slot_prev_, slot_next_;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces
   std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration
+  std::vector<std::uint8_t> changed_;                // by the safety's last round (all, before the first)
   double largest_coordinate_;  // in engine units, so that scale times it is finite
   Sweep_executor<ConcurrencyTag> executor_;
 };
