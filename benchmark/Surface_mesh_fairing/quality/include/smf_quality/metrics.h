@@ -356,22 +356,14 @@ inline std::vector<char> folded_faces(const Flat_mesh& m)
   return folded;
 }
 
-/// Faces whose normal points against the normal of a face across one of their edges.
+/// Faces whose normal points against the normal of a face across one of their
+/// (manifold) edges.
 inline std::vector<char> creased_faces(const Flat_mesh& m)
 {
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edge_faces;
-  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
-    for(int k = 0; k < 3; ++k)
-      edge_faces[std::minmax(m.f[fi][k], m.f[fi][(k + 1) % 3])].push_back(fi);
-  std::vector<Vector> n(m.f.size());
-  for(std::size_t fi = 0; fi < m.f.size(); ++fi)
-    n[fi] = m.face_normal(fi);
   std::vector<char> creased(m.f.size(), 0);
-  for(const auto& e : edge_faces)
-    for(std::size_t a : e.second)
-      for(std::size_t b : e.second)
-        if(a < b && n[a] * n[b] < 0.)
-          creased[a] = creased[b] = 1;
+  for(const std::array<std::size_t, 2>& ef : m.edge_faces)
+    if(ef[1] != Flat_mesh::npos && m.face_normal(ef[0]) * m.face_normal(ef[1]) < 0.)
+      creased[ef[0]] = creased[ef[1]] = 1;
   return creased;
 }
 
