@@ -97,6 +97,16 @@ struct Lift_irregularity_traits
   }
 };
 
+typedef Mesh::Property_map<Mesh::Vertex_index, bool> Constrained_map;
+
+// Constrains every vertex of m but `free_vertex`.
+Constrained_map all_constrained_but(Mesh& m, Mesh::Vertex_index free_vertex)
+{
+  Constrained_map constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
+  put(constrained, free_vertex, false);
+  return constrained;
+}
+
 // One curvature iteration on an octahedron with one vertex lifted and all
 // others constrained: with the umbrella traits the apex goes where the
 // umbrella formula says, and the traits were called for every inner vertex.
@@ -105,8 +115,7 @@ void user_curvature_traits_are_used()
   Mesh m = make_octahedron(1.);
   const Mesh::Vertex_index apex(4);  // (0, 0, 1)
   m.point(apex) = Point(0., 0., 1.5);
-  auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
-  put(constrained, apex, false);
+  const Constrained_map constrained = all_constrained_but(m, apex);
   Umbrella_curvature_traits traits;
   SMF::fair_mesh(m, P::curvature_traits(traits, P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
   SMF_CHECK(*traits.surface_calls == 6);
@@ -121,9 +130,7 @@ void user_curvature_traits_are_used()
 
   Mesh d = make_octahedron(1.);
   d.point(apex) = Point(0., 0., 1.5);
-  auto c2 = d.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
-  put(c2, apex, false);
-  SMF::fair_mesh(d, P::number_of_iterations(1).vertex_is_constrained_map(c2));
+  SMF::fair_mesh(d, P::number_of_iterations(1).vertex_is_constrained_map(all_constrained_but(d, apex)));
   SMF_CHECK(std::abs(d.point(apex).z() - m.point(apex).z()) > 1e-3);  // the default differs
 }
 
@@ -166,8 +173,7 @@ void safety_shortens_then_undoes_folding_moves()
   {
     Mesh m = make_octahedron(1.);
     const Mesh::Vertex_index apex(4);  // (0, 0, 1)
-    auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
-    put(constrained, apex, false);
+    const Constrained_map constrained = all_constrained_but(m, apex);
     const auto s = SMF::fair_mesh(m, P::curvature_traits(Through_curvature_traits(factor),
                                                          P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
     const bool undone = factor < -4.;
@@ -176,10 +182,9 @@ void safety_shortens_then_undoes_folding_moves()
     SMF_CHECK(s.number_of_shortened_moves == (undone ? 0u : 1u) && s.number_of_reverted_moves == (undone ? 1u : 0u));
     SMF_CHECK_NEAR(m.point(apex).z(), undone ? 1. : -0.25, 1e-15);
     Mesh unguarded = make_octahedron(1.);
-    auto c2 = unguarded.add_property_map<Mesh::Vertex_index, bool>("v:c", true).first;
-    put(c2, apex, false);
     SMF::fair_mesh(unguarded, P::curvature_traits(Through_curvature_traits(factor),
-                                                  P::number_of_iterations(1).vertex_is_constrained_map(c2))
+                                                  P::number_of_iterations(1)
+                                                      .vertex_is_constrained_map(all_constrained_but(unguarded, apex)))
                                   .use_safety_constraints(false));
     SMF_CHECK_NEAR(unguarded.point(apex).z(), factor, 1e-15);
   }
