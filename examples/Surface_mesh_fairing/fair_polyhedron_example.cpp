@@ -30,8 +30,7 @@ int main(int argc, char* argv[])
 
   // Four curvature iterations for each irregularity iteration.
   const SMF::Fairing_statistics stats = SMF::fair_mesh(
-      poly, SMF::parameters::fairing_schedule(SMF::Fairing_schedule{4, 1},
-                                              SMF::parameters::number_of_iterations(iterations)));
+      poly, SMF::parameters::number_of_iterations(iterations).fairing_schedule(SMF::Fairing_schedule{4, 1}));
   std::cout << stats;
 
   if(!CGAL::IO::write_polygon_mesh(output, poly, CGAL::parameters::stream_precision(17)))

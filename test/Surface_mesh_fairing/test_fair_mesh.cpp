@@ -344,9 +344,9 @@ void every_parameter_has_an_effect()
   };
   const auto base = run(P::number_of_iterations(10));
   SMF_CHECK(base.second.number_of_iterations == 10);
-  for(const auto& other : {run(P::curvature_diffusion_rate(0.3, P::number_of_iterations(10))),
-                           run(P::irregularity_diffusion_rate(0.05, P::number_of_iterations(10))),
-                           run(P::fairing_schedule(SMF::Fairing_schedule{3, 1}, P::number_of_iterations(10))),
+  for(const auto& other : {run(P::number_of_iterations(10).curvature_diffusion_rate(0.3)),
+                           run(P::number_of_iterations(10).irregularity_diffusion_rate(0.05)),
+                           run(P::number_of_iterations(10).fairing_schedule(SMF::Fairing_schedule{3, 1})),
                            run(P::number_of_iterations(11))})
     SMF_CHECK(distance(other.first, base.first) > 1e-6);
 
@@ -362,20 +362,20 @@ void every_parameter_has_an_effect()
       SMF_CHECK(r.H_avg > 0. && r.U_avg > 0. && r.average_move > 0.);
     }
   } criteria;
-  run(P::fairing_schedule(SMF::Fairing_schedule{2, 1}, P::number_of_iterations(7).visitor(std::ref(criteria))));
+  run(P::fairing_schedule(SMF::Fairing_schedule{2, 1}).number_of_iterations(7).visitor(std::ref(criteria)));
   SMF_CHECK(criteria.seen == "HHUHHUH");
   criteria.seen.clear();
   run(P::number_of_iterations(4).visitor(std::ref(criteria)));
   SMF_CHECK(criteria.seen == "HUHU");
 
   // theta_mov, absolute and relative: a large one stops after the first iteration.
-  const auto stop = run(P::minimal_average_move(1.0, P::number_of_iterations(10)));
+  const auto stop = run(P::minimal_average_move(1.0).number_of_iterations(10));
   SMF_CHECK(stop.second.number_of_iterations == 1 &&
             stop.second.stop_reason == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE);
-  const auto stop_rel = run(P::relative_minimal_average_move(10., P::number_of_iterations(10)));
+  const auto stop_rel = run(P::relative_minimal_average_move(10.).number_of_iterations(10));
   SMF_CHECK(stop_rel.second.number_of_iterations == 1 &&
             stop_rel.second.minimal_average_move == 10. * stop_rel.second.mean_edge_length);
-  const auto keep = run(P::minimal_average_move(0., P::number_of_iterations(10)));
+  const auto keep = run(P::number_of_iterations(10).minimal_average_move(0.));
   SMF_CHECK(keep.second.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS);
 
   // vertex_point_map: another map is faired, the mesh's points are untouched.
@@ -391,10 +391,17 @@ void every_parameter_has_an_effect()
   SMF_CHECK(positions(m) == own);
   SMF_CHECK(distance(faired, base.first) == 0.);
 
-  // combine() joins two packs.
+  // combine() joins a CGAL pack to the package's; the order of a chain does not matter.
+  const auto chained = run(P::curvature_diffusion_rate(0.3).number_of_iterations(10));
+  SMF_CHECK(distance(chained.first, run(P::number_of_iterations(10).curvature_diffusion_rate(0.3)).first) == 0.);
+  SMF_CHECK(distance(chained.first, base.first) > 1e-6);
   Mesh c = noisy_sphere(4);
-  SMF::fair_mesh(c, P::combine(P::curvature_diffusion_rate(0.3), P::number_of_iterations(10)));
-  SMF_CHECK(distance(positions(c), run(P::curvature_diffusion_rate(0.3, P::number_of_iterations(10))).first) == 0.);
+  SMF::fair_mesh(c, P::combine(CGAL::parameters::number_of_iterations(10), P::curvature_diffusion_rate(0.3)));
+  SMF_CHECK(distance(positions(c), chained.first) == 0.);
+  c = noisy_sphere(4);
+  SMF::fair_mesh(c, P::combine(P::curvature_diffusion_rate(0.3), CGAL::parameters::number_of_iterations(10))
+                        .use_safety_constraints(true));
+  SMF_CHECK(distance(positions(c), chained.first) == 0.);
 }
 
 // Out-of-range parameters and non-triangle meshes throw before anything is written.

@@ -117,7 +117,7 @@ void user_curvature_traits_are_used()
   m.point(apex) = Point(0., 0., 1.5);
   const Constrained_map constrained = all_constrained_but(m, apex);
   Umbrella_curvature_traits traits;
-  SMF::fair_mesh(m, P::curvature_traits(traits, P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
+  SMF::fair_mesh(m, P::curvature_traits(traits).number_of_iterations(1).vertex_is_constrained_map(constrained));
   SMF_CHECK(*traits.surface_calls == 6);
   // Ring of the apex: the square z = 0, centroid 0, H = 1.5. Neighbours:
   // (1,0,0) has ring {(0,1,0), (0,0,1.5), (0,-1,0), (0,0,-1)}: centroid
@@ -149,9 +149,10 @@ void user_irregularity_traits_are_used()
       first = std::min(first, std::size_t(u));
     lift.push_back(0.25 * std::sqrt(CGAL::squared_distance(m.point(v), before[first])));
   }
-  SMF::fair_mesh(m, P::irregularity_traits(Lift_irregularity_traits(),
-                                           P::irregularity_diffusion_rate(0.25, P::fairing_schedule(
-                                               SMF::Fairing_schedule{0, 1}, P::number_of_iterations(1)))));
+  SMF::fair_mesh(m, P::irregularity_traits(Lift_irregularity_traits())
+                        .irregularity_diffusion_rate(0.25)
+                        .fairing_schedule(SMF::Fairing_schedule{0, 1})
+                        .number_of_iterations(1));
   std::size_t i = 0;
   for(const Point& p : positions(m))
   {
@@ -174,17 +175,18 @@ void safety_shortens_then_undoes_folding_moves()
     Mesh m = make_octahedron(1.);
     const Mesh::Vertex_index apex(4);  // (0, 0, 1)
     const Constrained_map constrained = all_constrained_but(m, apex);
-    const auto s = SMF::fair_mesh(m, P::curvature_traits(Through_curvature_traits(factor),
-                                                         P::number_of_iterations(1).vertex_is_constrained_map(constrained)));
+    const auto s = SMF::fair_mesh(m, P::curvature_traits(Through_curvature_traits(factor))
+                                         .number_of_iterations(1)
+                                         .vertex_is_constrained_map(constrained));
     const bool undone = factor < -4.;
     std::cout << "  factor " << factor << ": apex z " << m.point(apex).z() << ", " << s.number_of_shortened_moves
               << " shortened, " << s.number_of_reverted_moves << " undone" << std::endl;
     SMF_CHECK(s.number_of_shortened_moves == (undone ? 0u : 1u) && s.number_of_reverted_moves == (undone ? 1u : 0u));
     SMF_CHECK_NEAR(m.point(apex).z(), undone ? 1. : -0.25, 1e-15);
     Mesh unguarded = make_octahedron(1.);
-    SMF::fair_mesh(unguarded, P::curvature_traits(Through_curvature_traits(factor),
-                                                  P::number_of_iterations(1)
-                                                      .vertex_is_constrained_map(all_constrained_but(unguarded, apex)))
+    SMF::fair_mesh(unguarded, P::curvature_traits(Through_curvature_traits(factor))
+                                  .number_of_iterations(1)
+                                  .vertex_is_constrained_map(all_constrained_but(unguarded, apex))
                                   .use_safety_constraints(false));
     SMF_CHECK_NEAR(unguarded.point(apex).z(), factor, 1e-15);
   }

@@ -159,15 +159,14 @@ SMF::Fairing_statistics fair_with_traits(Mesh& m, const NP& np, const Fair_setti
 {
   if(s.has_guard)
     return fair_with_visitor(
-        m, SMF::parameters::curvature_traits(smf_quality::Guarded_curvature_traits(s.guard, s.guard_fraction), np),
-        rec);
+        m, np.curvature_traits(smf_quality::Guarded_curvature_traits(s.guard, s.guard_fraction)), rec);
   return fair_with_visitor(m, np, rec);
 }
 
 template <typename NP>
 SMF::Fairing_statistics fair_with_schedule(Mesh& m, const NP& np, const Fair_setting& s, Recorder* rec)
 {
-  if(s.has_schedule) return fair_with_traits(m, SMF::parameters::fairing_schedule(s.schedule, np), s, rec);
+  if(s.has_schedule) return fair_with_traits(m, np.fairing_schedule(s.schedule), s, rec);
   return fair_with_traits(m, np, s, rec);
 }
 
@@ -180,8 +179,9 @@ Fair_result fair(const Mesh& input, unsigned int k, const Fair_setting& s = Fair
   Fair_result r;
   r.mesh = input;
   Recorder rec;
-  const auto np = SMF::parameters::irregularity_diffusion_rate(
-      s.lambda_u, SMF::parameters::curvature_diffusion_rate(s.lambda, SMF::parameters::number_of_iterations(k)));
+  const auto np = SMF::parameters::number_of_iterations(k)
+                      .curvature_diffusion_rate(s.lambda)
+                      .irregularity_diffusion_rate(s.lambda_u);
   const Clock::time_point t0 = Clock::now();
   Recorder* rp = record ? &rec : nullptr;
   if(s.safety >= 0)
@@ -239,10 +239,11 @@ Fair_result fair_emulated_fold_guard(const Mesh& input, unsigned int k, const Fa
     SMF::Fairing_schedule one;
     one.curvature_iterations = it % 2 == 0 ? 1 : 0;
     one.irregularity_iterations = it % 2 == 0 ? 0 : 1;
-    const auto np = SMF::parameters::fairing_schedule(
-        one, SMF::parameters::irregularity_diffusion_rate(
-                 s.lambda_u, SMF::parameters::curvature_diffusion_rate(
-                                 s.lambda, SMF::parameters::number_of_iterations(1).use_safety_constraints(false))));
+    const auto np = SMF::parameters::number_of_iterations(1)
+                        .use_safety_constraints(false)
+                        .curvature_diffusion_rate(s.lambda)
+                        .irregularity_diffusion_rate(s.lambda_u)
+                        .fairing_schedule(one);
     const SMF::Fairing_statistics st = SMF::fair_mesh(r.mesh, np);
     r.stats.number_of_no_admissible_root_moves += st.number_of_no_admissible_root_moves;
     const Flat_mesh B = smf_quality::with_positions(conn, before);

@@ -786,9 +786,10 @@ Method_row time_fair_visitor(const Mesh& original, const SMF::Fairing_schedule& 
   Mesh m = original;
   Timing_visitor vis;
   const unsigned k = reps + 1;
-  const auto np = SMF::parameters::minimal_average_move(
-      0., SMF::parameters::fairing_schedule(
-              schedule, SMF::parameters::number_of_iterations(k).visitor(std::ref(vis))));
+  const auto np = SMF::parameters::number_of_iterations(k)
+                      .fairing_schedule(schedule)
+                      .minimal_average_move(0.)
+                      .visitor(std::ref(vis));
   const Stamp t0 = Stamp::now();
   const SMF::Fairing_statistics stats = call_fair_mesh<ConcurrencyTag>(m, np);
   const Stamp t_end = Stamp::now();
@@ -825,8 +826,7 @@ Method_row time_fair_difference(const Mesh& original, const SMF::Fairing_schedul
   const unsigned K = 2 * std::max(reps, 2u);  // enough iterations to stand out of the extraction's noise
   auto run = [&](unsigned k) {
     Mesh m = original;
-    const auto np = SMF::parameters::minimal_average_move(
-        0., SMF::parameters::fairing_schedule(schedule, SMF::parameters::number_of_iterations(k)));
+    const auto np = SMF::parameters::number_of_iterations(k).fairing_schedule(schedule).minimal_average_move(0.);
     const Stamp t0 = Stamp::now();
     const SMF::Fairing_statistics stats = call_fair_mesh<ConcurrencyTag>(m, np);
     const Stamp t1 = Stamp::now();
@@ -869,9 +869,10 @@ void measure_fair_memory(const Mesh& original, Case_result& c)
 {
   Mesh m = original;
   Timing_visitor vis;
-  const auto np = SMF::parameters::minimal_average_move(
-      0., SMF::parameters::fairing_schedule(
-              SMF::Fairing_schedule{1, 1}, SMF::parameters::number_of_iterations(2).visitor(std::ref(vis))));
+  const auto np = SMF::parameters::number_of_iterations(2)
+                      .fairing_schedule(SMF::Fairing_schedule{1, 1})
+                      .minimal_average_move(0.)
+                      .visitor(std::ref(vis));
   vis.measure_heap = true;
   vis.heap_before = heap::mallinfo_in_use();
   heap::start_window();

@@ -1,10 +1,12 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The named parameters of fair_mesh(). CGAL 5.5.1 fixes the list of chaining
-// member functions of a parameter pack, so the package's own parameters are
-// free functions that start a pack or prepend to one, and combine() joins
-// two packs. Every result is a plain CGAL pack.
+// The named parameters of the package. CGAL 5.5.1 fixes the chaining members
+// of its packs, so the package has a pack type of its own: it derives from
+// CGAL's, so that CGAL's lookup and CGAL's functions accept it, and every
+// member, CGAL's and the package's, returns the package's type again. Packs
+// started from SMF::parameters therefore chain in any order; combine() joins
+// a pack started from CGAL::parameters to one of the package.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_PARAMETERS_H
 #define CGAL_SURFACE_MESH_FAIRING_PARAMETERS_H
@@ -29,60 +31,109 @@ struct Fairing_schedule
   std::size_t irregularity_iterations = 1;
 };
 
-/// Tags of the package's named parameters (not `internal_np`, which would
-/// hide CGAL's tags of that name).
+#ifndef DOXYGEN_RUNNING
+// Tags of the package's named parameters (not `internal_np`, which would
+// hide CGAL's tags of that name).
 namespace fairing_np {
-enum curvature_diffusion_rate_t { curvature_diffusion_rate };
-enum irregularity_diffusion_rate_t { irregularity_diffusion_rate };
-enum minimal_average_move_t { minimal_average_move };
-enum relative_minimal_average_move_t { relative_minimal_average_move };
-enum fairing_schedule_t { fairing_schedule };
-enum curvature_traits_t { curvature_traits };
-enum irregularity_traits_t { irregularity_traits };
+#define CGAL_SMF_add_named_parameter(X, Y, Z) enum X { Y };
+#include <CGAL/Surface_mesh_fairing/internal/parameters_interface.h>
+#undef CGAL_SMF_add_named_parameter
 } // namespace fairing_np
+#endif
 
 namespace parameters {
 
-// CGAL's own parameters (number_of_iterations, vertex_point_map, geom_traits,
-// vertex_is_constrained_map, visitor, ...) are reachable from here too.
+// get_parameter(), choose_parameter(), is_default_parameter and the rest of
+// CGAL's machinery are reachable from here; the functions below that share a
+// name with CGAL's hide them (qualified lookup stops at the first namespace).
 using namespace CGAL::parameters;
 
-#define CGAL_SMF_NAMED_PARAMETER(NAME)                                                     \
-  template <typename T>                                                                    \
-  Named_function_parameters<T, fairing_np::NAME##_t> NAME(const T& value)                  \
-  {                                                                                        \
-    return Named_function_parameters<T, fairing_np::NAME##_t>(value);                      \
-  }                                                                                        \
-  template <typename T, typename NP_T, typename NP_Tag, typename NP_Base>                  \
-  Named_function_parameters<T, fairing_np::NAME##_t,                                       \
-                            Named_function_parameters<NP_T, NP_Tag, NP_Base> >             \
-  NAME(const T& value, const Named_function_parameters<NP_T, NP_Tag, NP_Base>& np)         \
-  {                                                                                        \
-    return Named_function_parameters<T, fairing_np::NAME##_t,                              \
-                                     Named_function_parameters<NP_T, NP_Tag, NP_Base> >(   \
-        value, np);                                                                        \
+/*!
+\ingroup PkgSurfaceMeshFairingRef
+
+The named parameter pack of the package: a `CGAL::Named_function_parameters`
+whose members, \cgal's (`number_of_iterations()`, `vertex_point_map()`,
+`vertex_is_constrained_map()`, `visitor()`, `use_safety_constraints()`, ...)
+and the package's (`curvature_diffusion_rate()`, `fairing_schedule()`, ...),
+all return a `Fairing_parameters` again, so that a pack started from
+`CGAL::Surface_mesh_fairing::parameters` takes both kinds in any order:
+\code{.cpp}
+namespace SMF = CGAL::Surface_mesh_fairing;
+SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(12)
+                         .curvature_diffusion_rate(0.2)
+                         .fairing_schedule({2, 1})
+                         .vertex_is_constrained_map(is_fixed));
+\endcode
+Since it is a \cgal pack, \cgal functions accept it and ignore the
+package's parameters. Users never name this type.
+*/
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Fairing_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+#ifndef DOXYGEN_RUNNING
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_pack;
+  typedef Fairing_parameters<T, Tag, Base> self;
+  using Cgal_pack::Cgal_pack;
+
+#define CGAL_add_named_parameter(X, Y, Z)                                              \
+  template <typename K>                                                                \
+  Fairing_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const                \
+  {                                                                                    \
+    return Fairing_parameters<K, CGAL::internal_np::X, self>(k, *this);                \
   }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
 
-CGAL_SMF_NAMED_PARAMETER(curvature_diffusion_rate)
-CGAL_SMF_NAMED_PARAMETER(irregularity_diffusion_rate)
-CGAL_SMF_NAMED_PARAMETER(minimal_average_move)
-CGAL_SMF_NAMED_PARAMETER(relative_minimal_average_move)
-CGAL_SMF_NAMED_PARAMETER(fairing_schedule)
-CGAL_SMF_NAMED_PARAMETER(curvature_traits)
-CGAL_SMF_NAMED_PARAMETER(irregularity_traits)
+#define CGAL_SMF_add_named_parameter(X, Y, Z)                                          \
+  template <typename K>                                                                \
+  Fairing_parameters<K, fairing_np::X, self> Z(const K& k) const                       \
+  {                                                                                    \
+    return Fairing_parameters<K, fairing_np::X, self>(k, *this);                       \
+  }
+#include <CGAL/Surface_mesh_fairing/internal/parameters_interface.h>
+#undef CGAL_SMF_add_named_parameter
+#endif
+};
 
-#undef CGAL_SMF_NAMED_PARAMETER
+#ifndef DOXYGEN_RUNNING
+// The free functions that start a pack, CGAL's parameters and the package's.
+#define CGAL_add_named_parameter(X, Y, Z)                                              \
+  template <typename K>                                                                \
+  Fairing_parameters<K, CGAL::internal_np::X> Z(const K& k)                            \
+  {                                                                                    \
+    return Fairing_parameters<K, CGAL::internal_np::X>(k);                             \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define CGAL_SMF_add_named_parameter(X, Y, Z)                                          \
+  template <typename K>                                                                \
+  Fairing_parameters<K, fairing_np::X> Z(const K& k)                                   \
+  {                                                                                    \
+    return Fairing_parameters<K, fairing_np::X>(k);                                    \
+  }
+#include <CGAL/Surface_mesh_fairing/internal/parameters_interface.h>
+#undef CGAL_SMF_add_named_parameter
+#endif
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// The pack holding the parameters of `np1` followed by those of `np2`;
-/// a parameter in both is read from `np1`.
+/// The empty pack, to chain from: `default_values().curvature_diffusion_rate(0.2)`.
+inline Fairing_parameters<bool, CGAL::internal_np::all_default_t> default_values()
+{
+  return Fairing_parameters<bool, CGAL::internal_np::all_default_t>();
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The pack holding the parameters of `np1` followed by those of `np2`, as a
+/// `Fairing_parameters` that chains further; a parameter in both is read from
+/// `np1`. This joins a pack started from `CGAL::parameters`, which has no
+/// member for the package's parameters, to one of the package.
 template <typename T1, typename Tag1, typename T2, typename Tag2, typename Base2>
-Named_function_parameters<T1, Tag1, Named_function_parameters<T2, Tag2, Base2> >
-combine(const Named_function_parameters<T1, Tag1, internal_np::No_property>& np1,
+Fairing_parameters<T1, Tag1, Named_function_parameters<T2, Tag2, Base2> >
+combine(const Named_function_parameters<T1, Tag1, CGAL::internal_np::No_property>& np1,
         const Named_function_parameters<T2, Tag2, Base2>& np2)
 {
-  return Named_function_parameters<T1, Tag1, Named_function_parameters<T2, Tag2, Base2> >(
-      np1.v, np2);
+  return Fairing_parameters<T1, Tag1, Named_function_parameters<T2, Tag2, Base2> >(np1.v, np2);
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -93,7 +144,7 @@ auto combine(const Named_function_parameters<T1, Tag1, Base1>& np1,
              const Named_function_parameters<T2, Tag2, Base2>& np2)
 {
   auto tail = combine(static_cast<const Base1&>(np1), np2);
-  return Named_function_parameters<T1, Tag1, decltype(tail)>(np1.v, tail);
+  return Fairing_parameters<T1, Tag1, decltype(tail)>(np1.v, tail);
 }
 
 } // namespace parameters

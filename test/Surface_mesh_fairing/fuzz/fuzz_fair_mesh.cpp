@@ -405,13 +405,14 @@ struct Checking_visitor
 template <typename Base, typename F>
 void with_parameters(const Parameters& p, const Base& base, const F& f)
 {
-  const auto np = P::fairing_schedule(
-      p.schedule, P::irregularity_diffusion_rate(
-                      p.lambda_u, P::curvature_diffusion_rate(p.lambda, base.use_safety_constraints(p.safety))));
+  const auto np = base.use_safety_constraints(p.safety)
+                      .curvature_diffusion_rate(p.lambda)
+                      .irregularity_diffusion_rate(p.lambda_u)
+                      .fairing_schedule(p.schedule);
   if(p.theta_mode == 1)
-    f(P::minimal_average_move(p.theta, np));
+    f(np.minimal_average_move(p.theta));
   else if(p.theta_mode == 2)
-    f(P::relative_minimal_average_move(p.theta, np));
+    f(np.relative_minimal_average_move(p.theta));
   else
     f(np);
 }
