@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Surface_mesh_fairing: a header-only CGAL package.
 cmake_minimum_required(VERSION 3.14)
 project(Surface_mesh_fairing CXX)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fairs CGAL's bunny00 (or the mesh given as arguments) with the main example.
 # Usage: bash .ci/example.sh [INPUT [OUTPUT [ITERATIONS]]]
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian 12 packages the package, its tests and examples need,
 # and those named as arguments, when they are missing.
 set -euo pipefail

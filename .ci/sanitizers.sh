@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang,
 # build-asan/), then a bounded libFuzzer run of fair_mesh() and
 # fair_triangle_soup() on the seed corpus. Fails on any test failure,

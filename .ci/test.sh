@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite, from a fresh clone: install, build, ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."

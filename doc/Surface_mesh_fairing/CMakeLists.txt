@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Documentation of Surface_mesh_fairing: a ctest that runs doxygen on the
 # Doxyfile beside this file and fails on any warning. Nothing is built by
 # default; the HTML goes to ${CMAKE_CURRENT_BINARY_DIR}/html.

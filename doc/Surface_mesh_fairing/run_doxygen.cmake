@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs doxygen on the package's Doxyfile and fails on any warning.
 # cmake -DDOXYGEN_EXECUTABLE=... -DDOXYFILE=... -DSMF_SOURCE_DIR=...
 #       -DSMF_DOC_OUTPUT_DIR=... -DSMF_DOC_WARN_LOGFILE=... -P run_doxygen.cmake

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Fairs a mesh read from any format CGAL reads (off, obj, ply, stl, ts).
 // Usage: fair_mesh_example [INPUT [OUTPUT [ITERATIONS]]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Fairs a Polyhedron_3 with a schedule of its own, read from any format CGAL reads.
 // Usage: fair_polyhedron_example [INPUT [OUTPUT [ITERATIONS]]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One executable per property; each prints "N passed, M failed" and exits 1 on failure.
 set(SMF_TESTS)
 function(smf_add_test name)

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The curvature and irregularity of the default traits against the values the
 // paper states for regular shapes (Sec. 2.1, 2.2, 3.1) and NOTES.md checks.
 #include <smf_test/meshes.h>

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // fair_mesh() end to end: the paper's claims on generated meshes, the
 // coupling of boundary and surface, the data structures and kernels, and
 // the effect of every named parameter.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The parallel sweeps give bit-identical results to the sequential path, for
 // any number of threads.
 #include <smf_test/meshes.h>

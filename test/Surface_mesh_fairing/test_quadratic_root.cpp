@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The root of the step-4 quadratic, checked against an independent reference:
 // bisection on the exact curvature along the move line, evaluated from the
 // definitions eq. (10) and eq. (4) written out here, not from the traits.

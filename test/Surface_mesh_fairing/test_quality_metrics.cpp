@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The quality benchmark's metrics (benchmark/Surface_mesh_fairing/quality,
 // smf_quality/metrics.h, also the fairing_metrics CLI) on cases whose values
 // are known: a mesh against itself, a scaled copy, and a fold made by moving

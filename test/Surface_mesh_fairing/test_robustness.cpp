@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Bad and degenerate input, table-driven: each case states what fair_mesh()
 // must do. Whatever happens, no NaN or Inf is written, and a call that throws
 // leaves the mesh as it was. Then: equivariance, and the flip safety.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // User-written models of FairingCurvatureTraits and FairingIrregularityTraits
 // plug into fair_mesh(), and fair_mesh() really uses them.
 #include <smf_test/meshes.h>

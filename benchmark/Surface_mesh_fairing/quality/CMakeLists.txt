@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Quality benchmark (issue 4): metrics header + CLI, and the experiments of
 # run_quality_experiments.sh. OpenMesh (Debian libopenmesh-dev) is optional:
 # without it the OpenMesh peers are left out.

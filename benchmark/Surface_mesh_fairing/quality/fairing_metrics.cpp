@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // fairing_metrics REFERENCE FAIRED [--rings R] [--csv]
 // Compares two triangle meshes of the same connectivity (see smf_quality/metrics.h).
 #include <smf_quality/metrics.h>

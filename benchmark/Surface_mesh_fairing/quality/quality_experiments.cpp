@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The quality experiments of issue 4 (paper Fig. 1, 5, 6, 7, 9, 10) and the
 // comparison with peer smoothers. Run by run_quality_experiments.sh.
 //

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Quality benchmark of Surface_mesh_fairing (issue 4): configures a Release
 # build with the benchmarks, builds the quality targets, runs the experiments
 # and writes tables (Markdown, CSV) and PNG plots/renders into results/ beside

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Fairs every OFF mesh of a folder (real scans with holes, islands and slivers)
 // with the default parameters and reports, per mesh: whether fair_mesh threw,
 // non-finite coordinates written, faces whose normal turned by 90 degrees or

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Speed benchmark of fair_mesh() against a flat-array floor, Taubin and CGAL PMP
 # smoothers (issue 3). Built only with -DSMF_BUILD_BENCHMARKS=ON.
 # Full run: benchmark/Surface_mesh_fairing/speed/run_speed_benchmark.sh

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds and runs the fair_mesh speed benchmark (Release), writing
 # speed.md, speed.csv and speed_ns_per_vertex.png into results/ next to this
 # script. Extra arguments go to the benchmark (e.g. --quick, --reps 3).

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Cost of the flip safety (use_safety_constraints, on by default): fair_mesh()
 // with and without it on the same noisy input, in the same process. Prints a
 // Markdown row per mesh: the minimum over the repetitions of the wall time of

@@ -1,3 +1,5 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
 \ingroup PkgSurfaceMeshFairingConcepts
 \cgalConcept

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer target for fair_mesh() and fair_triangle_soup(); built only with
 # -DSMF_BUILD_FUZZER=ON and clang (Debian: clang libclang-rt-14-dev).
 # Run it with .ci/sanitizers.sh, or by hand:

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // libFuzzer target for fair_mesh() and fair_triangle_soup().
 //
 // Input: an ASCII OFF file followed by 4 parameter bytes (the last 4 bytes of

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes the seed corpus of fuzz_fair_mesh into corpus/ (next to this script).
 
 Each seed is an ASCII OFF file followed by 4 parameter bytes (see

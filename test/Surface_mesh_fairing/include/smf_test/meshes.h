@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Meshes that tests and benchmarks generate, so that nothing they run depends
 // on files outside the repository, and checks that stay on under NDEBUG.
 #ifndef SMF_TEST_MESHES_H

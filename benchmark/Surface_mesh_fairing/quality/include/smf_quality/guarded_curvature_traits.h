@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Diagnosis only: a model of FairingCurvatureTraits that wraps the package's
 // Kostliva_curvature_traits and changes what step 4 does with the root it
 // finds, to test proposals for the core through the public `curvature_traits`

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Quality metrics of a faired mesh against a reference mesh of the same
 // connectivity (same vertex and face order). Independent of the fairing
 // package: nothing here includes it.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The peer smoothers the fairing is compared with. Taubin and the uniform
 // Laplacian are written here; CGAL and OpenMesh are used as libraries.
 // Every peer keeps the boundary vertices fixed (fair_mesh() fairs them as curves).
