@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_triangle_soup.h>
+#include <CGAL/Surface_mesh_fairing/presets.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -407,6 +408,31 @@ void every_parameter_has_an_effect()
   SMF_CHECK(distance(positions(c), chained.first) == 0.);
 }
 
+// Each preset is the pack the manual gives, a later parameter overrides it,
+// and with_preset() knows exactly the names it lists.
+void presets_are_the_documented_packs()
+{
+  auto run = [](const auto& np) {
+    Mesh m = noisy_sphere(4);
+    SMF::fair_mesh(m, np);
+    return positions(m);
+  };
+  SMF_CHECK(run(SMF::presets::noise().number_of_iterations(10)) ==
+            run(P::number_of_iterations(10).curvature_diffusion_rate(0.3).irregularity_diffusion_rate(0.1)));
+  SMF_CHECK(run(SMF::presets::regularity().number_of_iterations(10)) ==
+            run(P::number_of_iterations(10).irregularity_diffusion_rate(0.1)));
+  SMF_CHECK(run(SMF::presets::paper().number_of_iterations(10)) == run(P::number_of_iterations(10)));
+  SMF_CHECK(run(SMF::presets::noise().curvature_diffusion_rate(0.1).irregularity_diffusion_rate(0.01)
+                    .number_of_iterations(10)) == run(P::number_of_iterations(10)));
+  std::size_t known = 0;
+  for(const char* name : SMF::presets::names())
+    known += SMF::presets::with_preset(name, [&](const auto& np) {
+      SMF_CHECK(run(np.number_of_iterations(2)) != run(P::number_of_iterations(0)));
+    });
+  SMF_CHECK(known == SMF::presets::names().size());
+  SMF_CHECK(!SMF::presets::with_preset("Noise", [](const auto&) {}));
+}
+
 // Out-of-range parameters and non-triangle meshes throw before anything is written.
 void bad_parameters_throw()
 {
@@ -452,5 +478,6 @@ int main()
                     {"Moebius strip", moebius_strip},
                     {"constrained vertices, zero iterations", constraints_and_zero_iterations},
                     {"every named parameter has an effect", every_parameter_has_an_effect},
+                    {"presets are the documented packs", presets_are_the_documented_packs},
                     {"bad parameters throw, mesh untouched", bad_parameters_throw}});
 }

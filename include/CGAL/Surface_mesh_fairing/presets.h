@@ -1,0 +1,77 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameter packs for the settings the manual documents (section
+// "Choosing parameters"), so that code and the fair-mesh tool name them
+// the same way.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_PRESETS_H
+#define CGAL_SURFACE_MESH_FAIRING_PRESETS_H
+
+#include <CGAL/Surface_mesh_fairing/parameters.h>
+
+#include <array>
+#include <string>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Parameter packs for the settings of the user manual's section
+/// \ref SMF_usage_choosing. Each starts a chain: parameters given after it
+/// take precedence, e.g. `presets::noise().number_of_iterations(40)`.
+namespace presets {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The paper's parameters, \f$ \lambda = 0.1 \f$, \f$ \lambda_u = 0.01 \f$: the defaults.
+inline auto paper()
+{
+  return parameters::default_values();
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Noisy input at the paper's iteration counts:
+/// \f$ \lambda = 0.3 \f$, \f$ \lambda_u = 0.1 \f$.
+inline auto noise()
+{
+  return parameters::curvature_diffusion_rate(0.3).irregularity_diffusion_rate(0.1);
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Regularity of clean scans: \f$ \lambda_u = 0.1 \f$.
+inline auto regularity()
+{
+  return parameters::irregularity_diffusion_rate(0.1);
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The names `with_preset()` takes, in the order of the manual.
+inline const std::array<const char*, 3>& names()
+{
+  static const std::array<const char*, 3> n = {{"paper", "noise", "regularity"}};
+  return n;
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Calls `f` with the preset named `name` (one of `names()`) and returns
+/// `true`, or returns `false` for an unknown name. The packs differ in type,
+/// so `f` is generic: `with_preset(name, [&](const auto& np) { fair_mesh(tm, np); })`.
+template <typename F>
+bool with_preset(const std::string& name, F&& f)
+{
+  if(name == "paper")
+    f(paper());
+  else if(name == "noise")
+    f(noise());
+  else if(name == "regularity")
+    f(regularity());
+  else
+    return false;
+  return true;
+}
+
+} // namespace presets
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_PRESETS_H
