@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_triangle_soup.h>
+#include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -433,6 +434,33 @@ void presets_are_the_documented_packs()
   SMF_CHECK(!SMF::presets::with_preset("Noise", [](const auto&) {}));
 }
 
+// fairing_criteria() measures what the first iteration reports, leaves the
+// mesh alone, and falls as the mesh is faired; constrained vertices are left out.
+void criteria_are_measured_without_moving()
+{
+  Mesh m = noisy_sphere(3);
+  const std::vector<Point> before = positions(m);
+  const SMF::Fairing_criteria c0 = SMF::fairing_criteria(m);
+  SMF_CHECK(positions(m) == before);
+  struct Record : SMF::Fairing_visitor_base
+  {
+    std::vector<SMF::Iteration_report> reports;
+    void after_iteration(const SMF::Iteration_report& r) { reports.push_back(r); }
+  } record;
+  SMF::fair_mesh(m, P::number_of_iterations(20).visitor(std::ref(record)));
+  SMF_CHECK_NEAR(c0.H_avg, record.reports.front().H_avg, 1e-12 * c0.H_avg);
+  SMF_CHECK_NEAR(c0.U_avg, record.reports.front().U_avg, 1e-12 * c0.U_avg);
+  SMF_CHECK(c0.number_of_moving_vertices == num_vertices(m));
+  const SMF::Fairing_criteria c1 = SMF::fairing_criteria(m);
+  std::cout << "  H_avg " << c0.H_avg << " -> " << c1.H_avg << ", U_avg " << c0.U_avg << " -> " << c1.U_avg
+            << std::endl;
+  SMF_CHECK(c1.H_avg < 0.8 * c0.H_avg && c1.U_avg < 0.8 * c0.U_avg);
+  auto fixed = m.add_property_map<Mesh::Vertex_index, bool>("v:fixed", false).first;
+  put(fixed, *vertices(m).begin(), true);
+  SMF_CHECK(SMF::fairing_criteria(m, P::vertex_is_constrained_map(fixed)).number_of_moving_vertices ==
+            num_vertices(m) - 1);
+}
+
 // Out-of-range parameters and non-triangle meshes throw before anything is written.
 void bad_parameters_throw()
 {
@@ -479,5 +507,6 @@ int main()
                     {"constrained vertices, zero iterations", constraints_and_zero_iterations},
                     {"every named parameter has an effect", every_parameter_has_an_effect},
                     {"presets are the documented packs", presets_are_the_documented_packs},
+                    {"fairing_criteria() measures without moving", criteria_are_measured_without_moving},
                     {"bad parameters throw, mesh untouched", bad_parameters_throw}});
 }

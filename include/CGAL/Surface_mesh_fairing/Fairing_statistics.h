@@ -102,6 +102,20 @@ struct Fairing_statistics
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
+/// The two criteria of the paper averaged over the vertices `fair_mesh()`
+/// would move, as `fairing_criteria()` measures them on a mesh: how far it is
+/// from being faired (both are 0 on a faired mesh, Sec. 1).
+struct Fairing_criteria
+{
+  /// \f$ H_{avg} \f$: mean curvature magnitude \f$ H \f$ (steps 2 of Alg. 1 and 2), in 1 / mesh units.
+  double H_avg = 0.;
+  /// \f$ U_{avg} \f$: mean irregularity magnitude \f$ U \f$ (steps 6), in mesh units.
+  double U_avg = 0.;
+  /// The number of vertices the means are taken over.
+  std::size_t number_of_moving_vertices = 0;
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
 /// Writes the statistics as `name: value` lines.
 inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
 {

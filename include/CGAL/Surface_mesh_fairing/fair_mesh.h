@@ -10,11 +10,8 @@
 #include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
 #include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
 
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/property_map.h>
+#include <boost/graph/graph_traits.hpp>
 
-#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -174,31 +171,14 @@ are written.
   \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule).
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+          typename NamedParameters = parameters::Default_named_parameters>
 Fairing_statistics fair_mesh(TriangleMesh& tm,
-                             const NamedParameters& np = CGAL::parameters::default_values())
+                             const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_property_map(CGAL::vertex_point, tm));
-  const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                                    CGAL::Static_boolean_property_map<vertex_descriptor, false>());
-
-  if(!internal::is_consistent_face_graph(tm))
-    internal::throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
-  if(!CGAL::is_triangle_mesh(tm))
-    internal::throw_precondition("is_triangle_mesh(tm)", "fair_mesh() needs a triangle mesh");
-
-  std::vector<vertex_descriptor> vertex_of;
-  internal::Ring_complex rc = internal::extract_ring_complex(tm, vpm, vcm, gt, vertex_of);
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_of;
+  internal::Ring_complex rc = internal::read_face_graph(tm, np, vertex_of);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
-  internal::write_back(rc, vertex_of, vpm, gt);
+  internal::write_back(rc, vertex_of, tm, np);
   return stats;
 }
 

@@ -44,9 +44,9 @@ Vertices where sheets meet and open chains of boundary edges stay fixed.
   or twice, if an edge is on more than two triangles, or on the conditions of `fair_mesh()`.
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename PointRange, typename TriangleRange,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+          typename NamedParameters = parameters::Default_named_parameters>
 Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& triangles,
-                                      const NamedParameters& np = CGAL::parameters::default_values())
+                                      const NamedParameters& np = parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;

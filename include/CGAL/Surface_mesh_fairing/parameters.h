@@ -117,10 +117,14 @@ struct Fairing_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 #endif
 
 /// \ingroup PkgSurfaceMeshFairingRef
+/// The type of `default_values()`.
+typedef Fairing_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
+
+/// \ingroup PkgSurfaceMeshFairingRef
 /// The empty pack, to chain from: `default_values().curvature_diffusion_rate(0.2)`.
-inline Fairing_parameters<bool, CGAL::internal_np::all_default_t> default_values()
+inline Default_named_parameters default_values()
 {
-  return Fairing_parameters<bool, CGAL::internal_np::all_default_t>();
+  return Default_named_parameters();
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef

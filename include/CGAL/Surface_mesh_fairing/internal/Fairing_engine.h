@@ -132,6 +132,17 @@ public:
     return stats;
   }
 
+  /// H_avg and U_avg at the current positions, in mesh units.
+  Fairing_criteria criteria()
+  {
+    Fairing_criteria c;
+    c.number_of_moving_vertices = number_of_moving();
+    estimate_curvature();
+    c.H_avg = H_average() / rc_.scale;
+    c.U_avg = mean(irregularity_sweep(false).U) * rc_.scale;
+    return c;
+  }
+
 private:
   std::size_t number_of_moving() const { return rc_.inner_moving.size() + rc_.slot_moving.size(); }
 

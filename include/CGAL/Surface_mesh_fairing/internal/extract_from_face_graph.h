@@ -8,10 +8,13 @@
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
 
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -136,12 +139,44 @@ Ring_complex extract_ring_complex(
   return rc;
 }
 
-/// Writes the positions of `rc` (in mesh units) through `vpm`, only for the
-/// vertices the engine moved, so that the others keep their exact input value.
-template <typename VertexDescriptor, typename VertexPointMap, typename GeomTraits>
-void write_back(const Ring_complex& rc, const std::vector<VertexDescriptor>& vertex_of, VertexPointMap vpm,
-                const GeomTraits& gt)
+/// Checks `tm` and reads it through the vertex point map, geometric traits
+/// and constrained vertices of `np`.
+/// \throws CGAL::Precondition_exception for an inconsistent halfedge
+/// structure or a face that is not a triangle.
+template <typename TriangleMesh, typename NamedParameters>
+Ring_complex read_face_graph(const TriangleMesh& tm, const NamedParameters& np,
+                             std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
 {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                    CGAL::Static_boolean_property_map<vertex_descriptor, false>());
+  if(!is_consistent_face_graph(tm))
+    throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
+  if(!CGAL::is_triangle_mesh(tm))
+    throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
+  return extract_ring_complex(tm, vpm, vcm, gt, vertex_of);
+}
+
+/// Writes the positions of `rc` (in mesh units) through the vertex point map
+/// of `np`, only for the vertices the engine moved, so that the others keep
+/// their exact input value.
+template <typename TriangleMesh, typename NamedParameters>
+void write_back(const Ring_complex& rc,
+                const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of,
+                TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_property_map(CGAL::vertex_point, tm));
   const auto construct_point = gt.construct_point_3_object();
   for(std::size_t i = 0; i < vertex_of.size(); ++i)
     if(rc.moved[i])

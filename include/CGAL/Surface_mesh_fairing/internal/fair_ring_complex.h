@@ -14,8 +14,7 @@
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Fairing_engine.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
-
-#include <CGAL/exceptions.h>
+#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <cmath>
 #include <type_traits>
@@ -37,11 +36,6 @@ constexpr double default_irregularity_diffusion_rate = 0.01;
 constexpr double default_relative_minimal_average_move = 1e-5;
 
 namespace internal {
-
-[[noreturn]] inline void throw_precondition(const char* expr, const char* message)
-{
-  throw CGAL::Precondition_exception("Surface_mesh_fairing", expr, __FILE__, __LINE__, message);
-}
 
 inline void check_settings(const Engine_settings& s)
 {
@@ -87,9 +81,10 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   return s;
 }
 
-/// Fairs `rc` in place with the traits, visitor and settings of `np`.
-template <typename ConcurrencyTag, typename NamedParameters>
-Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
+/// Builds the engine for `rc` with the traits, visitor and settings of `np`
+/// and returns `f(engine)`.
+template <typename ConcurrencyTag, typename NamedParameters, typename F>
+auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -112,11 +107,24 @@ Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np
   Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
                                                default_visitor);
   typedef typename std::remove_reference<Visitor_reference>::type Visitor;
-  const Fairing_statistics stats =
-      Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag>(rc, ct, it, visitor, settings)
-          .run();
+  Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag> engine(rc, ct, it, visitor, settings);
+  return f(engine);
+}
+
+/// Fairs `rc` in place with the traits, visitor and settings of `np`.
+template <typename ConcurrencyTag, typename NamedParameters>
+Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
+{
+  const Fairing_statistics stats = with_engine<ConcurrencyTag>(rc, np, [](auto& engine) { return engine.run(); });
   restore_positions(rc);
   return stats;
+}
+
+/// The criteria of `rc` as the traits of `np` measure them.
+template <typename NamedParameters>
+Fairing_criteria measure_ring_complex(Ring_complex& rc, const NamedParameters& np)
+{
+  return with_engine<CGAL::Sequential_tag>(rc, np, [](auto& engine) { return engine.criteria(); });
 }
 
 } // namespace internal
