@@ -21,9 +21,7 @@ const SMF::Kostliva_irregularity_traits it;
 SMF::internal::Ring_complex rings_of(const Mesh& m)
 {
   std::vector<Mesh::Vertex_index> vertex_of;
-  auto rc = SMF::internal::extract_ring_complex(
-      m, get(CGAL::vertex_point, m), CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
-      K(), vertex_of);
+  auto rc = SMF::internal::read_face_graph(faces(m), m, SMF::parameters::default_values(), vertex_of);
   SMF::internal::restore_positions(rc);  // back from engine units to the mesh's
   return rc;
 }
@@ -47,9 +45,9 @@ void check_regular_polyhedron(Mesh m, double r)
   for(auto v : vertices(m))
     put(get(CGAL::vertex_point, m), v, T(get(CGAL::vertex_point, m, v)));
   const auto rc = rings_of(m);
-  SMF_CHECK(rc.inner.size() == num_vertices(m));
+  SMF_CHECK(rc.surface_moving.size() == num_vertices(m));
   const V3 c(centre.x(), centre.y(), centre.z());
-  for(auto v : rc.inner)
+  for(auto v : rc.surface_moving)
   {
     const auto k = ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x));
     SMF_CHECK(!k.is_degenerate());
@@ -123,10 +121,10 @@ void fine_sphere()
     const Mesh m = make_sphere(level, 2.);
     const auto rc = rings_of(m);
     std::vector<double> H;
-    for(auto v : rc.inner)
+    for(auto v : rc.surface_moving)
       if(rc.ring_begin[v + 1] - rc.ring_begin[v] == 6)
         H.push_back(2. * ct.surface_curvature(rc.x[v], rc.ring_of(v, rc.x)).flow().norm());
-    SMF_CHECK(H.size() + 12 == rc.inner.size());
+    SMF_CHECK(H.size() + 12 == rc.surface_moving.size());
     std::sort(H.begin(), H.end());
     std::cout << "  level " << level << ", valence-6 H * r: min " << H.front() << ", median "
               << H[H.size() / 2] << ", 90% " << H[H.size() * 9 / 10] << ", max " << H.back() << std::endl;

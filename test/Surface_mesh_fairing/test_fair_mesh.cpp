@@ -145,7 +145,7 @@ void boundary_is_faired_as_curves()
   const auto sa = SMF::fair_mesh(a, P::number_of_iterations(30).use_safety_constraints(false));
   SMF::fair_mesh(b, P::number_of_iterations(30).use_safety_constraints(false));
   SMF_CHECK(sa.number_of_boundary_loops == 1);
-  SMF_CHECK(sa.number_of_moving_boundary_vertices == 48);
+  SMF_CHECK(sa.number_of_moving_curve_vertices == 48);
   double boundary_move = 0.;
   for(std::size_t i : boundary_vertex_indices(a))
   {
@@ -298,7 +298,7 @@ void moebius_strip()
   SMF_CHECK(record.H_avg.back() < 0.5 * record.H_avg.front());
   SMF_CHECK(s.number_of_boundary_loops == 1);  // a Moebius strip has one boundary curve
   SMF_CHECK(s.number_of_moving_inner_vertices == 60);
-  SMF_CHECK(s.number_of_moving_boundary_vertices == 120);
+  SMF_CHECK(s.number_of_moving_curve_vertices == 120);
   SMF_CHECK(after < 0.8 * before);
   for(const Point& p : pts)
     SMF_CHECK(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));

@@ -109,11 +109,12 @@ std::vector<Case> cases()
        [](const SMF::Fairing_statistics&, const std::vector<Point>& in, const Mesh& out) {
          SMF_CHECK(positions(out).back() == in.back() && positions(out) != in);
        }},
-      {"single triangle (a boundary loop of 3 edges)",
+      {"single triangle (a boundary loop of 3 edges, held by preserve_curve_area)",
        [] { return make_mesh({Point(0, 0, 0), Point(1, 0, 0), Point(0.2, 0.7, 0)}, {{0, 1, 2}}); },
        Outcome::RUNS,
-       [](const SMF::Fairing_statistics& s, const std::vector<Point>&, const Mesh&) {
-         SMF_CHECK(s.number_of_boundary_loops == 1 && s.number_of_moving_boundary_vertices == 3);
+       [](const SMF::Fairing_statistics& s, const std::vector<Point>& in, const Mesh& out) {
+         SMF_CHECK(s.number_of_boundary_loops == 1 && s.number_of_curves == 1);
+         SMF_CHECK(s.number_of_moving_curve_vertices == 0 && positions(out) == in);
        }},
       {"tetrahedron with a face removed (3-edge hole)",
        [] {

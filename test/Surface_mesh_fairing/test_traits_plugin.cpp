@@ -112,7 +112,7 @@ Constrained_map all_constrained_but(Mesh& m, Mesh::Vertex_index free_vertex)
 
 // One curvature iteration on an octahedron with one vertex lifted and all
 // others constrained: with the umbrella traits the apex goes where the
-// umbrella formula says, and the traits were called for every inner vertex.
+// umbrella formula says, and the traits were called for the vertices it reads.
 void user_curvature_traits_are_used()
 {
   Mesh m = make_octahedron(1.);
@@ -121,7 +121,7 @@ void user_curvature_traits_are_used()
   const Constrained_map constrained = all_constrained_but(m, apex);
   Umbrella_curvature_traits traits;
   SMF::fair_mesh(m, P::curvature_traits(traits).number_of_iterations(1).vertex_is_constrained_map(constrained));
-  SMF_CHECK(*traits.surface_calls == 6);
+  SMF_CHECK(*traits.surface_calls == 5);  // the apex and its four neighbours: the bottom vertex is not read
   // Ring of the apex: the square z = 0, centroid 0, H = 1.5. Neighbours:
   // (1,0,0) has ring {(0,1,0), (0,0,1.5), (0,-1,0), (0,0,-1)}: centroid
   // (0,0,0.125), flow (1,0,-0.125), |flow| = sqrt(1 + 1/64), on the side of

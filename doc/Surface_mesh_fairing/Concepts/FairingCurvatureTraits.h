@@ -24,10 +24,12 @@ it uses must be relative to the neighbourhood, not an absolute number.
 
 <b>How the engine uses a model.</b> In a curvature iteration, from the
 positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep):
-- `surface_curvature()` is called at every inner vertex, constrained or not;
-  `curve_curvature()` at every vertex of every boundary loop, including the
-  vertices that never move (constrained ones, vertices where loops touch,
-  loops of fewer than 3 vertices, whose two neighbours may coincide);
+- `surface_curvature()` is called at every inner surface vertex that moves
+  and at every surface neighbour of one (constrained or not);
+  `curve_curvature()` at every vertex of a curve (boundary loop, feature
+  curve, faired region border) but the two ends of an open curve, including
+  the vertices that never move (constrained ones); the two neighbours may
+  coincide;
 - the curvature of a vertex is \f$ H = \| \f$`flow()`\f$ \| \f$; results with
   `is_degenerate()` are left out of the neighbours' mean \f$ \bar{H} \f$, and
   the sign \f$ s_i \f$ of a neighbour compares its `flow()` with the normal of

@@ -93,12 +93,16 @@ struct Fairing_statistics
   /// Vertex moves halved (once to three times) so as not to fold a face
   /// (only with `use_safety_constraints`, the default).
   std::size_t number_of_shortened_moves = 0;
-  /// Inner vertices moved by Alg. 2.
+  /// Inner surface vertices moved by Alg. 2.
   std::size_t number_of_moving_inner_vertices = 0;
-  /// Boundary vertices moved by Alg. 1.
-  std::size_t number_of_moving_boundary_vertices = 0;
-  /// Boundary loops found.
+  /// Curve vertices moved by Alg. 1: on boundary loops, feature curves and a faired region border.
+  std::size_t number_of_moving_curve_vertices = 0;
+  /// Boundary loops (border cycles) of the input.
   std::size_t number_of_boundary_loops = 0;
+  /// Curves faired by Alg. 1, open and closed.
+  std::size_t number_of_curves = 0;
+  /// Corners: vertices where curves end or meet, which never move.
+  std::size_t number_of_corners = 0;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -128,8 +132,10 @@ inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
             << "theta_mov: " << s.minimal_average_move << "\n"
             << "mean edge length: " << s.mean_edge_length << "\n"
             << "moving inner vertices: " << s.number_of_moving_inner_vertices << "\n"
-            << "moving boundary vertices: " << s.number_of_moving_boundary_vertices << "\n"
+            << "moving curve vertices: " << s.number_of_moving_curve_vertices << "\n"
             << "boundary loops: " << s.number_of_boundary_loops << "\n"
+            << "curves: " << s.number_of_curves << "\n"
+            << "corners: " << s.number_of_corners << "\n"
             << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
             << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n"
             << "moves undone to keep faces from folding: " << s.number_of_reverted_moves << "\n"

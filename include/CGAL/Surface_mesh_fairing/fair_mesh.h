@@ -12,6 +12,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -28,46 +29,29 @@ that has the diffused value. The surface neither shrinks nor loses its
 qualitative shape (convex, concave, elliptic, hyperbolic), and the triangles
 become more regular.
 
-<b>Algorithm.</b> Each iteration diffuses one criterion over all vertices,
-following the swap schedule:
-- inner vertices (closed one-ring, no boundary edge) follow Alg. 2: curvature
-  flow by eq. (10), target \f$ H^{k+1} = (1-\lambda) H^k + \lambda \bar{H}^k \f$,
-  position by the quadratic of step 4; or irregularity by steps 6-8;
-- each boundary loop is faired as a closed curve by Alg. 1 (eq. (4), (6)),
-  reading only loop vertices: the inner surface never moves the boundary;
-- (Sec. 4) \f$ \bar{H} \f$ of an inner vertex averages only its inner
-  neighbours.
+<b>Algorithm.</b> Each iteration diffuses one criterion over the vertices of
+`faces`, following the swap schedule:
+- inner surface vertices (closed one-ring, on no curve) follow Alg. 2:
+  curvature flow by eq. (10), target
+  \f$ H^{k+1} = (1-\lambda) H^k + \lambda \bar{H}^k \f$, position by the
+  quadratic of step 4; or irregularity by steps 6-8;
+- each curve is faired by Alg. 1 (eq. (4), (6)), reading only its own
+  vertices: the surface never moves a curve. The curves are the boundary
+  loops, the feature curves of `edge_is_constrained_map`, and, with
+  `fair_region_border`, the border between `faces` and the rest of the mesh;
+  they are cut at their corners (vertices with one, or three or more, curve
+  edges: ends, junctions, where a feature meets a boundary), which never move,
+  so a curve is either closed or open between two fixed corners;
+- (Sec. 4) \f$ \bar{H} \f$ of a surface vertex averages only its surface
+  neighbours: for the surface, a curve acts like a boundary.
 It stops after \f$ k_{max} \f$ iterations, or earlier when an iteration moves
 the vertices by less than \f$ \theta_{mov} \f$ on average (step 10).
 
-<b>Decisions the paper leaves open</b>
-- Update order: Jacobi sweeps. Every quantity of iteration \f$ k \f$ is read
-  from \f$ x^k \f$ (as Alg. 1 and 2 index them), so the result does not depend
-  on the vertex order.
-- Signs \f$ s_i \f$ (step 3): on the surface, the flows of \f$ x \f$ and of
-  its neighbour are both compared with the normal \f$ \sum_i (x_i - x) \times
-  (x_{i+1} - x) \f$ of the ring of \f$ x \f$: a local orientation, so
-  non-orientable surfaces work. On a curve, the neighbour's flow is compared
-  with the flow at \f$ x \f$ (sign of the dot product).
-- \f$ \bar{H} \f$ leaves out degenerate neighbours (and, on the surface,
-  boundary neighbours); with none left, \f$ \bar{H} = H \f$.
-- The target \f$ H^{k+1} \f$ is signed (see `Kostliva_curvature_traits`);
-  of the two roots the one on the ascending interval is taken. A target with
-  no root there, or a degenerate neighbourhood, keeps the vertex in place for
-  that iteration; both are counted in the returned statistics.
-- Irregularity: the moves of step 8 are as printed, \f$ \lambda_u \mathbf{U} \f$
-  on curves and \f$ 2 \lambda_u \mathbf{U} \f$ on the surface.
-- Fixed vertices: besides the constrained ones, isolated vertices, vertices
-  where boundary loops touch (visited twice by the boundary) and the vertices
-  of boundary loops of fewer than 3 vertices never move.
-- No NaN or infinite value is written: such a move is counted as degenerate
-  and not made; input with a non-finite coordinate is rejected.
-- No move folds the surface (unless `use_safety_constraints` is `false`):
-  after each sweep, the vertices of a face that agreed with its surroundings
-  and whose normal turned by 90 degrees or more go half-way back to their
-  previous position; a move halved three times is undone. This repeats until
-  no such face is left; faces already folded may unfold. This goes beyond the
-  paper, which does not guard against folds.
+Only vertices of `faces` move; those also on a face out of `faces` (the
+region's border) stay in place unless `fair_region_border` is `true`.
+What the paper leaves open, and how this function decides it (update order,
+signs, roots, degenerate rings, fixed vertices, the flip safety, ...), is
+listed in the user manual, \ref SMF_decisions.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
@@ -79,6 +63,9 @@ are written.
 \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph`
 \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 
+\tparam FaceRange a model of `ConstRange` with `boost::graph_traits<TriangleMesh>::%face_descriptor` as value type
+
+\param faces the faces to fair: the region
 \param tm the triangle mesh to fair
 \param np an optional sequence of named parameters among the ones listed below;
   the package's own are in `CGAL::Surface_mesh_fairing::parameters`, which
@@ -129,6 +116,18 @@ are written.
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{preserve_curve_area}
+    \cgalParamDescription{if `true`, every closed curve (boundary loop, closed feature curve) keeps its size:
+      after each iteration it is scaled about its centroid back to the enclosed vector area
+      \f$ \frac12 |\sum (x_i - c) \times (x_{i+1} - c)| \f$ it had before, and also after the flip safety's
+      rounds; a curve that would lose more than three quarters of its area in one iteration stays in place for
+      that iteration, and closed curves of 3 or 4 vertices are held. Alg. 1 as printed (`false`) takes the
+      step-4 root on the ascending branch, which pulls every vertex sharper than 90 degrees towards its chord:
+      small loops collapse (a regular triangle to its centre), and the loops of a raw range scan lose area.
+      This goes beyond the paper.}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}
     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
@@ -145,6 +144,20 @@ are written.
     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
                    as key type and `bool` as value type}
     \cgalParamDefault{no vertex is constrained}
+  \cgalParamNEnd
+  \cgalParamNBegin{edge_is_constrained_map}
+    \cgalParamDescription{a property map telling which edges are features (sharp edges, creases). Feature edges
+      form curves that Alg. 1 fairs as boundary loops are faired; the surface treats them as a boundary.
+      Constrained boundary edges are boundary edges}
+    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%edge_descriptor`
+                   as key type and `bool` as value type}
+    \cgalParamDefault{no edge is a feature}
+  \cgalParamNEnd
+  \cgalParamNBegin{fair_region_border}
+    \cgalParamDescription{if `true`, the border between `faces` and the rest of the mesh is faired as a curve,
+      like a boundary; if `false`, its vertices stay in place}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`false`}
   \cgalParamNEnd
   \cgalParamNBegin{curvature_traits}
     \cgalParamDescription{the curvature estimate and the move that reaches a target curvature}
@@ -170,16 +183,33 @@ are written.
   allowed), if `tm` is not a triangle mesh, has a non-finite coordinate, or a parameter is out of range (\f$ \lambda,
   \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule).
 */
-template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
-          typename NamedParameters = parameters::Default_named_parameters>
-Fairing_statistics fair_mesh(TriangleMesh& tm,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , typename = std::enable_if_t<!internal::is_named_parameter_pack<TriangleMesh>::value>
+#endif
+          >
+Fairing_statistics fair_mesh(const FaceRange& faces, TriangleMesh& tm,
                              const NamedParameters& np = parameters::default_values())
 {
   std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_of;
-  internal::Ring_complex rc = internal::read_face_graph(tm, np, vertex_of);
+  internal::Ring_complex rc = internal::read_face_graph(faces, tm, np, vertex_of);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   internal::write_back(rc, vertex_of, tm, np);
   return stats;
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Fairs all of `tm`: `fair_mesh(faces(tm), tm, np)`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , typename = std::enable_if_t<internal::is_named_parameter_pack<NamedParameters>::value>
+#endif
+          >
+Fairing_statistics fair_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+{
+  return fair_mesh<ConcurrencyTag>(faces(tm), tm, np);
 }
 
 } // namespace Surface_mesh_fairing

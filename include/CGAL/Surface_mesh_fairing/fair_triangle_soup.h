@@ -9,11 +9,12 @@
 
 #include <CGAL/Surface_mesh_fairing/internal/extract_from_soup.h>
 #include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
 
-#include <CGAL/Kernel_traits.h>
 #include <CGAL/property_map.h>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -27,7 +28,8 @@ does, without requiring a consistent orientation: a vertex whose link (the
 edges opposite it in its triangles) is one cycle is inner, and the chains of
 edges on one triangle are the boundary loops. This is the entry for
 non-orientable surfaces (a Möbius strip), which no halfedge structure holds.
-Vertices where sheets meet and open chains of boundary edges stay fixed.
+Vertices where sheets meet stay fixed; the boundary chains between them are
+faired as open curves, as where boundary loops touch on a mesh.
 
 \tparam ConcurrencyTag as for `fair_mesh()`
 \tparam PointRange a model of `Range` with random access whose value type is `%Point_3` of a \cgal Kernel
@@ -37,7 +39,9 @@ Vertices where sheets meet and open chains of boundary edges stay fixed.
 \param points the vertex positions, overwritten with the faired ones
 \param triangles the triangles, as indices into `points`
 \param np the named parameters of `fair_mesh()`; `vertex_is_constrained_map`
-  takes the vertex index (`std::size_t`) as key, `vertex_point_map` is not used
+  takes the vertex index (`std::size_t`) as key, `edge_is_constrained_map` the
+  edge as a `std::pair<std::size_t, std::size_t>` of vertex indices, the smaller
+  first; `vertex_point_map` is not used
 
 \returns the statistics of the call
 \throws CGAL::Precondition_exception if a triangle has an index out of range
@@ -52,7 +56,6 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
   using CGAL::parameters::get_parameter;
   typedef internal::Ring_complex::Index Index;
   typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Point;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
 
   const std::size_t nv = points.size();
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
@@ -61,8 +64,7 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
   std::vector<std::uint8_t> constrained(nv);
   for(std::size_t i = 0; i < nv; ++i)
   {
-    const Point& p = points[i];
-    x[i] = Vector_3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    x[i] = internal::to_vector_3d(points[i]);
     constrained[i] = get(vcm, i) ? 1 : 0;
   }
   std::vector<std::array<Index, 3> > faces;
@@ -85,11 +87,16 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
     if(c > 2)
       internal::throw_precondition("manifold edges", "an edge is shared by more than two triangles");
 
-  internal::Ring_complex rc = internal::ring_complex_from_soup(std::move(x), faces, edges, constrained);
+  const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                                    CGAL::Static_boolean_property_map<std::pair<std::size_t, std::size_t>, false>());
+  std::vector<std::uint8_t> feature(edges.edge.size());
+  for(std::size_t e = 0; e < edges.edge.size(); ++e)
+    feature[e] = edges.count[e] == 2 && get(ecm, std::pair<std::size_t, std::size_t>(edges.edge[e])) ? 1 : 0;
+  internal::Ring_complex rc = internal::ring_complex_from_soup(std::move(x), faces, edges, feature, constrained);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   for(std::size_t i = 0; i < nv; ++i)
     if(rc.moved[i])
-      points[i] = typename Kernel::Point_3(rc.x[i][0], rc.x[i][1], rc.x[i][2]);
+      points[i] = internal::from_vector_3d<Point>(rc.x[i]);
   return stats;
 }
 

@@ -36,7 +36,7 @@ template <typename TriangleMesh, typename NamedParameters = parameters::Default_
 Fairing_criteria fairing_criteria(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
   std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_of;
-  internal::Ring_complex rc = internal::read_face_graph(tm, np, vertex_of);
+  internal::Ring_complex rc = internal::read_face_graph(faces(tm), tm, np, vertex_of);
   return internal::measure_ring_complex(rc, np);
 }
 

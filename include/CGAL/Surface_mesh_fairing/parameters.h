@@ -14,6 +14,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <type_traits>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
@@ -152,6 +153,18 @@ auto combine(const Named_function_parameters<T1, Tag1, Base1>& np1,
 }
 
 } // namespace parameters
+
+namespace internal {
+
+// Whether T is a named parameter pack: a CGAL function overloaded as
+// f(range, mesh, np = defaults) and f(mesh, np) must not take a pack for the mesh.
+template <typename T, typename Tag, typename Base>
+std::true_type is_pack_test(const CGAL::Named_function_parameters<T, Tag, Base>*);
+std::false_type is_pack_test(...);
+template <typename T>
+struct is_named_parameter_pack : decltype(is_pack_test(static_cast<const T*>(nullptr))) {};
+
+} // namespace internal
 } // namespace Surface_mesh_fairing
 } // namespace CGAL
 

@@ -432,7 +432,7 @@ Outcome run_guarded(const F& call, SMF::Fairing_statistics& stats)
     if(verbose_mode())
       std::fprintf(stderr, "%s\n  -> returned: %zu iterations, %zu inner + %zu boundary moving, %zu loops\n",
                    g_context.c_str(), stats.number_of_iterations, stats.number_of_moving_inner_vertices,
-                   stats.number_of_moving_boundary_vertices, stats.number_of_boundary_loops);
+                   stats.number_of_moving_curve_vertices, stats.number_of_boundary_loops);
     return Outcome::RETURNED;
   }
   catch(const CGAL::Precondition_exception& e)

@@ -35,6 +35,7 @@ struct Engine_settings
   double theta_mov = 0.;  // minimal average move, mesh units
   Fairing_schedule schedule;
   bool prevent_flips = true;
+  bool preserve_curve_area = true;
 };
 
 /// How often the safety halves a move that folds a face before undoing it.
@@ -59,19 +60,16 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), C_(rc.loop.size()), y_(rc.x),
-      slot_prev_(rc.loop.size()), slot_next_(rc.loop.size()),
+      S_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
+      binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
       largest_coordinate_(std::numeric_limits<double>::max() / rc.scale),
-      executor_(std::max({rc.number_of_vertices(), rc.loop.size(), rc.triangles.size()}))
+      curve_moving_(rc.slot_vertex.size(), 0),
+      executor_(std::max({rc.number_of_vertices(), rc.slot_vertex.size(), rc.triangles.size()}))
   {
-    for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
-      for(Index j = rc.loop_begin[l]; j < rc.loop_begin[l + 1]; ++j)
-      {
-        slot_prev_[j] = rc.prev_slot(j, Index(l));
-        slot_next_[j] = rc.next_slot(j, Index(l));
-      }
+    for(Index j : rc.slot_moving)
+      curve_moving_[j] = 1;
   }
 
   /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
@@ -83,9 +81,11 @@ public:
     const double scale = rc_.scale;
     stats.minimal_average_move = settings_.theta_mov * scale;
     stats.mean_edge_length = rc_.mean_edge_length * scale;
-    stats.number_of_moving_inner_vertices = rc_.inner_moving.size();
-    stats.number_of_moving_boundary_vertices = rc_.slot_moving.size();
-    stats.number_of_boundary_loops = rc_.number_of_loops();
+    stats.number_of_moving_inner_vertices = rc_.surface_moving.size();
+    stats.number_of_moving_curve_vertices = rc_.slot_moving.size();
+    stats.number_of_boundary_loops = rc_.number_of_boundary_loops;
+    stats.number_of_curves = rc_.number_of_curves();
+    stats.number_of_corners = rc_.number_of_corners;
 
     if(number_of_moving() == 0)  // nothing can move: step 10 holds at once
     {
@@ -102,6 +102,8 @@ public:
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
       Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
                                                                        : irregularity_iteration(report);
+      if(settings_.preserve_curve_area)
+        keep_curve_areas();
       if(settings_.prevent_flips)
       {
         const Sweep_tally safety = shorten_folding_moves();
@@ -144,30 +146,37 @@ public:
   }
 
 private:
-  std::size_t number_of_moving() const { return rc_.inner_moving.size() + rc_.slot_moving.size(); }
+  std::size_t number_of_moving() const { return rc_.surface_moving.size() + rc_.slot_moving.size(); }
 
   double mean(double sum) const
   {
     return number_of_moving() == 0 ? 0. : sum / double(number_of_moving());
   }
 
-  const Vector_3d& slot_x(Index j) const { return rc_.x[rc_.loop[j]]; }
+  const Vector_3d& slot_x(Index j) const { return rc_.x[rc_.slot_vertex[j]]; }
 
-  // Step 2 for every vertex whose curvature a moving vertex reads.
+  // Step 2 for every vertex whose curvature a moving vertex reads; for curve
+  // vertices also the turning axis step 3 compares (the binormal, scaled to
+  // the sine of the angle between the two edges).
   void estimate_curvature()
   {
-    executor_.for_each(rc_.inner.size(), [&](std::size_t i) {
-      const Index v = rc_.inner[i];
+    executor_.for_each(rc_.surface_estimated.size(), [&](std::size_t i) {
+      const Index v = rc_.surface_estimated[i];
       S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
     });
-    executor_.for_each(rc_.loop.size(), [&](std::size_t j) {
-      C_[j] = ct_.curve_curvature(slot_x(slot_prev_[j]), slot_x(Index(j)), slot_x(slot_next_[j]));
+    executor_.for_each(rc_.slot_estimated.size(), [&](std::size_t i) {
+      const Index j = rc_.slot_estimated[i];
+      const Vector_3d &p = slot_x(rc_.slot_prev[j]), &x = slot_x(j), &n = slot_x(rc_.slot_next[j]);
+      C_[j] = ct_.curve_curvature(p, x, n);
+      const Vector_3d d1 = x - p, d2 = x - n;
+      const double scale = d1.norm() * d2.norm();
+      binormal_[j] = scale > 0. ? Vector_3d(d1.cross(d2) / scale) : Vector_3d::Zero();
     });
   }
 
   static double sign(double a) { return a < 0. ? -1. : 1.; }
 
-  // Twice the area vector of the fan of inner vertex v, oriented by its ring.
+  // Twice the area vector of the fan of v, oriented by its ring.
   Vector_3d ring_normal(Index v) const
   {
     const Ring ring = rc_.ring_of(v, rc_.x);
@@ -179,10 +188,11 @@ private:
   }
 
   // Step 3 of Alg. 2 with the coupling of Sec. 4: H_bar averages the signed
-  // curvatures of the inner, non-degenerate neighbours. A neighbour's flow is
-  // transferred to x by comparing both flows with the normal of x's own ring
-  // (a local orientation, valid on non-orientable surfaces). Without such a
-  // neighbour H_bar = H, i.e. the target is the current curvature.
+  // curvatures of the surface (not curve), non-degenerate neighbours. A
+  // neighbour's flow is transferred to x by comparing both flows with the
+  // normal of x's own ring (a local orientation, valid on non-orientable
+  // surfaces). Without such a neighbour H_bar = H, i.e. the target is the
+  // current curvature.
   double surface_target(Index v) const
   {
     const Ring ring = rc_.ring_of(v, rc_.x);
@@ -195,7 +205,7 @@ private:
     for(std::size_t i = 0; i < ring.size(); ++i)
     {
       const Index u = ring.index(i);
-      if(!rc_.is_inner[u] || S_[u].is_degenerate())
+      if(!rc_.on_surface[u] || S_[u].is_degenerate())
         continue;
       const Vector_3d& Hu = S_[u].flow();
       sum += side * sign(Hu.dot(normal)) * Hu.norm();
@@ -205,19 +215,24 @@ private:
     return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (8)
   }
 
-  // Step 3 of Alg. 1: s_1, s_2 compare the neighbours' flows with the flow at
-  // x. Degenerate neighbours are left out of H_bar, as above.
+  // Step 3 of Alg. 1: the neighbours' curvatures count positive when the curve
+  // turns the same way there, i.e. their binormals agree with x's (the flow
+  // transported along the curve); where the curve is nearly straight the
+  // flows themselves are compared. Degenerate neighbours and the ends of an
+  // open curve, which have no curvature, are left out of H_bar.
   double curve_target(Index j) const
   {
     const Vector_3d& Hj = C_[j].flow();
     const double H = Hj.norm();
     double sum = 0.;
     std::size_t count = 0;
-    for(Index k : {slot_prev_[j], slot_next_[j]})
+    for(Index k : {rc_.slot_prev[j], rc_.slot_next[j]})
     {
-      if(C_[k].is_degenerate())
+      if(rc_.slot_is_end[k] || C_[k].is_degenerate())
         continue;
-      sum += sign(C_[k].flow().dot(Hj)) * C_[k].flow().norm();
+      const bool turning = binormal_[j].squaredNorm() > straight_ && binormal_[k].squaredNorm() > straight_;
+      const double s = turning ? sign(binormal_[j].dot(binormal_[k])) : sign(C_[k].flow().dot(Hj));
+      sum += s * C_[k].flow().norm();
       ++count;
     }
     const double H_bar = count == 0 ? H : sum / double(count);
@@ -248,15 +263,15 @@ private:
   Sweep_tally curvature_iteration(Iteration_report& report)
   {
     estimate_curvature();
-    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.inner_moving[i];
+    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.surface_moving[i];
       s.H += S_[v].flow().norm();
       record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
     });
     t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
       const Index j = rc_.slot_moving[i];
       s.H += C_[j].flow().norm();
-      record(rc_.loop[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
+      record(rc_.slot_vertex[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
     });
     report.H_avg = mean(t.H);
     if(report_both)
@@ -279,8 +294,8 @@ private:
   // Steps 6-8; with `move` false only U is summed (for the report).
   Sweep_tally irregularity_sweep(bool move)
   {
-    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.inner_moving[i];
+    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.surface_moving[i];
       const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
       s.U += u.flow().norm();
       if(move)
@@ -288,12 +303,90 @@ private:
     });
     t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
       const Index j = rc_.slot_moving[i];
-      const auto u = it_.curve_irregularity(slot_x(slot_prev_[j]), slot_x(j), slot_x(slot_next_[j]));
+      const auto u = it_.curve_irregularity(slot_x(rc_.slot_prev[j]), slot_x(j), slot_x(rc_.slot_next[j]));
       s.U += u.flow().norm();
       if(move)
-        record(rc_.loop[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
+        record(rc_.slot_vertex[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
     });
     return t;
+  }
+
+  // Beyond the paper (preserve_curve_area): each closed curve is scaled about
+  // its centroid to the enclosed vector area it had at x^k. The step-4 root
+  // on the ascending branch pulls every vertex sharper than 90 degrees towards
+  // its chord, so small loops (a triangle, a noisy pentagon) collapse under
+  // Alg. 1 as printed. A curve that would keep less than a quarter of its
+  // area (a collapse, which no scaling undoes: the regular triangle's vertices
+  // all go to its centre) stays at x^k for this iteration. Curves that
+  // enclose almost nothing for their length (area below 1 % of the circle of
+  // the same perimeter) are left alone.
+  void keep_curve_areas()
+  {
+    executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), false); });
+  }
+
+  // Scales the closed curve c back to its area; with `after_safety`, only if
+  // the safety's last round changed one of its slots, and then the slots the
+  // safety shortened stay where it put them (and are marked changed, so that
+  // the safety's next round tests their faces).
+  void keep_curve_area(Index c, bool after_safety)
+  {
+    const Index b = rc_.curve_begin[c], e = rc_.curve_begin[c + 1];
+    if(e - b < 3 || rc_.slot_is_end[b])
+      return;  // open, or no shape
+    auto held = [&](Index j) {
+      return !curve_moving_[j] || (after_safety && halvings_[rc_.slot_vertex[j]] > 0);
+    };
+    if(after_safety && std::none_of(rc_.slot_vertex.begin() + b, rc_.slot_vertex.begin() + e,
+                                    [&](Index v) { return changed_[v] != 0; }))
+      return;
+    double perimeter = 0.;
+    for(Index j = b; j < e; ++j)
+      perimeter += (slot_x(rc_.slot_next[j]) - slot_x(j)).norm();
+    const Vector_3d c_new = centroid(b, e, y_);
+    const double a_old = enclosed_area(b, e, rc_.x, centroid(b, e, rc_.x)), a_new = enclosed_area(b, e, y_, c_new);
+    const double pi = 3.14159265358979323846;
+    if(!(a_old >= 0.01 * perimeter * perimeter / (4. * pi)))
+      return;
+    const bool collapse = !(a_new > 0.25 * a_old);
+    const double f = collapse ? 1. : std::sqrt(a_old / a_new);
+    // About the held slots if there are any, which then stay (exactly so for one).
+    Vector_3d centre = Vector_3d::Zero();
+    std::size_t n_held = 0;
+    for(Index j = b; j < e; ++j)
+      if(held(j))
+      {
+        centre += y_[rc_.slot_vertex[j]];
+        ++n_held;
+      }
+    centre = n_held == 0 ? c_new : Vector_3d(centre / double(n_held));
+    for(Index j = b; j < e; ++j)
+    {
+      if(held(j))
+        continue;
+      const Index v = rc_.slot_vertex[j];
+      y_[v] = collapse ? rc_.x[v] : Vector_3d(centre + f * (y_[v] - centre));
+      rc_.moved[v] = 1;
+      if(after_safety)
+        changed_[v] = 1;
+    }
+  }
+
+  Vector_3d centroid(Index b, Index e, const std::vector<Vector_3d>& p) const
+  {
+    Vector_3d c = Vector_3d::Zero();
+    for(Index j = b; j < e; ++j)
+      c += p[rc_.slot_vertex[j]];
+    return c / double(e - b);
+  }
+
+  // |1/2 sum (p_j - c) x (p_{j+1} - c)| over the closed curve of slots [b, e).
+  double enclosed_area(Index b, Index e, const std::vector<Vector_3d>& p, const Vector_3d& c) const
+  {
+    Vector_3d a = Vector_3d::Zero();
+    for(Index j = b; j < e; ++j)
+      a += (p[rc_.slot_vertex[j]] - c).cross(p[rc_.slot_vertex[rc_.slot_next[j]]] - c);
+    return 0.5 * a.norm();
   }
 
   // Safety: a move must not fold the surface. A face folds when its normal at
@@ -325,6 +418,8 @@ private:
       }).shortened;
       if(halved == 0)
         return count_shortened_moves();
+      if(settings_.preserve_curve_area)
+        executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), true); });
     }
   }
 
@@ -339,10 +434,10 @@ private:
     const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
     if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0. || !agrees_with_surface(v, n_old))
       return;
-    const bool inner_moved = (moved[0] && rc_.is_inner[v[0]]) || (moved[1] && rc_.is_inner[v[1]]) ||
-                             (moved[2] && rc_.is_inner[v[2]]);
+    const bool inner_moved = (moved[0] && rc_.on_surface[v[0]]) || (moved[1] && rc_.on_surface[v[1]]) ||
+                             (moved[2] && rc_.on_surface[v[2]]);
     for(int i = 0; i < 3; ++i)
-      if(moved[i] && (rc_.is_inner[v[i]] || !inner_moved))
+      if(moved[i] && (rc_.on_surface[v[i]] || !inner_moved))
         marked_[v[i]].store(1, std::memory_order_relaxed);
   }
 
@@ -370,7 +465,7 @@ private:
     for(int k = 0; k < 3; ++k)
     {
       const Index u = v[k], a = v[(k + 1) % 3], b = v[(k + 2) % 3];
-      if(!rc_.is_inner[u])
+      if(!rc_.has_ring[u])
         continue;
       const Ring ring = rc_.ring_of(u, rc_.x);
       const std::size_t m = ring.size();
@@ -392,12 +487,12 @@ private:
 
   double moved_distance()
   {
-    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.inner_moving[i];
+    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      const Index v = rc_.surface_moving[i];
       s.move += (y_[v] - rc_.x[v]).norm();
     });
     t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.loop[rc_.slot_moving[i]];
+      const Index v = rc_.slot_vertex[rc_.slot_moving[i]];
       s.move += (y_[v] - rc_.x[v]).norm();
     });
     return t.move;
@@ -405,8 +500,8 @@ private:
 
   double H_average()
   {
-    Sweep_tally t = executor_.sum(rc_.inner_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      s.H += S_[rc_.inner_moving[i]].flow().norm();
+    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      s.H += S_[rc_.surface_moving[i]].flow().norm();
     });
     t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
       s.H += C_[rc_.slot_moving[i]].flow().norm();
@@ -421,12 +516,15 @@ private:
   Engine_settings settings_;
   std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
+  std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
   std::vector<Vector_3d> y_;          // x^{k+1}
-  std::vector<Index> slot_prev_, slot_next_;
+  // sin^2 of the angle at a curve vertex under which its curve counts as straight
+  static constexpr double straight_ = 1e-12;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces
   std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration
   std::vector<std::uint8_t> changed_;                // by the safety's last round (all, before the first)
   double largest_coordinate_;  // in engine units, so that scale times it is finite
+  std::vector<std::uint8_t> curve_moving_;  // by slot
   Sweep_executor<ConcurrencyTag> executor_;
 };
 

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The mesh as the fairing engine sees it: positions, ordered one-rings of the
-// inner vertices and boundary loops as index sequences, in flat arrays.
+// The mesh as the fairing engine sees it: positions, ordered one-rings, and
+// the curves that Alg. 1 fairs (boundary loops, feature curves, a region's
+// border), as index sequences in flat arrays.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_RING_COMPLEX_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_RING_COMPLEX_H
@@ -12,8 +13,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -21,69 +22,49 @@ namespace Surface_mesh_fairing {
 namespace internal {
 
 /// Flat arrays of everything an iteration reads besides the traits.
+///
+/// Vertices have one of three roles. A *surface* vertex (closed one-ring, on
+/// no curve) is moved by Alg. 2 and its curvature enters the \f$ \bar{H} \f$
+/// of its surface neighbours. A *curve* vertex is an inner slot of one curve
+/// and is moved by Alg. 1 along it; for the surface it acts as a boundary
+/// (Sec. 4). Every other vertex is fixed: constrained vertices, vertices out
+/// of the region, corners (ends of open curves), isolated vertices.
+/// A curve is a sequence of slots, each holding a vertex; a closed curve
+/// wraps around, an open one ends at two fixed slots.
 struct Ring_complex
 {
   typedef std::uint32_t Index;
 
   std::vector<Vector_3d> x;        // positions, by vertex index
   std::vector<Index> ring_begin;   // size nv+1; ring of v = ring[ring_begin[v], ring_begin[v+1])
-  std::vector<Index> ring;         // ordered one-rings of inner vertices, empty for the others
-  std::vector<Index> inner;        // inner vertices: closed one-ring, on no boundary edge
-  std::vector<Index> inner_moving; // inner vertices that are not constrained
-  std::vector<Index> loop_begin;   // size loops+1; loop l = loop[loop_begin[l], loop_begin[l+1])
-  std::vector<Index> loop;         // boundary loops as vertex sequences (slots)
-  std::vector<Index> slot_moving;  // slots whose vertex moves with its loop
-  std::vector<std::uint8_t> is_inner;
-  std::vector<std::array<Index, 3> > triangles;  // for the flip test
+  std::vector<Index> ring;         // ordered one-rings of the vertices with a closed fan, empty for the others
+  std::vector<std::uint8_t> has_ring;    // closed fan: the ring is stored
+  std::vector<std::uint8_t> on_surface;  // has_ring and on no curve: enters H_bar (Sec. 4)
+  std::vector<Index> surface_moving;     // surface vertices Alg. 2 moves
+  std::vector<Index> surface_estimated;  // surface vertices whose curvature a moving one reads
+
+  std::vector<Index> curve_begin;  // size curves+1; curve c = slots [curve_begin[c], curve_begin[c+1])
+  std::vector<Index> slot_vertex;  // the vertex of each slot
+  std::vector<Index> slot_prev, slot_next;  // neighbour slots along the curve (an end is its own)
+  std::vector<std::uint8_t> slot_is_end;    // first or last slot of an open curve: no estimate
+  std::vector<Index> slot_moving;           // slots Alg. 1 moves
+  std::vector<Index> slot_estimated;        // slots with a curve estimate (not ends)
+
+  std::vector<std::array<Index, 3> > triangles;  // the faces with a moving vertex, for the flip test
   std::vector<std::uint8_t> moved;  // set by the engine: the vertex was moved at least once
   double mean_edge_length = 0.;     // E_avg, engine units
   double scale = 1.;                // a power of two: mesh units = scale * engine units
+  std::size_t number_of_boundary_loops = 0;
+  std::size_t number_of_corners = 0;
 
   std::size_t number_of_vertices() const { return x.size(); }
-  std::size_t number_of_loops() const { return loop_begin.size() - 1; }
+  std::size_t number_of_curves() const { return curve_begin.size() - 1; }
 
   Ring ring_of(Index v, const std::vector<Vector_3d>& points) const
   {
     return Ring(points.data(), ring.data() + ring_begin[v], ring_begin[v + 1] - ring_begin[v]);
   }
-
-  // The loop neighbours of slot j.
-  Index prev_slot(Index j, Index l) const { return j == loop_begin[l] ? loop_begin[l + 1] - 1 : j - 1; }
-  Index next_slot(Index j, Index l) const { return j + 1 == loop_begin[l + 1] ? loop_begin[l] : j + 1; }
 };
-
-/// Sorts the vertices by role, once positions, one-rings and loops are in:
-/// inner vertices move by Alg. 2 unless constrained; a loop slot moves by
-/// Alg. 1 if its loop has at least 3 vertices, its vertex is visited once by
-/// all loops together and is not constrained. Every other vertex is fixed
-/// (isolated vertices, vertices where loops touch, loops of 1 or 2 edges).
-inline void assign_roles(Ring_complex& rc, const std::vector<std::uint8_t>& constrained)
-{
-  typedef Ring_complex::Index Index;
-  const std::size_t nv = rc.number_of_vertices();
-  rc.inner.clear();
-  rc.inner_moving.clear();
-  rc.slot_moving.clear();
-  for(Index v = 0; v < nv; ++v)
-    if(rc.is_inner[v])
-    {
-      rc.inner.push_back(v);
-      if(!constrained[v])
-        rc.inner_moving.push_back(v);
-    }
-  std::vector<std::uint8_t> visits(nv, 0);
-  for(Index v : rc.loop)
-    if(visits[v] < 2)
-      ++visits[v];
-  for(std::size_t l = 0; l < rc.number_of_loops(); ++l)
-  {
-    if(rc.loop_begin[l + 1] - rc.loop_begin[l] < 3)
-      continue;
-    for(Index j = rc.loop_begin[l]; j < rc.loop_begin[l + 1]; ++j)
-      if(visits[rc.loop[j]] == 1 && !constrained[rc.loop[j]])
-        rc.slot_moving.push_back(j);
-  }
-}
 
 /// Scales the positions by a power of two, which is exact, so that the
 /// largest finite |coordinate| lies in [0.5, 1): curvatures (1/length),

@@ -7,7 +7,9 @@
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
 
+#include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -54,14 +56,27 @@ Vector_3d to_vector(const Point& p, const GeomTraits& gt)
                    CGAL::to_double(gt.compute_z_3_object()(p)));
 }
 
+/// What the named parameters of `fair_mesh()` say about which vertices and
+/// edges are special, read once per call.
+template <typename VertexConstraintMap, typename EdgeConstraintMap>
+struct Face_graph_constraints
+{
+  VertexConstraintMap fixed;     // constrained vertices
+  EdgeConstraintMap feature;     // feature edges
+  bool fair_region_border;       // the region's border is a curve, not held
+};
+
 /// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
-/// `vertices(tm)` (kept in `vertex_of`). A vertex with a closed fan and no
-/// boundary edge is inner; border cycles are the boundary loops.
-template <typename TriangleMesh, typename VertexPointMap, typename VertexConstraintMap,
+/// `vertices(tm)` (kept in `vertex_of`), for fairing the faces of `region`.
+/// A vertex with a closed fan has its ring; the curves are the border cycles
+/// of the region's faces, the feature edges of the region and, if asked, the
+/// edges between the region and the rest; only vertices of the region's faces
+/// move, those of its border only if it is a curve.
+template <typename FaceRange, typename TriangleMesh, typename VertexPointMap, typename Constraints,
           typename GeomTraits>
 Ring_complex extract_ring_complex(
-    const TriangleMesh& tm, VertexPointMap vpm, VertexConstraintMap vcm, const GeomTraits& gt,
-    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
+    const FaceRange& region, const TriangleMesh& tm, VertexPointMap vpm, const Constraints& constraints,
+    const GeomTraits& gt, std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
@@ -76,91 +91,143 @@ Ring_complex extract_ring_complex(
   // Dynamic maps are scratch space: they do not change the mesh's data.
   TriangleMesh& scratch = const_cast<TriangleMesh&>(tm);
   auto vid = get(CGAL::dynamic_vertex_property_t<Index>(), scratch);
-  std::vector<std::uint8_t> constrained(nv);
+  auto in_region = get(CGAL::dynamic_face_property_t<bool>(), scratch);
   rc.x.resize(nv);
   for(Index i = 0; i < nv; ++i)
   {
     put(vid, vertex_of[i], i);
     rc.x[i] = to_vector(get(vpm, vertex_of[i]), gt);
-    constrained[i] = get(vcm, vertex_of[i]) ? 1 : 0;
   }
   normalize_positions(rc);
+  for(auto f : faces(tm))
+    put(in_region, f, false);
+  for(auto f : region)
+    put(in_region, f, true);
+  auto inside = [&](halfedge_descriptor h) { return !CGAL::is_border(h, tm) && get(in_region, face(h, tm)); };
 
+  // Rings of closed fans; a region vertex may move unless constrained or, with
+  // a held border, next to a face out of the region.
   rc.ring_begin.assign(nv + 1, 0);
-  rc.is_inner.assign(nv, 0);
+  rc.has_ring.assign(nv, 0);
+  std::vector<std::uint8_t> movable(nv, 0);
   std::vector<Index> fan;
   for(Index i = 0; i < nv; ++i)
   {
     rc.ring_begin[i] = Index(rc.ring.size());
     const halfedge_descriptor h = halfedge(vertex_of[i], tm);
-    if(h == GT::null_halfedge() || CGAL::is_border(vertex_of[i], tm))
+    if(h == GT::null_halfedge())
       continue;
+    bool some_in = false, some_out = false;
     fan.clear();
     for(halfedge_descriptor g : halfedges_around_target(h, tm))
+    {
       fan.push_back(get(vid, source(g, tm)));
+      if(!CGAL::is_border(g, tm))
+        (inside(g) ? some_in : some_out) = true;
+    }
+    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) && (!some_out || constraints.fair_region_border);
+    if(CGAL::is_border(vertex_of[i], tm))
+      continue;
     canonical_rotation(fan);
     rc.ring.insert(rc.ring.end(), fan.begin(), fan.end());
-    rc.is_inner[i] = 1;
+    rc.has_ring[i] = 1;
   }
   rc.ring_begin[nv] = Index(rc.ring.size());
 
+  // Alg. 1 fairs the region's boundary edges, its feature edges and, if asked,
+  // its border with the rest of the mesh.
+  std::vector<Curve_edge> curve_edges;
+  std::vector<std::uint8_t> off_boundary_curve(nv, 0);  // a feature or faired border edge
+  double sum = 0.;
+  std::size_t region_edges = 0;
+  for(auto e : edges(tm))
+  {
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const bool in_h = inside(h), in_o = inside(o);
+    if(!in_h && !in_o)
+      continue;
+    const Curve_edge ends(get(vid, source(h, tm)), get(vid, target(h, tm)));
+    sum += (rc.x[ends.first] - rc.x[ends.second]).norm();
+    ++region_edges;
+    if(CGAL::is_border(h, tm) || CGAL::is_border(o, tm))
+      continue;  // with its border cycle, below
+    if((in_h != in_o && constraints.fair_region_border) || get(constraints.feature, e))
+    {
+      curve_edges.push_back(ends);
+      off_boundary_curve[ends.first] = off_boundary_curve[ends.second] = 1;
+    }
+  }
+  rc.mean_edge_length = region_edges == 0 ? 0. : sum / double(region_edges);
+
+  // A border cycle of the region that no other curve meets is a closed curve
+  // as it is, through the vertices where it touches another cycle; the
+  // region's edges of the others are cut into curves with the rest.
+  std::vector<std::vector<Index> > loops;
+  std::vector<Index> loop;
   auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), scratch);
   for(halfedge_descriptor h : halfedges(tm))
     put(walked, h, false);
-  rc.loop_begin.assign(1, 0);
   for(halfedge_descriptor h : halfedges(tm))
   {
     if(!CGAL::is_border(h, tm) || get(walked, h))
       continue;
+    ++rc.number_of_boundary_loops;
+    bool whole = true;
+    loop.clear();
     for(halfedge_descriptor g : halfedges_around_face(h, tm))
     {
       put(walked, g, true);
-      rc.loop.push_back(get(vid, target(g, tm)));
+      loop.push_back(get(vid, target(g, tm)));
+      whole = whole && inside(opposite(g, tm)) && !off_boundary_curve[loop.back()];
     }
-    rc.loop_begin.push_back(Index(rc.loop.size()));
+    if(whole)
+      loops.push_back(loop);
+    else
+      for(halfedge_descriptor g : halfedges_around_face(h, tm))
+        if(inside(opposite(g, tm)))
+          curve_edges.emplace_back(get(vid, source(g, tm)), get(vid, target(g, tm)));
   }
 
-  rc.triangles.reserve(num_faces(tm));
+  std::vector<std::array<Index, 3> > triangles;
+  triangles.reserve(num_faces(tm));
   for(auto f : faces(tm))
   {
     std::array<Index, 3> t;
     std::size_t k = 0;
     for(auto v : vertices_around_face(halfedge(f, tm), tm))
       t[k++] = get(vid, v);
-    rc.triangles.push_back(t);
+    triangles.push_back(t);
   }
-
-  double sum = 0.;
-  for(auto e : edges(tm))
-    sum += (rc.x[get(vid, target(e, tm))] - rc.x[get(vid, source(e, tm))]).norm();
-  rc.mean_edge_length = num_edges(tm) == 0 ? 0. : sum / double(num_edges(tm));
-
-  assign_roles(rc, constrained);
+  assign_roles(rc, loops, std::move(curve_edges), movable, triangles);
   return rc;
 }
 
-/// Checks `tm` and reads it through the vertex point map, geometric traits
-/// and constrained vertices of `np`.
+/// Checks `tm` and reads the faces `region` of it through the vertex point
+/// map, geometric traits, constrained vertices and edges of `np`.
 /// \throws CGAL::Precondition_exception for an inconsistent halfedge
 /// structure or a face that is not a triangle.
-template <typename TriangleMesh, typename NamedParameters>
-Ring_complex read_face_graph(const TriangleMesh& tm, const NamedParameters& np,
+template <typename FaceRange, typename TriangleMesh, typename NamedParameters>
+Ring_complex read_face_graph(const FaceRange& region, const TriangleMesh& tm, const NamedParameters& np,
                              std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                                    CGAL::Static_boolean_property_map<vertex_descriptor, false>());
+                                    CGAL::Static_boolean_property_map<typename GT::vertex_descriptor, false>());
+  const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                                    CGAL::Static_boolean_property_map<typename GT::edge_descriptor, false>());
+  const Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
+      vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false)};
   if(!is_consistent_face_graph(tm))
     throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
   if(!CGAL::is_triangle_mesh(tm))
     throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
-  return extract_ring_complex(tm, vpm, vcm, gt, vertex_of);
+  return extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
 }
 
 /// Writes the positions of `rc` (in mesh units) through the vertex point map

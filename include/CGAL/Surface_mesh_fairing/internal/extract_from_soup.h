@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_SOUP_H
 
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
 
 #include <algorithm>
 #include <array>
@@ -84,12 +85,47 @@ inline bool ordered_link(Ring_complex::Index v, const std::vector<std::array<Rin
   return ring.size() == link.size();  // one cycle through every link edge
 }
 
-/// Reads a soup (positions already converted) into a `Ring_complex`.
+/// The number of connected components of the boundary edges.
+inline std::size_t number_of_boundary_components(const Soup_edges& edges, std::size_t nv)
+{
+  std::vector<Ring_complex::Index> root(nv);
+  for(std::size_t v = 0; v < nv; ++v)
+    root[v] = Ring_complex::Index(v);
+  auto find = [&](Ring_complex::Index v) {
+    while(root[v] != v)
+      v = root[v] = root[root[v]];
+    return v;
+  };
+  std::size_t components = 0;
+  std::vector<std::uint8_t> on_boundary(nv, 0);
+  for(std::size_t e = 0; e < edges.edge.size(); ++e)
+  {
+    if(edges.count[e] != 1)
+      continue;
+    for(Ring_complex::Index v : {edges.edge[e].first, edges.edge[e].second})
+      if(!on_boundary[v])
+      {
+        on_boundary[v] = 1;
+        ++components;
+      }
+    const Ring_complex::Index a = find(edges.edge[e].first), b = find(edges.edge[e].second);
+    if(a != b)
+    {
+      root[a] = b;
+      --components;
+    }
+  }
+  return components;
+}
+
+/// Reads a soup (positions already converted) into a `Ring_complex`. The
+/// curves are the chains of edges on one triangle and the feature edges
+/// (`feature[e]` for `edges.edge[e]`).
 /// \pre every triangle has three distinct valid indices, no edge is on more
 /// than 2 triangles; `edges` are the soup's.
 inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
                                            const std::vector<std::array<Ring_complex::Index, 3> >& triangles,
-                                           const Soup_edges& edges,
+                                           const Soup_edges& edges, const std::vector<std::uint8_t>& feature,
                                            const std::vector<std::uint8_t>& constrained)
 {
   typedef Ring_complex::Index Index;
@@ -111,67 +147,33 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
       incident[fill[v]++] = t;
 
   rc.ring_begin.assign(nv + 1, 0);
-  rc.is_inner.assign(nv, 0);
+  rc.has_ring.assign(nv, 0);
+  std::vector<std::uint8_t> movable(nv, 0);
   std::vector<Index> ring, around;
   for(Index v = 0; v < nv; ++v)
   {
     rc.ring_begin[v] = Index(rc.ring.size());
+    movable[v] = first[v + 1] > first[v] && !constrained[v];
     around.assign(incident.begin() + first[v], incident.begin() + first[v + 1]);
     if(!ordered_link(v, triangles, around, ring))
       continue;
     canonical_rotation(ring);
     rc.ring.insert(rc.ring.end(), ring.begin(), ring.end());
-    rc.is_inner[v] = 1;
+    rc.has_ring[v] = 1;
   }
   rc.ring_begin[nv] = Index(rc.ring.size());
 
-  // Boundary loops: chains of the edges on one triangle.
-  std::vector<std::vector<std::size_t> > boundary_at(nv);
+  std::vector<Curve_edge> curve_edges;
   double sum = 0.;
   for(std::size_t e = 0; e < edges.edge.size(); ++e)
   {
     sum += (rc.x[edges.edge[e].first] - rc.x[edges.edge[e].second]).norm();
-    if(edges.count[e] == 1)
-    {
-      boundary_at[edges.edge[e].first].push_back(e);
-      boundary_at[edges.edge[e].second].push_back(e);
-    }
+    if(edges.count[e] == 1 || feature[e])
+      curve_edges.push_back(edges.edge[e]);
   }
   rc.mean_edge_length = edges.edge.empty() ? 0. : sum / double(edges.edge.size());
-  std::vector<std::uint8_t> walked(edges.edge.size(), 0);
-  rc.loop_begin.assign(1, 0);
-  for(std::size_t e0 = 0; e0 < edges.edge.size(); ++e0)
-  {
-    if(edges.count[e0] != 1 || walked[e0])
-      continue;
-    const Index start = edges.edge[e0].first;
-    Index current = edges.edge[e0].second;
-    walked[e0] = 1;
-    const std::size_t loop_start = rc.loop.size();
-    rc.loop.push_back(start);
-    while(current != start)
-    {
-      rc.loop.push_back(current);
-      std::size_t next = edges.edge.size();
-      for(std::size_t e : boundary_at[current])
-        if(!walked[e])
-        {
-          next = e;
-          break;
-        }
-      if(next == edges.edge.size())
-        break;  // the chain does not close
-      walked[next] = 1;
-      current = edges.edge[next].first == current ? edges.edge[next].second : edges.edge[next].first;
-    }
-    if(current == start)
-      rc.loop_begin.push_back(Index(rc.loop.size()));
-    else
-      rc.loop.resize(loop_start);  // an open chain is no curve: its vertices stay fixed
-  }
-
-  rc.triangles = triangles;
-  assign_roles(rc, constrained);
+  rc.number_of_boundary_loops = number_of_boundary_components(edges, nv);
+  assign_roles(rc, {}, std::move(curve_edges), movable, triangles);
   return rc;
 }
 

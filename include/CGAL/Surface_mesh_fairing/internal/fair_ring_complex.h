@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Fairing_engine.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <cmath>
@@ -77,6 +78,7 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
     s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.) / scale;
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
   s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
+  s.preserve_curve_area = choose_parameter(get_parameter(np, fairing_np::preserve_curve_area), true);
   check_settings(s);
   return s;
 }
@@ -92,6 +94,8 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
 
   check_positions(rc);  // before anything else: the mesh stays untouched
   const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.scale);
+  if(settings.preserve_curve_area)
+    hold_small_closed_curves(rc);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<
       fairing_np::curvature_traits_t, NamedParameters, Kostliva_curvature_traits>::type Curvature_traits;

@@ -13,3 +13,5 @@ CGAL_SMF_add_named_parameter(relative_minimal_average_move_t, relative_minimal_a
 CGAL_SMF_add_named_parameter(fairing_schedule_t, fairing_schedule, fairing_schedule)
 CGAL_SMF_add_named_parameter(curvature_traits_t, curvature_traits, curvature_traits)
 CGAL_SMF_add_named_parameter(irregularity_traits_t, irregularity_traits, irregularity_traits)
+CGAL_SMF_add_named_parameter(fair_region_border_t, fair_region_border, fair_region_border)
+CGAL_SMF_add_named_parameter(preserve_curve_area_t, preserve_curve_area, preserve_curve_area)

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -181,6 +182,101 @@ TM make_peanut(std::size_t rings, std::size_t sectors, double a)
       t.push_back({id(k, i), id(k + 1, i + 1), id(k, i + 1)});
     }
   return make_mesh<TM>(p, t);
+}
+
+/// The mesh of triangles whose corners are given by position: equal points
+/// are one vertex, and each triangle is turned to face along `outward(centroid)`.
+template <typename TM = Mesh>
+TM make_mesh_of_triangles(const std::vector<std::array<Point, 3> >& triangles,
+                          const std::function<Vector(const Point&)>& outward)
+{
+  std::map<std::array<double, 3>, std::size_t> index;
+  std::vector<Point> points;
+  std::vector<Triangle> faces;
+  for(const auto& t : triangles)
+  {
+    Triangle f;
+    for(int k = 0; k < 3; ++k)
+    {
+      const auto key = std::array<double, 3>{{t[k].x(), t[k].y(), t[k].z()}};
+      const auto it = index.emplace(key, points.size());
+      if(it.second)
+        points.push_back(t[k]);
+      f[k] = it.first->second;
+    }
+    if(CGAL::cross_product(t[1] - t[0], t[2] - t[0]) * outward(CGAL::centroid(t[0], t[1], t[2])) < 0.)
+      std::swap(f[1], f[2]);
+    faces.push_back(f);
+  }
+  return make_mesh<TM>(points, faces);
+}
+
+/// The closed surface of the cube [-1, 1]^3, each face an n x n grid of
+/// squares split along a diagonal: its 12 edges are sharp (90 degrees) and
+/// meet three by three at its 8 corners.
+template <typename TM = Mesh>
+TM make_cube(std::size_t n)
+{
+  std::vector<std::array<Point, 3> > t;
+  auto at = [n](int axis, double side, std::size_t i, std::size_t j) {
+    double c[3];
+    c[axis] = side;
+    c[(axis + 1) % 3] = -1. + 2. * double(i) / double(n);
+    c[(axis + 2) % 3] = -1. + 2. * double(j) / double(n);
+    return Point(c[0], c[1], c[2]);
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(double side : {-1., 1.})
+      for(std::size_t i = 0; i < n; ++i)
+        for(std::size_t j = 0; j < n; ++j)
+        {
+          const Point a = at(axis, side, i, j), b = at(axis, side, i + 1, j), c = at(axis, side, i + 1, j + 1),
+                      d = at(axis, side, i, j + 1);
+          t.push_back({{a, b, c}});
+          t.push_back({{a, c, d}});
+        }
+  return make_mesh_of_triangles<TM>(t, [](const Point& p) {
+    const double ax = std::abs(p.x()), ay = std::abs(p.y()), az = std::abs(p.z());
+    return ax >= ay && ax >= az ? Vector(p.x(), 0, 0) : ay >= az ? Vector(0, p.y(), 0) : Vector(0, 0, p.z());
+  });
+}
+
+/// A closed cylinder of radius 1 and height 2 about the z axis: `sectors`
+/// around, `rows` along the side, each cap made of `rings` rings about its
+/// centre. Its two rims are sharp (90 degrees), closed, and meet nothing.
+template <typename TM = Mesh>
+TM make_cylinder(std::size_t sectors, std::size_t rows, std::size_t rings)
+{
+  const double pi = std::acos(-1.);
+  auto rim = [&](std::size_t i, double r, double z) {
+    const double a = 2. * pi * double(i % sectors) / double(sectors);
+    return Point(r * std::cos(a), r * std::sin(a), z);
+  };
+  std::vector<std::array<Point, 3> > t;
+  for(std::size_t k = 0; k < rows; ++k)
+    for(std::size_t i = 0; i < sectors; ++i)
+    {
+      const double z0 = -1. + 2. * double(k) / double(rows), z1 = -1. + 2. * double(k + 1) / double(rows);
+      t.push_back({{rim(i, 1., z0), rim(i + 1, 1., z0), rim(i + 1, 1., z1)}});
+      t.push_back({{rim(i, 1., z0), rim(i + 1, 1., z1), rim(i, 1., z1)}});
+    }
+  for(double z : {-1., 1.})
+    for(std::size_t k = 0; k < rings; ++k)
+      for(std::size_t i = 0; i < sectors; ++i)
+      {
+        const double r0 = double(k) / double(rings), r1 = double(k + 1) / double(rings);
+        if(k == 0)
+          t.push_back({{Point(0, 0, z), rim(i, r1, z), rim(i + 1, r1, z)}});
+        else
+        {
+          t.push_back({{rim(i, r0, z), rim(i, r1, z), rim(i + 1, r1, z)}});
+          t.push_back({{rim(i, r0, z), rim(i + 1, r1, z), rim(i + 1, r0, z)}});
+        }
+      }
+  return make_mesh_of_triangles<TM>(t, [](const Point& p) {
+    return std::abs(p.z()) > 1. - 1e-12 && p.x() * p.x() + p.y() * p.y() < 1. - 1e-12 ? Vector(0, 0, p.z())
+                                                                                      : Vector(p.x(), p.y(), 0);
+  });
 }
 
 /// A Moebius strip of `n` segments around and 2 rows across (non-orientable).

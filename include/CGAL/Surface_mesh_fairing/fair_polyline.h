@@ -1,0 +1,113 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Alg. 1 on its own: a closed or open polyline in the plane or in space.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_FAIR_POLYLINE_H
+#define CGAL_SURFACE_MESH_FAIRING_FAIR_POLYLINE_H
+
+#include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
+#include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+
+#include <CGAL/property_map.h>
+
+#include <cstddef>
+#include <iterator>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+/// The polyline as a Ring_complex of one curve: closed when its first point
+/// is repeated as its last (the repeat is not a vertex of its own).
+template <typename PointRange, typename VertexConstraintMap>
+Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstraintMap vcm, bool closed)
+{
+  typedef Ring_complex::Index Index;
+  Ring_complex rc;
+  for(const auto& p : polyline)
+    rc.x.push_back(to_vector_3d(p));
+  if(closed)
+    rc.x.pop_back();
+  const Index nv = Index(rc.x.size());
+  normalize_positions(rc);
+  rc.ring_begin.assign(nv + 1, 0);
+  rc.has_ring.assign(nv, 0);
+  std::vector<Curve_edge> edges;
+  double sum = 0.;
+  for(Index i = 0; i + 1 < nv + (closed ? 1 : 0); ++i)
+  {
+    edges.emplace_back(i, (i + 1) % nv);
+    sum += (rc.x[(i + 1) % nv] - rc.x[i]).norm();
+  }
+  rc.mean_edge_length = edges.empty() ? 0. : sum / double(edges.size());
+  std::vector<std::uint8_t> movable(nv);
+  for(Index i = 0; i < nv; ++i)
+    movable[i] = get(vcm, std::size_t(i)) ? 0 : 1;
+  assign_roles(rc, {}, std::move(edges), movable, {});
+  return rc;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshFairingRef
+
+Fairs a polyline by Alg. 1 of the paper, the curve fairing that `fair_mesh()`
+applies to boundary loops and feature curves: the scalar curvature of eq. (4)
+and the irregularity of eq. (6) are diffused, and each vertex moves along its
+curvature flow (step 4), resp. along the chord of its neighbours (step 8).
+The polyline neither shrinks nor loses its inflection points (Sec. 2.1,
+property (6)), and its vertices become evenly spaced.
+
+Following \cgal's convention, the polyline is closed when its first point is
+repeated as its last; it is then faired as a closed curve and its last point
+stays equal to its first. An open polyline keeps its two ends. The decisions
+the paper leaves open are those of `fair_mesh()` (\ref SMF_decisions).
+
+\tparam ConcurrencyTag as for `fair_mesh()`
+\tparam PointRange a model of `Range` whose value type is `%Point_2` or
+  `%Point_3` of a \cgal Kernel, with a random access, mutable iterator
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param polyline the points of the polyline, overwritten with the faired ones
+\param np the named parameters of `fair_mesh()` that concern curves:
+  `number_of_iterations`, `curvature_diffusion_rate`,
+  `irregularity_diffusion_rate`, `minimal_average_move`,
+  `relative_minimal_average_move`, `fairing_schedule`, `curvature_traits`,
+  `irregularity_traits`, `visitor` (`Iteration_report::position()` takes the
+  index of a point, the repeated last point of a closed polyline excluded) and
+  `vertex_is_constrained_map` (with the index `std::size_t` of a point as key)
+
+\returns the statistics of the call, as for `fair_mesh()`
+\throws CGAL::Precondition_exception on a non-finite coordinate or a parameter out of range
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Fairing_statistics fair_polyline(PointRange& polyline, const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Point;
+
+  const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                    CGAL::Static_boolean_property_map<std::size_t, false>());
+  const std::size_t n = std::size_t(std::distance(polyline.begin(), polyline.end()));
+  const bool closed = n > 1 && *polyline.begin() == *std::prev(polyline.end());
+  internal::Ring_complex rc = internal::ring_complex_from_polyline(polyline, vcm, closed);
+  const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
+  auto p = polyline.begin();
+  for(std::size_t i = 0; i < rc.number_of_vertices(); ++i, ++p)
+    if(rc.moved[i])
+      *p = internal::from_vector_3d<Point>(rc.x[i]);
+  if(closed)
+    *std::prev(polyline.end()) = *polyline.begin();
+  return stats;
+}
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_FAIR_POLYLINE_H
