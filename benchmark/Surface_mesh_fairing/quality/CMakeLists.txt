@@ -14,7 +14,7 @@ target_link_libraries(fairing_metrics PRIVATE smf_quality_metrics)
 add_executable(quality_experiments quality_experiments.cpp)
 target_include_directories(quality_experiments PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/../../../test/Surface_mesh_fairing/include)
-target_link_libraries(quality_experiments PRIVATE Surface_mesh_fairing smf_quality_metrics)
+target_link_libraries(quality_experiments PRIVATE Surface_mesh_fairing smf_quality_metrics CGAL::Data)
 target_compile_definitions(quality_experiments PRIVATE
                            SMF_DEFAULT_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 if(TARGET OpenMeshCore AND TARGET OpenMeshTools)

@@ -15,7 +15,7 @@ set(SMF_SHARED_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH
 add_executable(fairing_speed_benchmark fairing_speed_benchmark.cpp)
 target_include_directories(fairing_speed_benchmark PRIVATE
                            ${PROJECT_SOURCE_DIR}/test/Surface_mesh_fairing/include)
-target_link_libraries(fairing_speed_benchmark PRIVATE Surface_mesh_fairing)
+target_link_libraries(fairing_speed_benchmark PRIVATE Surface_mesh_fairing CGAL::Data)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(fairing_speed_benchmark PRIVATE CGAL::TBB_support)
 endif()
