@@ -14,6 +14,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 else()
   set(SMF_IS_TOP_LEVEL OFF)
 endif()
+option(SMF_INSTALL "Generate the install rules of Surface_mesh_fairing" ${SMF_IS_TOP_LEVEL})
 
 if(SMF_IS_TOP_LEVEL)
   # Before find_package(CGAL), which declares BUILD_TESTING OFF otherwise.
@@ -46,6 +47,10 @@ target_link_libraries(Surface_mesh_fairing INTERFACE CGAL::CGAL CGAL::Eigen3_sup
 # The installed config looks for TBB where the package is used.
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Surface_mesh_fairing INTERFACE $<BUILD_INTERFACE:CGAL::TBB_support>)
+endif()
+
+if(SMF_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/smf_install.cmake)
 endif()
 
 if(SMF_IS_TOP_LEVEL)
