@@ -23,3 +23,27 @@ target_include_directories(test_quality_metrics PRIVATE
 if(SMF_BUILD_FUZZER)
   add_subdirectory(fuzz)
 endif()
+
+# The package as other projects take it: installed, moved and found with
+# find_package (one consumer build, ~1 min), and added with add_subdirectory
+# (configured only).
+if(TARGET CGAL::TBB_support)
+  set(_smf_expect_tbb ON)
+else()
+  set(_smf_expect_tbb OFF)
+endif()
+set(_smf_consumer_args -DSMF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DSMF_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSMF_VERSION=${PROJECT_VERSION} -DSMF_EXPECT_TBB=${_smf_expect_tbb} -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCTEST=${CMAKE_CTEST_COMMAND})
+if(SMF_INSTALL)
+  add_test(NAME package_find_package
+           COMMAND ${CMAKE_COMMAND} ${_smf_consumer_args} -DMODE=find_package
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_find_package
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(package_find_package PROPERTIES LABELS package)
+endif()
+add_test(NAME package_add_subdirectory
+         COMMAND ${CMAKE_COMMAND} ${_smf_consumer_args} -DMODE=add_subdirectory
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_add_subdirectory
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(package_add_subdirectory PROPERTIES LABELS package)
