@@ -3,14 +3,15 @@
 //
 // Fairs a mesh read from any format CGAL reads (off, obj, ply, stl, ts).
 // Usage: fair_mesh_example [INPUT [OUTPUT [ITERATIONS]]]
+// Exit codes: 0 done, 1 input or output error, 2 bad command line.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include <cstdlib>
+#include "cli/example_arguments.h"
+#include "cli/mesh_io.h"
+
 #include <iostream>
-#include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -18,27 +19,26 @@ namespace SMF = CGAL::Surface_mesh_fairing;
 
 int main(int argc, char* argv[])
 {
-  const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/bunny00.off");
-  const std::string output = argc > 2 ? argv[2] : "faired.off";
-  const unsigned int iterations = argc > 3 ? unsigned(std::stoul(argv[3])) : 20u;
+  return smf_cli::run_program("fair_mesh_example", [&] {
+    // Checks the arguments, and that the input can be read and the output written.
+    const auto args = smf_cli::parse_example_arguments(argc, argv, "fair_mesh_example",
+                                                       "Fairs a CGAL::Surface_mesh with the default parameters.",
+                                                       "faired.off");
+    if(!args)
+      return smf_cli::EXIT_DONE;  // --help
 
-  Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(input, mesh) || !CGAL::is_triangle_mesh(mesh))
-  {
-    std::cerr << "Cannot read a triangle mesh from " << input << "\n";
-    return EXIT_FAILURE;
-  }
-  std::cout << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
+    Mesh mesh;
+    smf_cli::read_triangle_mesh(args->input, mesh);
+    std::cout << args->input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
 
-  const SMF::Fairing_statistics stats =
-      SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(iterations));
-  std::cout << stats;
+    const SMF::Fairing_statistics stats =
+        SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(args->iterations));
+    std::cout << stats;
 
-  if(!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
-  {
-    std::cerr << "Cannot write " << output << "\n";
-    return EXIT_FAILURE;
-  }
-  std::cout << "written to " << output << "\n";
-  return EXIT_SUCCESS;
+    smf_cli::Pending_file output(args->output);
+    smf_cli::write_mesh(output, mesh);
+    output.commit();
+    std::cout << "written to " << args->output << "\n";
+    return smf_cli::EXIT_DONE;
+  });
 }
