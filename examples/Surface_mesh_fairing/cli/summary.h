@@ -1,0 +1,85 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The summary of fair-mesh on stdout, in plain words.
+
+#ifndef SMF_CLI_SUMMARY_H
+#define SMF_CLI_SUMMARY_H
+
+#include "progress.h"
+#include "run_result.h"
+
+#include <ostream>
+#include <sstream>
+#include <string>
+
+namespace smf_cli {
+
+/// `x` with 4 significant digits.
+inline std::string short_number(double x)
+{
+  std::ostringstream os;
+  os.precision(4);
+  os << x;
+  return os.str();
+}
+
+/// A length in mesh units and in mean edge lengths.
+inline std::string length_text(double length, double edge)
+{
+  return short_number(length) + (edge > 0. ? " (" + short_number(length / edge) + " mean edge lengths)" : "");
+}
+
+/// Why the fairing stopped.
+inline std::string stop_text(const Run_result& r)
+{
+  const SMF::Fairing_statistics& s = r.stats;
+  if(s.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS)
+    return "it reached the iteration limit (" + std::to_string(r.settings.iterations) + ")";
+  if(s.number_of_iterations == 0)
+    return "no vertex can move (all are constrained, isolated, or on boundary loops of fewer than 3 vertices)";
+  return "the vertices moved less than " + length_text(s.minimal_average_move, s.mean_edge_length) +
+         " on average in the last iteration";
+}
+
+/// Before and after, with the change in percent.
+inline std::string change_text(double before, double after)
+{
+  std::string text = short_number(before) + " before, " + short_number(after) + " after";
+  if(before > 0.)
+    text += " (" + short_number(100. * (after - before) / before) + " %)";
+  return text;
+}
+
+inline void print_summary(std::ostream& os, const Run_result& r)
+{
+  const SMF::Fairing_statistics& s = r.stats;
+  const Fairing_settings& p = r.settings;
+  const double edge = s.mean_edge_length;
+  os << "Read " << r.input << " in " << duration_text(r.time.read) << ": " << r.vertices << " vertices, " << r.faces
+     << " faces, " << s.number_of_boundary_loops << " boundary loops, mean edge length " << short_number(edge)
+     << ".\n"
+     << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
+     << p.irregularity_rate << ", schedule " << p.schedule.curvature_iterations << ":"
+     << p.schedule.irregularity_iterations << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
+     << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
+     << "Ran " << s.number_of_iterations << " iterations in " << duration_text(r.time.fair) << " on " << p.threads
+     << (p.threads == 1 ? " thread" : " threads") << " and stopped because " << stop_text(r) << ".\n"
+     << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "
+     << s.number_of_moving_boundary_vertices << " on its boundary.\n"
+     << "Vertices moved from the input by " << length_text(r.moved.mean, edge) << " on average, at most "
+     << length_text(r.moved.max, edge) << ".\n"
+     << "Mean curvature magnitude (H_avg): " << change_text(r.before.H_avg, r.after.H_avg) << ".\n"
+     << "Mean irregularity of the triangles (U_avg): " << change_text(r.before.U_avg, r.after.U_avg) << ".\n"
+     << "Vertex moves skipped (a vertex counts once per iteration it stayed in place): "
+     << s.number_of_no_admissible_root_moves << " because the target curvature was out of reach, "
+     << s.number_of_degenerate_moves << " because their neighbourhood was degenerate.\n"
+     << "Moves limited so as not to fold a face: " << s.number_of_shortened_moves << " shortened, "
+     << s.number_of_reverted_moves << " undone.\n"
+     << "Wrote " << r.output << " in " << duration_text(r.time.write) << "; " << duration_text(r.time.total)
+     << " in all.\n";
+}
+
+} // namespace smf_cli
+
+#endif // SMF_CLI_SUMMARY_H

@@ -1,0 +1,178 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The command line of fair-mesh: its options, their checks and --help.
+
+#ifndef SMF_CLI_TOOL_OPTIONS_H
+#define SMF_CLI_TOOL_OPTIONS_H
+
+#include "arguments.h"
+#include "cgal_data.h"
+#include "file_checks.h"
+#include "numbers.h"
+#include "settings.h"
+
+#include <CGAL/Surface_mesh_fairing/presets.h>
+#include <CGAL/Surface_mesh_fairing/version.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace smf_cli {
+
+/// Threads fair-mesh may use: all cores with TBB, one without.
+inline std::size_t available_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::max(1u, std::thread::hardware_concurrency());
+#else
+  return 1;
+#endif
+}
+
+/// What the command line asks for.
+struct Tool_options
+{
+  std::string input;
+  std::string output;
+  std::string report;
+  Requested_settings requested;
+  std::size_t threads = available_threads();
+  bool progress = false;
+  bool quiet = false;
+  bool help = false;
+  bool version = false;
+};
+
+/// `faired_NAME.EXT` in the working directory for the input `NAME.EXT`.
+inline std::string default_output(const std::string& input)
+{
+  return "faired_" + std::filesystem::path(input).filename().string();
+}
+
+/// The list of the presets' names: "paper, noise, regularity".
+inline std::string preset_list()
+{
+  std::string list;
+  for(const char* name : SMF::presets::names())
+    list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+inline std::string to_text(double x)
+{
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+/// The options of fair-mesh, setting `o`; the help states the defaults.
+inline std::vector<Option> tool_options(Tool_options& o)
+{
+  Requested_settings& r = o.requested;
+  const std::size_t max_threads = 1024;
+  return {
+      {"--iterations", "N", "maximal number of iterations, 0 to " + std::to_string(maximum_iterations) +
+                                " (default " + std::to_string(SMF::default_number_of_iterations) + ")",
+       [&](const std::string& v) { r.iterations = to_iterations("--iterations", v); }},
+      {"--curvature-rate", "L", "curvature diffusion rate lambda, in (0, 1) (default " +
+                                    to_text(SMF::default_curvature_diffusion_rate) + ")",
+       [&](const std::string& v) { r.curvature_rate = to_rate("--curvature-rate", v); }},
+      {"--irregularity-rate", "LU", "irregularity diffusion rate lambda_u, in (0, 1) (default " +
+                                        to_text(SMF::default_irregularity_diffusion_rate) + ")",
+       [&](const std::string& v) { r.irregularity_rate = to_rate("--irregularity-rate", v); }},
+      {"--schedule", "C:I", "C curvature iterations, then I irregularity iterations, and again (default 1:1)",
+       [&](const std::string& v) { r.schedule = to_schedule("--schedule", v); }},
+      {"--min-move", "X", "stop once an iteration moves the vertices by less than X mean edge lengths on average "
+                          "(default " + to_text(SMF::default_relative_minimal_average_move) + ")",
+       [&](const std::string& v) { r.relative_min_move = to_non_negative("--min-move", v); }},
+      {"--no-safety", "", "let moves fold faces, as the paper does (default: shorten or undo such moves)",
+       [&](const std::string&) { r.no_safety = true; }},
+      {"--constrain-boundary", "", "keep the boundary vertices in place (default: boundary loops are faired too)",
+       [&](const std::string&) { r.constrain_boundary = true; }},
+      {"--preset", "NAME", "start from the parameters of a preset: " + preset_list() +
+                               " (default paper); the options above override it",
+       [&](const std::string& v) {
+         if(!SMF::presets::with_preset(v, [](const auto&) {}))
+           throw Usage_error("unknown preset '" + v + "' (choose from " + preset_list() + ")");
+         r.preset = v;
+       }},
+      {"--threads", "N", "threads, 1 to " + std::to_string(max_threads) + " (default " +
+                             std::to_string(available_threads()) + ", the cores of this machine)",
+       [&, max_threads](const std::string& v) {
+         o.threads = to_count("--threads", v, 1, max_threads);
+#ifndef CGAL_LINKED_WITH_TBB
+         if(o.threads > 1)
+           throw Usage_error("--threads must be 1: this fair-mesh was built without TBB");
+#endif
+       }},
+      {"--report", "FILE.json", "also write everything measured, iteration by iteration, as JSON (default: none)",
+       [&](const std::string& v) { o.report = v; }},
+      {"--progress", "", "show the progress on stderr: a bar on a terminal, a line per 5 % otherwise",
+       [&](const std::string&) { o.progress = true; }},
+      {"--quiet", "", "print no summary on stdout (errors still go to stderr)",
+       [&](const std::string&) { o.quiet = true; }},
+      {"--help", "", "print this help and exit", [&](const std::string&) { o.help = true; }},
+      {"--version", "", "print the version and exit", [&](const std::string&) { o.version = true; }}};
+}
+
+/// The command line of fair-mesh, checked: usage errors throw `Usage_error`.
+inline Tool_options parse_tool_options(int argc, char* argv[])
+{
+  Tool_options o;
+  const std::vector<std::string> files = parse_arguments(argc, argv, tool_options(o), 2, "INPUT and OUTPUT");
+  o.input = files.size() > 0 ? files[0] : default_input();
+  o.output = files.size() > 1 ? files[1] : default_output(o.input);
+  return o;
+}
+
+/// One line per preset with the values it runs with.
+inline void print_presets(std::ostream& os)
+{
+  for(const char* name : SMF::presets::names())
+    SMF::presets::with_preset(name, [&](const auto& preset) {
+      Requested_settings r;
+      r.preset = name;
+      const Fairing_settings s = settings_of(preset, r, 1);
+      os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
+         << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << s.schedule.curvature_iterations
+         << ":" << s.schedule.irregularity_iterations << "\n";
+    });
+}
+
+inline void print_tool_help(std::ostream& os)
+{
+  Tool_options o;
+  os << "Usage: fair-mesh [OPTIONS] [INPUT [OUTPUT]]\n"
+     << "Fairs a triangle mesh: removes noise and makes the triangles more regular, without shrinking the\n"
+     << "surface or changing its shape (Kostliva, Sara, Matyskova, ISVC 2008). Boundary loops are faired as\n"
+     << "curves.\n\n"
+     << "  INPUT   the triangle mesh to fair, default " << default_input() << "\n"
+     << "  OUTPUT  where the result goes, default faired_INPUT in the working directory\n"
+     << "Formats (from the extension, for INPUT and OUTPUT): " << mesh_format_list() << "\n\n"
+     << "Options:\n";
+  print_options(os, tool_options(o));
+  os << "\nPresets:\n";
+  print_presets(os);
+  os << "\nThe summary goes to stdout, the progress and errors to stderr.\n" << exit_codes_help();
+}
+
+inline void print_version(std::ostream& os)
+{
+  os << "fair-mesh " << CGAL_SURFACE_MESH_FAIRING_VERSION << " (Surface_mesh_fairing, CGAL " << CGAL_VERSION_STR
+#ifdef CGAL_LINKED_WITH_TBB
+     << ", TBB"
+#endif
+     << ")\n";
+}
+
+} // namespace smf_cli
+
+#endif // SMF_CLI_TOOL_OPTIONS_H

@@ -1,0 +1,163 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// fair-mesh: fairs a triangle mesh file from the command line and says in
+// plain words what it did. `fair-mesh --help` lists the options.
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+#include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
+#include <CGAL/Surface_mesh_fairing/presets.h>
+
+#include "fair_mesh_tool_io.h"
+
+#include "cli/errors.h"
+#include "cli/fairing_log.h"
+#include "cli/file_checks.h"
+#include "cli/pending_file.h"
+#include "cli/report.h"
+#include "cli/summary.h"
+#include "cli/tool_options.h"
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+namespace SMF = CGAL::Surface_mesh_fairing;
+
+namespace {
+
+/// The vertices fair-mesh keeps in place: those on the boundary with --constrain-boundary, else none.
+Mesh::Property_map<Mesh::Vertex_index, bool> constrained_vertices(Mesh& mesh, bool constrain_boundary)
+{
+  auto fixed = mesh.add_property_map<Mesh::Vertex_index, bool>("v:fair_mesh_constrained", false).first;
+  if(constrain_boundary)
+    for(Mesh::Halfedge_index h : halfedges(mesh))
+      if(is_border(h, mesh))
+        fixed[target(h, mesh)] = true;
+  return fixed;
+}
+
+/// How far each vertex is from its input position `input[i]`.
+smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const Mesh& mesh)
+{
+  smf_cli::Displacement d;
+  std::size_t i = 0;
+  for(Mesh::Vertex_index v : vertices(mesh))
+  {
+    const double distance = std::sqrt(CGAL::squared_distance(input[i++], mesh.point(v)));
+    d.mean += distance;
+    d.max = std::max(d.max, distance);
+  }
+  d.mean /= double(std::max<std::size_t>(i, 1));
+  return d;
+}
+
+/// Fairs `mesh` with the preset `preset` and the options, filling `r`.
+template <typename Preset>
+void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_cli::Progress& progress,
+          smf_cli::Run_result& r)
+{
+  r.settings = smf_cli::settings_of(preset, o.requested, o.threads);
+  const auto fixed = constrained_vertices(mesh, r.settings.constrain_boundary);
+  const std::vector<K::Point_3> input(mesh.points().begin(), mesh.points().end());
+  const auto measure = preset.vertex_is_constrained_map(fixed);
+  try
+  {
+    smf_cli::Stopwatch measuring;
+    r.before = SMF::fairing_criteria(mesh, measure);
+    r.time.measure = measuring.seconds();
+
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
+#endif
+    smf_cli::Stopwatch fairing;
+    smf_cli::Fairing_log log(progress, r.settings.iterations);
+    r.stats = SMF::fair_mesh<CGAL::Parallel_if_available_tag>(
+        mesh, smf_cli::parameters_of(preset, r.settings).vertex_is_constrained_map(fixed).visitor(std::ref(log)));
+    r.time.fair = fairing.seconds();
+    progress.finish(r.stats.number_of_iterations, r.time.fair);
+    r.iterations = log.records();
+
+    measuring = smf_cli::Stopwatch();
+    r.after = SMF::fairing_criteria(mesh, measure);
+    r.moved = displacement(input, mesh);
+    r.time.measure += measuring.seconds();
+  }
+  catch(const CGAL::Precondition_exception& e)
+  {
+    throw smf_cli::File_error("fair_mesh() rejected the input " + r.input + ": " + e.message());
+  }
+}
+
+int fair_mesh_tool(int argc, char* argv[])
+{
+  const smf_cli::Stopwatch total;
+  const smf_cli::Tool_options o = smf_cli::parse_tool_options(argc, argv);
+  if(o.help)
+  {
+    smf_cli::print_tool_help(std::cout);
+    return smf_cli::EXIT_DONE;
+  }
+  if(o.version)
+  {
+    smf_cli::print_version(std::cout);
+    return smf_cli::EXIT_DONE;
+  }
+  // Every file is checked before the input, which may be large, is read.
+  smf_cli::check_input(o.input);
+  smf_cli::check_mesh_output(o.output);
+  if(!o.report.empty())
+    smf_cli::check_writable(o.report);
+
+  smf_cli::Progress progress(o.progress);
+  smf_cli::Run_result r;
+  r.input = o.input;
+  r.output = o.output;
+  Mesh mesh;
+  progress.note("reading " + o.input);
+  const smf_cli::Stopwatch reading;
+  read_tool_mesh(o.input, mesh);
+  r.time.read = reading.seconds();
+  r.vertices = num_vertices(mesh);
+  r.faces = num_faces(mesh);
+
+  SMF::presets::with_preset(o.requested.preset, [&](const auto& preset) { fair(mesh, preset, o, progress, r); });
+
+  // Both files are written under temporary names and renamed only once
+  // both are complete: a failure leaves neither.
+  progress.note("writing " + o.output);
+  const smf_cli::Stopwatch writing;
+  smf_cli::Pending_file output(o.output);
+  write_tool_mesh(output, mesh);
+  r.time.write = writing.seconds();
+  r.time.total = total.seconds();
+  std::optional<smf_cli::Pending_file> report;
+  if(!o.report.empty())
+  {
+    report.emplace(o.report);
+    std::ostringstream json;
+    smf_cli::write_report(json, r);
+    smf_cli::write_text(*report, json.str());
+  }
+  output.commit();
+  if(report)
+    report->commit();
+
+  if(!o.quiet)
+    smf_cli::print_summary(std::cout, r);
+  return smf_cli::EXIT_DONE;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  return smf_cli::run_program("fair-mesh", [&] { return fair_mesh_tool(argc, argv); });
+}
