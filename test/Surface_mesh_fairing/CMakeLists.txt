@@ -20,6 +20,8 @@ smf_add_test(test_robustness)
 smf_add_test(test_quality_metrics)
 target_include_directories(test_quality_metrics PRIVATE
                            ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/quality/include)
+# The fair-mesh tool and the examples' command lines.
+add_subdirectory(cli)
 if(SMF_BUILD_FUZZER)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# fair-mesh and the examples run as a user runs them, from cmake -P scripts.
+set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(cli_common -DFAIR_MESH=$<TARGET_FILE:fair-mesh> -DDATA_DIR=${cli_dir}/data)
+
+add_test(NAME cli_fair_mesh_help
+         COMMAND ${CMAKE_COMMAND} ${cli_common} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/help
+                 -DVERSION_HEADER=${PROJECT_SOURCE_DIR}/include/CGAL/Surface_mesh_fairing/version.h
+                 -P ${cli_dir}/fair_mesh_help.cmake)
+add_test(NAME cli_fair_mesh_errors
+         COMMAND ${CMAKE_COMMAND} ${cli_common} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/errors
+                 -P ${cli_dir}/fair_mesh_errors.cmake)
+find_program(SMF_SCRIPT_PROGRAM script DOC "util-linux script(1), to run fair-mesh on a terminal")
+mark_as_advanced(SMF_SCRIPT_PROGRAM)
+set(script_arg "")
+if(SMF_SCRIPT_PROGRAM)
+  set(script_arg -DSCRIPT=${SMF_SCRIPT_PROGRAM})
+endif()
+add_test(NAME cli_fair_mesh_run
+         COMMAND ${CMAKE_COMMAND} ${cli_common} ${script_arg} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/run
+                 -P ${cli_dir}/fair_mesh_run.cmake)
+foreach(example fair_mesh_example fair_polyhedron_example)
+  add_test(NAME cli_${example}_arguments
+           COMMAND ${CMAKE_COMMAND} ${cli_common} -DEXAMPLE=$<TARGET_FILE:${example}> -DNAME=${example}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${example} -P ${cli_dir}/examples_arguments.cmake)
+endforeach()
+set_tests_properties(cli_fair_mesh_help cli_fair_mesh_errors cli_fair_mesh_run cli_fair_mesh_example_arguments
+                     cli_fair_polyhedron_example_arguments PROPERTIES LABELS "cli")

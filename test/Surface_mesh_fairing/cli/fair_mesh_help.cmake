@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# fair-mesh --help lists the usage, every option with its default, the
+# formats, the presets and the exit codes; --version states version.h.
+#   cmake -DFAIR_MESH=... -DWORK_DIR=... -DVERSION_HEADER=.../version.h -P fair_mesh_help.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+foreach(flag --help -h)
+  smf_run(help ${FAIR_MESH} ${flag})
+  smf_expect_equal("${flag}: exit code" "${help_rc}" 0)
+  smf_expect_equal("${flag}: stderr" "${help_err}" "")
+  smf_expect_match("${flag}: usage" "${help_out}" "^Usage: fair-mesh \\[OPTIONS\\] \\[INPUT \\[OUTPUT\\]\\]\n")
+endforeach()
+
+# Each option that takes a value, and each behaviour switch, states its default.
+foreach(option "--iterations N" "--curvature-rate L" "--irregularity-rate LU" "--schedule C:I" "--min-move X"
+               "--preset NAME" "--threads N" "--report FILE.json" "--no-safety" "--constrain-boundary")
+  smf_expect_match("--help: ${option} and its default" "${help_out}" "\n  ${option} [^-]*default")
+endforeach()
+foreach(option --progress --quiet --help --version)
+  smf_expect_match("--help: ${option}" "${help_out}" "\n  ${option} ")
+endforeach()
+smf_expect_match("--help: formats" "${help_out}" "Formats [^\n]*: off, obj, ply, stl, ts")
+smf_expect_match("--help: presets" "${help_out}" "Presets:\n  paper .*\n  noise .*\n  regularity ")
+smf_expect_match("--help: exit codes" "${help_out}"
+                 "Exit codes: 0 done, 1 input or output error \\(nothing written\\), 2 bad command line")
+
+file(STRINGS ${VERSION_HEADER} line REGEX "#define CGAL_SURFACE_MESH_FAIRING_VERSION \"")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" version "${line}")
+smf_run(version ${FAIR_MESH} --version)
+smf_expect_equal("--version: exit code" "${version_rc}" 0)
+smf_expect_match("--version" "${version_out}" "^fair-mesh ${version} \\(Surface_mesh_fairing, CGAL [0-9.]+")
+
+smf_finish()

@@ -1,0 +1,202 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# fair-mesh on a generated noisy patch: the summary and the JSON report
+# agree, the output reads back as the faired mesh, the options reach the
+# fairing, and the progress shows.
+#   cmake -DFAIR_MESH=... -DWORK_DIR=... [-DSCRIPT=/usr/bin/script] -P fair_mesh_run.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(n 30)
+smf_write_noisy_patch(${WORK_DIR}/patch.off ${n})
+math(EXPR patch_vertices "(${n} + 1) * (${n} + 1)")
+math(EXPR patch_faces "2 * ${n} * ${n}")
+
+# Runs fair-mesh, which must succeed silently on stderr, with a report;
+# sets <prefix>_out and <prefix>_json.
+function(fair prefix report)
+  smf_run(r ${FAIR_MESH} --report ${report} ${ARGN})
+  smf_expect_equal("fair-mesh ${ARGN}: exit code" "${r_rc}" 0)
+  smf_expect_equal("fair-mesh ${ARGN}: stderr" "${r_err}" "")
+  file(READ ${WORK_DIR}/${report} json)
+  set(${prefix}_out "${r_out}" PARENT_SCOPE)
+  set(${prefix}_json "${json}" PARENT_SCOPE)
+endfunction()
+
+# The report's value at the JSON path, e.g. `json_get(x "${json}" statistics number_of_iterations)`.
+function(json_get var json)
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+  if(error)
+    smf_fail("report: ${error}")
+  endif()
+  set(${var} "${value}" PARENT_SCOPE)
+endfunction()
+
+# The summary's number captured by the first group of `regex`.
+function(summary_number var summary regex)
+  if("${summary}" MATCHES "${regex}")
+    set(${var} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  else()
+    smf_fail("summary: no '${regex}' in '${summary}'")
+    set(${var} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# --- A run: the summary, the report and the mesh agree ----------------------
+fair(run run.json --schedule 2:1 --iterations 12 patch.off faired.off)
+smf_listing(files ${WORK_DIR})
+smf_expect_equal("files after the run (no temporary left)" "${files}" "faired.off;patch.off;run.json")
+
+json_get(vertices "${run_json}" input vertices)
+json_get(faces "${run_json}" input faces)
+json_get(loops "${run_json}" input boundary_loops)
+smf_expect_equal("report: input vertices" "${vertices}" "${patch_vertices}")
+smf_expect_equal("report: input faces" "${faces}" "${patch_faces}")
+smf_expect_equal("report: boundary loops of a patch" "${loops}" 1)
+smf_expect_match("summary: input size" "${run_out}"
+                 "Read patch.off in [^:]*: ${vertices} vertices, ${faces} faces, ${loops} boundary loops")
+
+json_get(iterations "${run_json}" statistics number_of_iterations)
+string(JSON records LENGTH "${run_json}" iterations)
+smf_expect_equal("report: one record per iteration" "${records}" "${iterations}")
+summary_number(ran "${run_out}" "Ran ([0-9]+) iterations")
+smf_expect_equal("summary: iterations" "${ran}" "${iterations}")
+json_get(stop "${run_json}" stop_reason)
+smf_expect_equal("report: stop reason" "${stop}" "maximum_number_of_iterations")
+smf_expect_equal("report: iterations run" "${iterations}" 12)
+smf_expect_match("summary: stop reason" "${run_out}" "stopped because it reached the iteration limit \\(12\\)")
+smf_expect_no_match("summary: no paper jargon" "${run_out}" "theta|admissible|lambda")
+
+foreach(counter IN ITEMS "no_admissible_root:([0-9]+) because the target curvature was out of reach"
+                         "degenerate:([0-9]+) because their neighbourhood was degenerate"
+                         "shortened:([0-9]+) shortened" "reverted:([0-9]+) undone"
+                         "moving_inner_vertices:([0-9]+) inside the surface"
+                         "moving_boundary_vertices:([0-9]+) on its boundary")
+  string(REGEX REPLACE ":.*" "" name "${counter}")
+  string(REGEX REPLACE "^[^:]*:" "" regex "${counter}")
+  summary_number(said "${run_out}" "${regex}")
+  if(name MATCHES "moving")
+    json_get(value "${run_json}" statistics number_of_${name})
+  else()
+    json_get(value "${run_json}" statistics number_of_${name}_moves)
+  endif()
+  smf_expect_equal("summary and report: ${name}" "${said}" "${value}")
+endforeach()
+json_get(boundary "${run_json}" statistics number_of_moving_boundary_vertices)
+smf_expect_less("report: the boundary moves" 0 "${boundary}")
+
+# The schedule 2:1: curvature, curvature, irregularity, and again.
+math(EXPR last "${records} - 1")
+foreach(k RANGE ${last})
+  json_get(criterion "${run_json}" iterations ${k} criterion)
+  json_get(number "${run_json}" iterations ${k} iteration)
+  math(EXPR expected_number "${k} + 1")
+  math(EXPR phase "${k} % 3")
+  set(expected curvature)
+  if(phase EQUAL 2)
+    set(expected irregularity)
+  endif()
+  smf_expect_equal("report: criterion of iteration ${number}" "${criterion}" "${expected}")
+  smf_expect_equal("report: numbering" "${number}" "${expected_number}")
+  json_get(seconds "${run_json}" iterations ${k} seconds)
+  smf_expect_less("report: time of iteration ${number}" -1e-300 "${seconds}")
+endforeach()
+
+# The fairing lowers both criteria of a noisy patch; the first iteration
+# starts from the measure of the input.
+json_get(H0 "${run_json}" criteria_at_start H_avg)
+json_get(H1 "${run_json}" criteria_at_end H_avg)
+json_get(U0 "${run_json}" criteria_at_start U_avg)
+json_get(U1 "${run_json}" criteria_at_end U_avg)
+json_get(H_first "${run_json}" iterations 0 H_avg)
+smf_expect_less("report: H_avg decreases" "${H1}" "${H0}")
+smf_expect_less("report: U_avg decreases" "${U1}" "${U0}")
+smf_expect_equal("report: iteration 1 starts at the input's H_avg" "${H_first}" "${H0}")
+json_get(mean "${run_json}" displacement mean)
+json_get(max "${run_json}" displacement max)
+smf_expect_less("report: vertices moved" 0 "${mean}")
+smf_expect_less("report: mean move below the largest" "${mean}" "${max}")
+json_get(fair_time "${run_json}" timings fair)
+json_get(total_time "${run_json}" timings total)
+smf_expect_less("report: the fairing is part of the total time" "${fair_time}" "${total_time}")
+json_get(preset "${run_json}" parameters preset)
+smf_expect_equal("report: default preset" "${preset}" paper)
+
+# --- The output reads back as the faired mesh -------------------------------
+fair(back back.json --iterations 0 faired.off again.off)
+json_get(back_vertices "${back_json}" input vertices)
+json_get(back_faces "${back_json}" input faces)
+json_get(back_H "${back_json}" criteria_at_start H_avg)
+json_get(back_U "${back_json}" criteria_at_start U_avg)
+json_get(back_iterations "${back_json}" statistics number_of_iterations)
+smf_expect_equal("read back: vertices" "${back_vertices}" "${vertices}")
+smf_expect_equal("read back: faces" "${back_faces}" "${faces}")
+smf_expect_equal("read back: H_avg of the written mesh" "${back_H}" "${H1}")
+smf_expect_equal("read back: U_avg of the written mesh" "${back_U}" "${U1}")
+smf_expect_equal("read back: --iterations 0" "${back_iterations}" 0)
+
+# --- Every format round-trips --------------------------------------------------
+foreach(ext obj ply stl ts)
+  fair(format format.json --iterations 1 --quiet patch.off faired.${ext})
+  fair(format format.json --iterations 0 --quiet faired.${ext} back.off)
+  json_get(format_vertices "${format_json}" input vertices)
+  smf_expect_equal("${ext}: vertices read back" "${format_vertices}" "${vertices}")
+endforeach()
+
+# --- Threads give the same mesh (with TBB) ------------------------------------
+smf_run(version ${FAIR_MESH} --version)
+if(version_out MATCHES "TBB")
+  fair(one one.json --threads 1 --quiet patch.off one.off)
+  fair(two two.json --threads 2 --quiet patch.off two.off)
+  file(SHA1 ${WORK_DIR}/one.off one_hash)
+  file(SHA1 ${WORK_DIR}/two.off two_hash)
+  smf_expect_equal("1 and 2 threads" "${one_hash}" "${two_hash}")
+  json_get(threads "${two_json}" parameters threads)
+  smf_expect_equal("report: threads" "${threads}" 2)
+  smf_expect_equal("--quiet: no summary" "${two_out}" "")
+endif()
+
+# --- A preset, and options that override it ------------------------------------
+smf_run(help ${FAIR_MESH} --help)
+summary_number(noise_rate "${help_out}" "noise +lambda [^,]+, lambda_u ([^,]+),")
+fair(preset preset.json --preset noise --curvature-rate 0.2 --iterations 2 patch.off preset.off)
+json_get(preset "${preset_json}" parameters preset)
+json_get(rate "${preset_json}" parameters curvature_rate)
+json_get(irregularity "${preset_json}" parameters irregularity_rate)
+smf_expect_equal("--preset noise" "${preset}" noise)
+smf_expect_same_number("--curvature-rate overrides the preset" "${rate}" 0.2)
+smf_expect_same_number("the preset's irregularity rate, as --help states it" "${irregularity}" "${noise_rate}")
+
+# --- Stopping on a small move, and the options of the moves ------------------------
+fair(stop stop.json --min-move 1e6 patch.off stop.off)
+json_get(stop "${stop_json}" stop_reason)
+json_get(stop_iterations "${stop_json}" statistics number_of_iterations)
+smf_expect_equal("--min-move: stop reason" "${stop}" "minimal_average_move")
+smf_expect_equal("--min-move: one iteration" "${stop_iterations}" 1)
+smf_expect_match("--min-move: summary" "${stop_out}" "stopped because the vertices moved less than [^ ]+ \\(1e\\+06 mean edge lengths\\) on average")
+
+fair(fixed fixed.json --constrain-boundary --iterations 2 patch.off fixed.off)
+json_get(boundary "${fixed_json}" statistics number_of_moving_boundary_vertices)
+json_get(constrained "${fixed_json}" parameters constrain_boundary)
+smf_expect_equal("--constrain-boundary: no boundary vertex moves" "${boundary}" 0)
+smf_expect_equal("--constrain-boundary: report" "${constrained}" ON)
+smf_expect_match("--constrain-boundary: summary" "${fixed_out}" "boundary kept in place")
+
+fair(unsafe unsafe.json --no-safety --iterations 2 patch.off unsafe.off)
+json_get(safety "${unsafe_json}" parameters safety)
+smf_expect_equal("--no-safety: report" "${safety}" OFF)
+smf_expect_match("--no-safety: summary" "${unsafe_out}" "fold safety off.*0 shortened, 0 undone")
+
+# --- Progress --------------------------------------------------------------------
+smf_run(progress ${FAIR_MESH} --progress --quiet --iterations 20 patch.off progress.off)
+smf_expect_equal("--progress: exit code" "${progress_rc}" 0)
+smf_expect_match("--progress: a line per 5 %" "${progress_err}"
+                 "fair-mesh: 5 %, 1/20 iterations.*left\nfair-mesh: 10 %, 2/20.*fair-mesh: 100 %, 20/20")
+smf_expect_match("--progress: the end" "${progress_err}" "fairing done, 20 iterations in [^\n]*\nfair-mesh: writing progress.off\n$")
+if(SCRIPT)
+  # On a terminal, a bar redrawn in place.
+  smf_run(tty ${SCRIPT} -qec "${FAIR_MESH} --progress --quiet --iterations 20 patch.off tty.off" /dev/null)
+  smf_expect_equal("--progress on a terminal: exit code" "${tty_rc}" 0)
+  smf_expect_match("--progress on a terminal: bar" "${tty_out}" "\r\\[###.*\\] +100 %  20/20 iterations")
+endif()
+
+smf_finish()
