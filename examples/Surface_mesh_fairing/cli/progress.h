@@ -29,6 +29,12 @@ inline std::string duration_text(double seconds)
   return os.str();
 }
 
+/// "1 iteration", "2 iterations".
+inline std::string iterations_text(std::size_t n)
+{
+  return std::to_string(n) + (n == 1 ? " iteration" : " iterations");
+}
+
 /// What fair-mesh reports on stderr while it works.
 class Progress
 {
@@ -73,7 +79,7 @@ public:
       return;
     if(drawn_percent_ >= 0)
       os_ << "\n";
-    os_ << "fair-mesh: fairing done, " << done << " iterations in " << duration_text(seconds) << std::endl;
+    os_ << "fair-mesh: fairing done, " << iterations_text(done) << " in " << duration_text(seconds) << std::endl;
   }
 
 private:

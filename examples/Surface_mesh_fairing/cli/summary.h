@@ -63,7 +63,7 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << p.irregularity_rate << ", schedule " << p.schedule.curvature_iterations << ":"
      << p.schedule.irregularity_iterations << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
-     << "Ran " << s.number_of_iterations << " iterations in " << duration_text(r.time.fair) << " on " << p.threads
+     << "Ran " << iterations_text(s.number_of_iterations) << " in " << duration_text(r.time.fair) << " on " << p.threads
      << (p.threads == 1 ? " thread" : " threads") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "
      << s.number_of_moving_boundary_vertices << " on its boundary.\n"

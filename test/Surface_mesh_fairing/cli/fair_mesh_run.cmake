@@ -58,7 +58,7 @@ smf_expect_match("summary: input size" "${run_out}"
 json_get(iterations "${run_json}" statistics number_of_iterations)
 string(JSON records LENGTH "${run_json}" iterations)
 smf_expect_equal("report: one record per iteration" "${records}" "${iterations}")
-summary_number(ran "${run_out}" "Ran ([0-9]+) iterations")
+summary_number(ran "${run_out}" "Ran ([0-9]+) iterations? in")
 smf_expect_equal("summary: iterations" "${ran}" "${iterations}")
 json_get(stop "${run_json}" stop_reason)
 smf_expect_equal("report: stop reason" "${stop}" "maximum_number_of_iterations")
