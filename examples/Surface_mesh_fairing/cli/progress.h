@@ -7,33 +7,17 @@
 #ifndef SMF_CLI_PROGRESS_H
 #define SMF_CLI_PROGRESS_H
 
+#include "text.h"
+
 #include <cstddef>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <string>
 
 #include <unistd.h>
 
 namespace smf_cli {
-
-/// Seconds as "4.2 s" or "3 min 12 s".
-inline std::string duration_text(double seconds)
-{
-  std::ostringstream os;
-  if(seconds < 60.)
-    os << std::fixed << std::setprecision(seconds < 10. ? 1 : 0) << seconds << " s";
-  else
-    os << int(seconds / 60.) << " min " << int(seconds) % 60 << " s";
-  return os.str();
-}
-
-/// "1 iteration", "2 iterations".
-inline std::string iterations_text(std::size_t n)
-{
-  return std::to_string(n) + (n == 1 ? " iteration" : " iterations");
-}
 
 /// What fair-mesh reports on stderr while it works.
 class Progress
@@ -55,7 +39,8 @@ public:
     if(!enabled_ || total == 0)
       return;
     const int percent = int(100 * done / total);
-    const std::string eta = done == 0 ? "" : ", about " + duration_text(seconds * double(total - done) / double(done)) + " left";
+    const std::string eta =
+        done == 0 ? "" : ", about " + duration_text(seconds * double(total - done) / double(done)) + " left";
     if(terminal_ && percent != drawn_percent_)  // a redraw per percent, not per iteration
     {
       const int width = 30, filled = width * percent / 100;
@@ -79,7 +64,7 @@ public:
       return;
     if(drawn_percent_ >= 0)
       os_ << "\n";
-    os_ << "fair-mesh: fairing done, " << iterations_text(done) << " in " << duration_text(seconds) << std::endl;
+    os_ << "fair-mesh: fairing done, " << count_text(done, "iteration") << " in " << duration_text(seconds) << std::endl;
   }
 
 private:

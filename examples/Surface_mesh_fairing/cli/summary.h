@@ -6,29 +6,13 @@
 #ifndef SMF_CLI_SUMMARY_H
 #define SMF_CLI_SUMMARY_H
 
-#include "progress.h"
 #include "run_result.h"
+#include "text.h"
 
 #include <ostream>
-#include <sstream>
 #include <string>
 
 namespace smf_cli {
-
-/// `x` with 4 significant digits.
-inline std::string short_number(double x)
-{
-  std::ostringstream os;
-  os.precision(4);
-  os << x;
-  return os.str();
-}
-
-/// A length in mesh units and in mean edge lengths.
-inline std::string length_text(double length, double edge)
-{
-  return short_number(length) + (edge > 0. ? " (" + short_number(length / edge) + " mean edge lengths)" : "");
-}
 
 /// Why the fairing stopped.
 inline std::string stop_text(const Run_result& r)
@@ -57,14 +41,14 @@ inline void print_summary(std::ostream& os, const Run_result& r)
   const Fairing_settings& p = r.settings;
   const double edge = s.mean_edge_length;
   os << "Read " << r.input << " in " << duration_text(r.time.read) << ": " << r.vertices << " vertices, " << r.faces
-     << " faces, " << s.number_of_boundary_loops << " boundary loops, mean edge length " << short_number(edge)
+     << " faces, " << count_text(s.number_of_boundary_loops, "boundary loop") << ", mean edge length " << short_number(edge)
      << ".\n"
      << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
      << p.irregularity_rate << ", schedule " << p.schedule.curvature_iterations << ":"
      << p.schedule.irregularity_iterations << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
-     << "Ran " << iterations_text(s.number_of_iterations) << " in " << duration_text(r.time.fair) << " on " << p.threads
-     << (p.threads == 1 ? " thread" : " threads") << " and stopped because " << stop_text(r) << ".\n"
+     << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "
+     << count_text(p.threads, "thread") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "
      << s.number_of_moving_boundary_vertices << " on its boundary.\n"
      << "Vertices moved from the input by " << length_text(r.moved.mean, edge) << " on average, at most "

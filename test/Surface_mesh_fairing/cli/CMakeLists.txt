@@ -17,7 +17,8 @@ if(SMF_SCRIPT_PROGRAM)
   set(script_arg -DSCRIPT=${SMF_SCRIPT_PROGRAM})
 endif()
 add_test(NAME cli_fair_mesh_run
-         COMMAND ${CMAKE_COMMAND} ${cli_common} ${script_arg} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/run
+         COMMAND ${CMAKE_COMMAND} ${cli_common} ${script_arg} -DCGAL_DATA=${CGAL_DATA_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/run
                  -P ${cli_dir}/fair_mesh_run.cmake)
 foreach(example fair_mesh_example fair_polyhedron_example)
   add_test(NAME cli_${example}_arguments

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Helpers of the command-line tests, which run as `cmake -P` scripts:
 # running a program, checks that report every failure, generated meshes.
+cmake_policy(VERSION 3.14)  # as the project: IN_LIST, ...
 
 # Runs PROGRAM with the other arguments in ${WORK_DIR}; sets <prefix>_rc,
 # <prefix>_out and <prefix>_err.
@@ -75,10 +76,10 @@ function(smf_listing var dir)
   set(${var} "${names}" PARENT_SCOPE)
 endfunction()
 
-# A noisy height field over the unit square, n x n cells, as an OFF file:
+# A noisy height field over an n x n grid of unit squares, as an OFF file:
 # (n+1)^2 vertices, 2 n^2 triangles, one boundary loop. The heights are a
-# fixed pseudo-random pattern of up to a third of an edge.
-function(smf_write_noisy_patch file n)
+# fixed pseudo-random pattern of up to `amplitude` thousandths of an edge.
+function(smf_write_noisy_patch file n amplitude)
   math(EXPR rows "${n} + 1")
   math(EXPR nv "${rows} * ${rows}")
   math(EXPR nf "2 * ${n} * ${n}")
@@ -86,8 +87,8 @@ function(smf_write_noisy_patch file n)
   math(EXPR last "${n}")
   foreach(j RANGE ${last})
     foreach(i RANGE ${last})
-      math(EXPR z "(${i} * 7919 + ${j} * 104729 + ${i} * ${j} * 31) % 1000 * 10 / ${n}")
-      set(text "${text}${i} ${j} ${z}e-3\n")
+      math(EXPR z "((${i} * 73856093) ^ (${j} * 19349663)) % 1000 * ${amplitude}")
+      set(text "${text}${i} ${j} ${z}e-6\n")
     endforeach()
   endforeach()
   math(EXPR last_cell "${n} - 1")
@@ -139,7 +140,7 @@ endfunction()
 function(smf_make_inputs data_dir)
   file(REMOVE_RECURSE ${WORK_DIR})
   file(MAKE_DIRECTORY ${WORK_DIR} ${WORK_DIR}/dir.off)
-  smf_write_noisy_patch(${WORK_DIR}/good.off 4)
+  smf_write_noisy_patch(${WORK_DIR}/good.off 4 300)
   file(COPY_FILE ${WORK_DIR}/good.off ${WORK_DIR}/points.xyz)
   file(WRITE ${WORK_DIR}/malformed.off "OFF\n3 1 0\n0 0 0\n1 0\n")
   file(WRITE ${WORK_DIR}/quad.off "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")

@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# fair-mesh on a generated noisy patch: the summary and the JSON report
-# agree, the output reads back as the faired mesh, the options reach the
-# fairing, and the progress shows.
-#   cmake -DFAIR_MESH=... -DWORK_DIR=... [-DSCRIPT=/usr/bin/script] -P fair_mesh_run.cmake
+# fair-mesh on a generated noisy patch and on CGAL's data: the summary and
+# the JSON report agree, the output reads back as the faired mesh, the
+# options reach the fairing, and the progress shows.
+#   cmake -DFAIR_MESH=... -DWORK_DIR=... -DCGAL_DATA=... [-DSCRIPT=/usr/bin/script] -P fair_mesh_run.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(n 30)
-smf_write_noisy_patch(${WORK_DIR}/patch.off ${n})
+# Noise of up to 3 edge lengths: moves are shortened and undone.
+smf_write_noisy_patch(${WORK_DIR}/patch.off ${n} 3000)
 math(EXPR patch_vertices "(${n} + 1) * (${n} + 1)")
 math(EXPR patch_faces "2 * ${n} * ${n}")
 
@@ -42,7 +43,7 @@ function(summary_number var summary regex)
 endfunction()
 
 # --- A run: the summary, the report and the mesh agree ----------------------
-fair(run run.json --schedule 2:1 --iterations 12 patch.off faired.off)
+fair(run run.json --preset noise --schedule 2:1 --iterations 12 patch.off faired.off)
 smf_listing(files ${WORK_DIR})
 smf_expect_equal("files after the run (no temporary left)" "${files}" "faired.off;patch.off;run.json")
 
@@ -53,7 +54,7 @@ smf_expect_equal("report: input vertices" "${vertices}" "${patch_vertices}")
 smf_expect_equal("report: input faces" "${faces}" "${patch_faces}")
 smf_expect_equal("report: boundary loops of a patch" "${loops}" 1)
 smf_expect_match("summary: input size" "${run_out}"
-                 "Read patch.off in [^:]*: ${vertices} vertices, ${faces} faces, ${loops} boundary loops")
+                 "Read patch.off in [^:]*: ${vertices} vertices, ${faces} faces, ${loops} boundary loops?,")
 
 json_get(iterations "${run_json}" statistics number_of_iterations)
 string(JSON records LENGTH "${run_json}" iterations)
@@ -66,21 +67,24 @@ smf_expect_equal("report: iterations run" "${iterations}" 12)
 smf_expect_match("summary: stop reason" "${run_out}" "stopped because it reached the iteration limit \\(12\\)")
 smf_expect_no_match("summary: no paper jargon" "${run_out}" "theta|admissible|lambda")
 
-foreach(counter IN ITEMS "no_admissible_root:([0-9]+) because the target curvature was out of reach"
-                         "degenerate:([0-9]+) because their neighbourhood was degenerate"
-                         "shortened:([0-9]+) shortened" "reverted:([0-9]+) undone"
-                         "moving_inner_vertices:([0-9]+) inside the surface"
-                         "moving_boundary_vertices:([0-9]+) on its boundary")
-  string(REGEX REPLACE ":.*" "" name "${counter}")
-  string(REGEX REPLACE "^[^:]*:" "" regex "${counter}")
-  summary_number(said "${run_out}" "${regex}")
-  if(name MATCHES "moving")
-    json_get(value "${run_json}" statistics number_of_${name})
-  else()
-    json_get(value "${run_json}" statistics number_of_${name}_moves)
-  endif()
-  smf_expect_equal("summary and report: ${name}" "${said}" "${value}")
-endforeach()
+# Each counter of the summary is the report's, and some run makes it non-zero.
+function(check_counters summary json)
+  foreach(counter IN ITEMS "no_admissible_root_moves:([0-9]+) because the target curvature was out of reach"
+                           "degenerate_moves:([0-9]+) because their neighbourhood was degenerate"
+                           "shortened_moves:([0-9]+) shortened" "reverted_moves:([0-9]+) undone"
+                           "moving_inner_vertices:([0-9]+) inside the surface"
+                           "moving_boundary_vertices:([0-9]+) on its boundary")
+    string(REGEX REPLACE ":.*" "" name "${counter}")
+    string(REGEX REPLACE "^[^:]*:" "" regex "${counter}")
+    summary_number(said "${summary}" "${regex}")
+    json_get(value "${json}" statistics number_of_${name})
+    smf_expect_equal("summary and report: ${name}" "${said}" "${value}")
+    if(value GREATER 0)
+      set_property(GLOBAL APPEND PROPERTY nonzero_counters ${name})
+    endif()
+  endforeach()
+endfunction()
+check_counters("${run_out}" "${run_json}")
 json_get(boundary "${run_json}" statistics number_of_moving_boundary_vertices)
 smf_expect_less("report: the boundary moves" 0 "${boundary}")
 
@@ -118,8 +122,23 @@ smf_expect_less("report: mean move below the largest" "${mean}" "${max}")
 json_get(fair_time "${run_json}" timings fair)
 json_get(total_time "${run_json}" timings total)
 smf_expect_less("report: the fairing is part of the total time" "${fair_time}" "${total_time}")
-json_get(preset "${run_json}" parameters preset)
-smf_expect_equal("report: default preset" "${preset}" paper)
+
+# --- A scan of CGAL's data set, whose targets are at times out of reach ------
+fair(scan scan.json --preset noise --iterations 6 ${CGAL_DATA}/meshes/mannequin-devil.off scan.off)
+check_counters("${scan_out}" "${scan_json}")
+get_property(nonzero GLOBAL PROPERTY nonzero_counters)
+foreach(name no_admissible_root_moves degenerate_moves shortened_moves reverted_moves)
+  if(NOT name IN_LIST nonzero)
+    smf_fail("no run makes ${name} non-zero: the summary's number is not tested")
+  endif()
+endforeach()
+
+# --- Without INPUT: CGAL's bunny00, written to the working directory ----------
+smf_run(default ${FAIR_MESH} --iterations 1 --quiet)
+smf_expect_equal("default input: exit code" "${default_rc}" 0)
+if(NOT EXISTS ${WORK_DIR}/faired_bunny00.off)
+  smf_fail("default input: no faired_bunny00.off in the working directory")
+endif()
 
 # --- The output reads back as the faired mesh -------------------------------
 fair(back back.json --iterations 0 faired.off again.off)
@@ -133,6 +152,13 @@ smf_expect_equal("read back: faces" "${back_faces}" "${faces}")
 smf_expect_equal("read back: H_avg of the written mesh" "${back_H}" "${H1}")
 smf_expect_equal("read back: U_avg of the written mesh" "${back_U}" "${U1}")
 smf_expect_equal("read back: --iterations 0" "${back_iterations}" 0)
+
+# --- A file name that JSON must escape ---------------------------------------------
+set(odd "odd \"name\"\\.off")
+file(COPY_FILE ${WORK_DIR}/patch.off "${WORK_DIR}/${odd}")
+fair(odd odd.json --iterations 1 --quiet "${odd}" odd.off)
+json_get(odd_file "${odd_json}" input file)
+smf_expect_equal("report: escaped file name" "${odd_file}" "${odd}")
 
 # --- Every format round-trips --------------------------------------------------
 foreach(ext obj ply stl ts)
@@ -153,6 +179,8 @@ if(version_out MATCHES "TBB")
   json_get(threads "${two_json}" parameters threads)
   smf_expect_equal("report: threads" "${threads}" 2)
   smf_expect_equal("--quiet: no summary" "${two_out}" "")
+  json_get(preset "${two_json}" parameters preset)
+  smf_expect_equal("report: default preset" "${preset}" paper)
 endif()
 
 # --- A preset, and options that override it ------------------------------------
