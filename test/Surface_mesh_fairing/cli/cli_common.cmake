@@ -20,16 +20,19 @@ function(smf_fail what)
   set_property(GLOBAL APPEND PROPERTY smf_failures "${what}")
 endfunction()
 
-function(smf_expect_equal what actual expected)
-  if(NOT "${actual}" STREQUAL "${expected}")
-    smf_fail("${what}: '${actual}', expected '${expected}'")
+# Checks that `if("${a}" ${op} "${b}")` holds, op one of if()'s comparisons.
+function(smf_expect what a op b)
+  if(NOT "${a}" ${op} "${b}")
+    smf_fail("${what}: '${a}' ${op} '${b}' does not hold")
   endif()
 endfunction()
 
+function(smf_expect_equal what actual expected)
+  smf_expect("${what}" "${actual}" STREQUAL "${expected}")
+endfunction()
+
 function(smf_expect_match what text regex)
-  if(NOT "${text}" MATCHES "${regex}")
-    smf_fail("${what}: '${text}' does not match '${regex}'")
-  endif()
+  smf_expect("${what}" "${text}" MATCHES "${regex}")
 endfunction()
 
 function(smf_expect_no_match what text regex)
@@ -38,18 +41,13 @@ function(smf_expect_no_match what text regex)
   endif()
 endfunction()
 
-# a = b, as numbers: 0.1 and 0.10000000000000001 are the same double.
+# As numbers: 0.1 and 0.10000000000000001 are the same double.
 function(smf_expect_same_number what a b)
-  if(NOT "${a}" EQUAL "${b}")
-    smf_fail("${what}: ${a} is not ${b}")
-  endif()
+  smf_expect("${what}" "${a}" EQUAL "${b}")
 endfunction()
 
-# a < b, as numbers.
 function(smf_expect_less what a b)
-  if(NOT "${a}" LESS "${b}")
-    smf_fail("${what}: ${a} is not less than ${b}")
-  endif()
+  smf_expect("${what}" "${a}" LESS "${b}")
 endfunction()
 
 # Ends the script: an error if any check failed.
