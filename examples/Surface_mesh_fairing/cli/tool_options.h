@@ -22,6 +22,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -123,6 +124,14 @@ inline std::vector<Option> tool_options(Tool_options& o)
       {"--version", "", "print the version and exit", [&](const std::string&) { o.version = true; }}};
 }
 
+/// Whether `a` and `b` name the same file, which need not exist.
+inline bool same_file_name(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  return std::filesystem::weakly_canonical(std::filesystem::absolute(a), ec) ==
+         std::filesystem::weakly_canonical(std::filesystem::absolute(b), ec);
+}
+
 /// The command line of fair-mesh, checked: usage errors throw `Usage_error`.
 inline Tool_options parse_tool_options(int argc, char* argv[])
 {
@@ -130,6 +139,8 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
   const std::vector<std::string> files = parse_arguments(argc, argv, tool_options(o), 2, "INPUT and OUTPUT");
   o.input = files.size() > 0 ? files[0] : default_input();
   o.output = files.size() > 1 ? files[1] : default_output(o.input);
+  if(!o.report.empty() && same_file_name(o.report, o.output))
+    throw Usage_error("--report " + o.report + " is the OUTPUT too");
   return o;
 }
 

@@ -43,6 +43,7 @@ usage("--report needs a value FILE.json" good.off out.off --report --quiet)
 usage("--quiet takes no value" good.off out.off --quiet=yes)
 usage("--iterations is given more than once" good.off out.off --iterations 1 --iterations 2)
 usage("too many arguments: 'third.off'" good.off out.off third.off)
+usage("--report ./out.off is the OUTPUT too" good.off out.off --report ./out.off)
 # The command line is checked before the files.
 usage("--iterations must be a whole number" missing.off out.off --iterations abc)
 
