@@ -6,6 +6,8 @@
 #ifndef SMF_CLI_TEXT_H
 #define SMF_CLI_TEXT_H
 
+#include <CGAL/Surface_mesh_fairing/parameters.h>
+
 #include <cstddef>
 #include <iomanip>
 #include <sstream>
@@ -43,6 +45,12 @@ inline std::string short_number(double x)
 inline std::string length_text(double length, double edge)
 {
   return short_number(length) + (edge > 0. ? " (" + short_number(length / edge) + " mean edge lengths)" : "");
+}
+
+/// A schedule as `C:I`.
+inline std::string schedule_text(const CGAL::Surface_mesh_fairing::Fairing_schedule& s)
+{
+  return std::to_string(s.curvature_iterations) + ":" + std::to_string(s.irregularity_iterations);
 }
 
 } // namespace smf_cli

@@ -11,6 +11,7 @@
 #include "file_checks.h"
 #include "numbers.h"
 #include "settings.h"
+#include "text.h"
 
 #include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/version.h>
@@ -89,7 +90,8 @@ inline std::vector<Option> tool_options(Tool_options& o)
       {"--irregularity-rate", "LU", "irregularity diffusion rate lambda_u, in (0, 1) (default " +
                                         to_text(SMF::default_irregularity_diffusion_rate) + ")",
        [&](const std::string& v) { r.irregularity_rate = to_rate("--irregularity-rate", v); }},
-      {"--schedule", "C:I", "C curvature iterations, then I irregularity iterations, and again (default 1:1)",
+      {"--schedule", "C:I", "C curvature iterations, then I irregularity iterations, and again (default " +
+                                 schedule_text(SMF::Fairing_schedule()) + ")",
        [&](const std::string& v) { r.schedule = to_schedule("--schedule", v); }},
       {"--min-move", "X", "stop once an iteration moves the vertices by less than X mean edge lengths on average "
                           "(default " + to_text(SMF::default_relative_minimal_average_move) + ")",
@@ -153,8 +155,8 @@ inline void print_presets(std::ostream& os)
       r.preset = name;
       const Fairing_settings s = settings_of(preset, r, 1);
       os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
-         << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << s.schedule.curvature_iterations
-         << ":" << s.schedule.irregularity_iterations << "\n";
+         << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
+         << "\n";
     });
 }
 
