@@ -1,32 +1,31 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Documentation of Surface_mesh_fairing: a ctest that runs doxygen on the
-# Doxyfile beside this file and fails on any warning. Nothing is built by
-# default; the HTML goes to ${CMAKE_CURRENT_BINARY_DIR}/html.
+# Documentation of Surface_mesh_fairing: `cmake --build . --target
+# doc_Surface_mesh_fairing` writes ${CMAKE_CURRENT_BINARY_DIR}/html, and the
+# tests check that doxygen reports no warning and that the pages load the
+# local MathJax, in this build (doc_doxygen_no_warnings) and in a plain
+# `doxygen` run on a copy of the sources (doc_doxygen_plain_run).
 find_package(Doxygen QUIET)
 
 if(NOT DOXYGEN_EXECUTABLE)
-  message(STATUS "Doxygen not found: no documentation test")
+  message(STATUS "Doxygen not found: no documentation target")
   return()
 endif()
 
-get_filename_component(SMF_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-set(SMF_DOC_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}")
-set(SMF_DOC_WARN_LOGFILE "${CMAKE_CURRENT_BINARY_DIR}/doxygen_warnings.log")
 set(SMF_DOC_ARGS
     -DDOXYGEN_EXECUTABLE=${DOXYGEN_EXECUTABLE}
-    -DDOXYFILE=${CMAKE_CURRENT_SOURCE_DIR}/Doxyfile
-    -DSMF_SOURCE_DIR=${SMF_SOURCE_DIR}
-    -DSMF_DOC_OUTPUT_DIR=${SMF_DOC_OUTPUT_DIR}
-    -DSMF_DOC_WARN_LOGFILE=${SMF_DOC_WARN_LOGFILE}
+    -DSMF_DOC_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doxygen.cmake)
 
-if(BUILD_TESTING)
-  add_test(NAME doc_doxygen_no_warnings COMMAND ${CMAKE_COMMAND} ${SMF_DOC_ARGS})
-  set_tests_properties(doc_doxygen_no_warnings PROPERTIES LABELS "doc")
-endif()
-
-# `cmake --build . --target doc_Surface_mesh_fairing` builds the same HTML.
 add_custom_target(doc_Surface_mesh_fairing
-                  COMMAND ${CMAKE_COMMAND} ${SMF_DOC_ARGS}
+                  COMMAND ${CMAKE_COMMAND} -DSMF_DOC_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR} ${SMF_DOC_ARGS}
                   COMMENT "Running doxygen on Surface_mesh_fairing"
                   VERBATIM)
+
+if(BUILD_TESTING)
+  add_test(NAME doc_doxygen_no_warnings
+           COMMAND ${CMAKE_COMMAND} -DSMF_DOC_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR} ${SMF_DOC_ARGS})
+  add_test(NAME doc_doxygen_plain_run
+           COMMAND ${CMAKE_COMMAND} -DSMF_DOC_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/plain_run
+                   -DSMF_DOC_MODE=plain ${SMF_DOC_ARGS})
+  set_tests_properties(doc_doxygen_no_warnings doc_doxygen_plain_run PROPERTIES LABELS "doc")
+endif()
