@@ -3,7 +3,7 @@
 # Installs the Debian 12 packages the package, its tests and examples need,
 # and those named as arguments, when they are missing.
 set -euo pipefail
-packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libtbb-dev libcgal-demo doxygen "$@")
+packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libtbb-dev libcgal-demo doxygen libjs-mathjax "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
