@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Makes the user manual's figures, the PNG files beside this script, again:
+# builds the figure driver of the benchmark (benchmark/Surface_mesh_fairing/
+# figures) and the Moebius strip example, runs them, renders the meshes with
+# f3d under Xvfb, plots with gnuplot and assembles the panels with montage.
+# Prints the numbers the captions quote. A maintainer script, not a test: it
+# installs f3d, xvfb, gnuplot-nox, imagemagick and a font through
+# .ci/install_dependencies.sh.
+#
+#   make_figures.sh [SCAN]
+#
+# SCAN: the open scan of the boundary figure (default: the Demosthenes
+# photoscan of ../shared/data/meshes beside the repository, CC BY 4.0).
+# Environment: BUILD_DIR (default build-figures at the root of the
+# repository), JOBS (default 2).
+set -euo pipefail
+
+fig="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$fig/../../.." && pwd)"
+build="${BUILD_DIR:-$root/build-figures}"
+jobs="${JOBS:-2}"
+scan="${1:-$root/../shared/data/meshes/demosthenes_photoscan_lowres.off}"
+work="$build/figure_meshes"
+font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+
+bash "$root/.ci/install_dependencies.sh" libopenmesh-dev f3d xvfb xauth gnuplot-nox imagemagick fonts-dejavu-core
+mkdir -p "$build"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON > "$build/figures.cmake.log" 2>&1 \
+  || { cat "$build/figures.cmake.log"; exit 1; }
+cmake --build "$build" --target manual_figures fair_triangle_soup_example -j "$jobs"
+
+rm -rf "$work" && mkdir -p "$work"
+"$build/benchmark/Surface_mesh_fairing/figures/manual_figures" "$work" "$scan"
+(cd "$work" && "$build/examples/Surface_mesh_fairing/fair_triangle_soup_example" moebius_0_noisy.off 0 > /dev/null \
+   && "$build/examples/Surface_mesh_fairing/fair_triangle_soup_example" moebius_1_fair_mesh_40.off 40 \
+   | grep -E "moving|boundary loops")
+
+# render NAME [f3d options]: NAME.ply or NAME.off of $work to $work/NAME.png.
+# Matte surfaces (roughness) with ambient occlusion; the driver's face colours.
+render() {
+  local name="$1" file
+  shift
+  file="$(ls "$work/$name".*)"
+  xvfb-run -a f3d "$file" --bg-color=1,1,1 --roughness=0.9 -q -a -c --scalars=RGBA --comp=-2 \
+    --resolution=800,600 --output="$work/$name.png" "$@" > /dev/null 2>&1
+}
+
+# panels OUT COLUMNS COLOURSPACE NAME LABEL [NAME LABEL...]: labelled tiles,
+# all cropped to the union of their trim boxes, so that they keep one scale;
+# COLOURSPACE Gray keeps grey renders small, sRGB keeps the red tubes.
+panels() {
+  local out="$1" columns="$2" colourspace="$3" args=() x0=100000 y0=100000 x1=0 y1=0 w h x y
+  shift 3
+  while [ $# -gt 0 ]; do
+    IFS='x+' read -r w h x y <<< "$(identify -format '%@' "$work/$1.png")"
+    x0=$(( x < x0 ? x : x0 )) y0=$(( y < y0 ? y : y0 ))
+    x1=$(( x + w > x1 ? x + w : x1 )) y1=$(( y + h > y1 ? y + h : y1 ))
+    args+=(-label "$2" "$work/$1.png")
+    shift 2
+  done
+  montage -font "$font" -pointsize 15 "${args[@]}" -crop "$(( x1 - x0 ))x$(( y1 - y0 ))+$x0+$y0" +repage \
+    -tile "${columns}x" -geometry 400x300+6+6 -colorspace "$colourspace" -depth 8 "$out"
+}
+
+# Fig. 1: noise on CGAL's bunny00, the paper's Fig. 7 setting, and two peers.
+read -r -a view < "$work/bunny_view.txt"
+for name in bunny_0_clean bunny_1_noisy bunny_2_fair_mesh_20 bunny_3_noise_preset_20 bunny_4_taubin_20 \
+            bunny_5_openmesh_c1_50; do
+  render "$name" "${view[@]}"
+done
+panels "$fig/bunny_noise.png" 3 Gray bunny_0_clean "clean" bunny_1_noisy "noisy, sigma = E/5" \
+  bunny_2_fair_mesh_20 "fair_mesh, 20 iterations" bunny_3_noise_preset_20 "fair_mesh, presets::noise(), 20 it." \
+  bunny_4_taubin_20 "Taubin, 20 iterations" bunny_5_openmesh_c1_50 "OpenMesh Jacobi C1, 50 iterations"
+montage "$work/bunny_2_fair_mesh_20.png" -trim -geometry 140x105+0+0 -depth 8 "$fig/fairing_icon.png"
+
+# Fig. 2: an open scan's boundary loop (red) before and after.
+read -r -a view < "$work/scan_view.txt"
+for name in scan_0_clean scan_1_noisy scan_2_fair_mesh_20 scan_3_taubin_20; do
+  render "$name" "${view[@]}"
+done
+panels "$fig/open_scan_boundary.png" 4 sRGB scan_0_clean "clean" scan_1_noisy "noisy, sigma = E/5" \
+  scan_2_fair_mesh_20 "fair_mesh, 20 iterations" scan_3_taubin_20 "Taubin, 20 iterations"
+
+# Fig. 3: the paper's Fig. 5, the noisy saddle and H_avg, U_avg per iteration.
+read -r -a view < "$work/saddle_view.txt"
+for name in saddle_0_clean saddle_1_noisy saddle_2_fair_mesh_150 saddle_3_noise_preset_150; do
+  render "$name" "${view[@]}"
+done
+panels "$work/saddle_renders.png" 4 Gray saddle_0_clean "clean" saddle_1_noisy "noisy, sigma = 2 E" \
+  saddle_2_fair_mesh_150 "fair_mesh, 150 iterations" saddle_3_noise_preset_150 "presets::noise(), 150 it."
+gnuplot -e "set terminal pngcairo size 1000,330 font 'DejaVu Sans,11' noenhanced; set output '$work/saddle_plot.png';
+  set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
+  set logscale y; set logscale y2; set key top right; set grid;
+  plot '$work/saddle_history.dat' using 1:3 with lines lw 2 title 'H_avg (left)',
+       '' using 1:4 axes x1y2 with lines lw 2 title 'U_avg (right)'"
+montage "$work/saddle_renders.png" "$work/saddle_plot.png" -tile 1x -geometry +0+0 -colorspace Gray -depth 8 \
+  "$fig/saddle_criteria.png"
+
+# Fig. 4: the Moebius strip of the soup example.
+for name in moebius_0_noisy moebius_1_fair_mesh_40; do
+  render "$name" --up=+Z --camera-elevation-angle=35 --camera-azimuth-angle=30
+done
+panels "$fig/moebius.png" 2 Gray moebius_0_noisy "noisy Moebius strip (a soup)" \
+  moebius_1_fair_mesh_40 "fair_triangle_soup, 40 iterations"
+
+ls -l "$fig"/*.png
