@@ -46,13 +46,16 @@ render() {
     --resolution=800,600 --output="$work/$name.png" "$@" > /dev/null 2>&1
 }
 
-# panels OUT COLUMNS COLOURSPACE NAME LABEL [NAME LABEL...]: labelled tiles,
-# all cropped to the union of their trim boxes, so that they keep one scale;
+# figure OUT COLUMNS COLOURSPACE "F3D OPTIONS" NAME LABEL [NAME LABEL...]:
+# renders each NAME with the options, then assembles labelled tiles, all
+# cropped to the union of their trim boxes so that they keep one scale;
 # COLOURSPACE Gray keeps grey renders small, sRGB keeps the red tubes.
-panels() {
-  local out="$1" columns="$2" colourspace="$3" args=() x0=100000 y0=100000 x1=0 y1=0 w h x y
-  shift 3
+figure() {
+  local out="$1" columns="$2" colourspace="$3" options="$4" args=() x0=100000 y0=100000 x1=0 y1=0 w h x y
+  shift 4
   while [ $# -gt 0 ]; do
+    # shellcheck disable=SC2086
+    render "$1" $options
     IFS='x+' read -r w h x y <<< "$(identify -format '%@' "$work/$1.png")"
     x0=$(( x < x0 ? x : x0 )) y0=$(( y < y0 ? y : y0 ))
     x1=$(( x + w > x1 ? x + w : x1 )) y1=$(( y + h > y1 ? y + h : y1 ))
@@ -64,31 +67,21 @@ panels() {
 }
 
 # Fig. 1: noise on CGAL's bunny00, the paper's Fig. 7 setting, and two peers.
-read -r -a view < "$work/bunny_view.txt"
-for name in bunny_0_clean bunny_1_noisy bunny_2_fair_mesh_20 bunny_3_noise_preset_20 bunny_4_taubin_20 \
-            bunny_5_openmesh_c1_50; do
-  render "$name" "${view[@]}"
-done
-panels "$fig/bunny_noise.png" 3 Gray bunny_0_clean "clean" bunny_1_noisy "noisy, sigma = E/5" \
-  bunny_2_fair_mesh_20 "fair_mesh, 20 iterations" bunny_3_noise_preset_20 "fair_mesh, presets::noise(), 20 it." \
-  bunny_4_taubin_20 "Taubin, 20 iterations" bunny_5_openmesh_c1_50 "OpenMesh Jacobi C1, 50 iterations"
+figure "$fig/bunny_noise.png" 3 Gray "$(cat "$work/bunny_view.txt")" \
+  bunny_0_clean "clean" bunny_1_noisy "noisy, sigma = E/5" bunny_2_fair_mesh_20 "fair_mesh, 20 iterations" \
+  bunny_3_noise_preset_20 "fair_mesh, presets::noise(), 20 it." bunny_4_taubin_20 "Taubin, 20 iterations" \
+  bunny_5_openmesh_c1_50 "OpenMesh Jacobi C1, 50 iterations"
 montage "$work/bunny_2_fair_mesh_20.png" -trim -geometry 140x105+0+0 -depth 8 "$fig/fairing_icon.png"
 
 # Fig. 2: an open scan's boundary loop (red) before and after.
-read -r -a view < "$work/scan_view.txt"
-for name in scan_0_clean scan_1_noisy scan_2_fair_mesh_20 scan_3_taubin_20; do
-  render "$name" "${view[@]}"
-done
-panels "$fig/open_scan_boundary.png" 4 sRGB scan_0_clean "clean" scan_1_noisy "noisy, sigma = E/5" \
-  scan_2_fair_mesh_20 "fair_mesh, 20 iterations" scan_3_taubin_20 "Taubin, 20 iterations"
+figure "$fig/open_scan_boundary.png" 4 sRGB "$(cat "$work/scan_view.txt")" \
+  scan_0_clean "clean" scan_1_noisy "noisy, sigma = E/5" scan_2_fair_mesh_20 "fair_mesh, 20 iterations" \
+  scan_3_taubin_20 "Taubin, 20 iterations"
 
 # Fig. 3: the paper's Fig. 5, the noisy saddle and H_avg, U_avg per iteration.
-read -r -a view < "$work/saddle_view.txt"
-for name in saddle_0_clean saddle_1_noisy saddle_2_fair_mesh_150 saddle_3_noise_preset_150; do
-  render "$name" "${view[@]}"
-done
-panels "$work/saddle_renders.png" 4 Gray saddle_0_clean "clean" saddle_1_noisy "noisy, sigma = 2 E" \
-  saddle_2_fair_mesh_150 "fair_mesh, 150 iterations" saddle_3_noise_preset_150 "presets::noise(), 150 it."
+figure "$work/saddle_renders.png" 4 Gray "$(cat "$work/saddle_view.txt")" \
+  saddle_0_clean "clean" saddle_1_noisy "noisy, sigma = 2 E" saddle_2_fair_mesh_150 "fair_mesh, 150 iterations" \
+  saddle_3_noise_preset_150 "presets::noise(), 150 it."
 gnuplot -e "set terminal pngcairo size 1000,330 font 'DejaVu Sans,11' noenhanced; set output '$work/saddle_plot.png';
   set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
   set logscale y; set logscale y2; set key top right; set grid;
@@ -98,10 +91,7 @@ montage "$work/saddle_renders.png" "$work/saddle_plot.png" -tile 1x -geometry +0
   "$fig/saddle_criteria.png"
 
 # Fig. 4: the Moebius strip of the soup example.
-for name in moebius_0_noisy moebius_1_fair_mesh_40; do
-  render "$name" --up=+Z --camera-elevation-angle=35 --camera-azimuth-angle=30
-done
-panels "$fig/moebius.png" 2 Gray moebius_0_noisy "noisy Moebius strip (a soup)" \
-  moebius_1_fair_mesh_40 "fair_triangle_soup, 40 iterations"
+figure "$fig/moebius.png" 2 Gray "--up=+Z --camera-elevation-angle=35 --camera-azimuth-angle=30" \
+  moebius_0_noisy "noisy Moebius strip (a soup)" moebius_1_fair_mesh_40 "fair_triangle_soup, 40 iterations"
 
 ls -l "$fig"/*.png
