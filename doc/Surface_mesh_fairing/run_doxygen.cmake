@@ -7,7 +7,8 @@
 # included and its output directory overridden). Mode `plain`: copies the
 # inputs, with the repository's layout, into SMF_DOC_OUTPUT_DIR, runs a plain
 # `doxygen` in the copy of doc/Surface_mesh_fairing and checks it writes
-# build-doc/html, then checks that a run from another folder fails.
+# build-doc/html, then checks that a run from another folder fails and
+# writes nothing.
 foreach(var DOXYGEN_EXECUTABLE SMF_DOC_SOURCE_DIR SMF_DOC_OUTPUT_DIR)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "run_doxygen.cmake: ${var} is not set")
@@ -83,13 +84,14 @@ if(NOT EXISTS "${copy}/build-doc/html/index.html")
 endif()
 smf_check_html("${copy}/build-doc/html")
 
-# From another folder the relative inputs are missing: doxygen must fail.
-# (Its output directory, ../../build-doc, is then inside `elsewhere`.)
-set(elsewhere "${SMF_DOC_OUTPUT_DIR}/elsewhere/a/b")
-file(MAKE_DIRECTORY "${elsewhere}")
+# From another folder the relative paths lead nowhere: doxygen must fail and
+# write nothing, neither where it runs nor two levels up (../../build-doc).
+set(elsewhere "${SMF_DOC_OUTPUT_DIR}/elsewhere")
+file(MAKE_DIRECTORY "${elsewhere}/a/b")
 execute_process(COMMAND "${DOXYGEN_EXECUTABLE}" "${copy}/doc/Surface_mesh_fairing/Doxyfile"
-                WORKING_DIRECTORY "${elsewhere}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "is not a readable file or directory")
-  message(FATAL_ERROR "doxygen run from another folder did not fail (exit code ${rc}):\n${err}")
+                WORKING_DIRECTORY "${elsewhere}/a/b" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+file(GLOB written "${elsewhere}/a/b/*" "${elsewhere}/build-doc")
+if(rc EQUAL 0 OR written)
+  message(FATAL_ERROR "doxygen run from another folder did not fail, or wrote ${written} (exit code ${rc}):\n${err}")
 endif()
-message(STATUS "plain doxygen run: ${copy}/build-doc/html/index.html; run elsewhere fails")
+message(STATUS "plain doxygen run: ${copy}/build-doc/html/index.html; a run elsewhere fails")
