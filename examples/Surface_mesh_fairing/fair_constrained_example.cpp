@@ -43,7 +43,7 @@ int main(int argc, char* argv[])
   /// [constrain]
 
   std::cout << stats.number_of_moving_inner_vertices << " inner and "
-            << stats.number_of_moving_boundary_vertices << " boundary vertices of "
+            << stats.number_of_moving_curve_vertices << " boundary vertices of "
             << num_vertices(mesh) << " moved\n";
   return EXIT_SUCCESS;
 }

@@ -4,7 +4,7 @@ set(SMF_TESTS)
 function(smf_add_test name)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PRIVATE Surface_mesh_fairing)
+  target_link_libraries(${name} PRIVATE Surface_mesh_fairing CGAL::Data)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 

@@ -84,8 +84,10 @@ inline void write_statistics(Json_writer& json, const SMF::Fairing_statistics& s
       .member("number_of_reverted_moves", s.number_of_reverted_moves)
       .member("number_of_shortened_moves", s.number_of_shortened_moves)
       .member("number_of_moving_inner_vertices", s.number_of_moving_inner_vertices)
-      .member("number_of_moving_boundary_vertices", s.number_of_moving_boundary_vertices)
-      .member("number_of_boundary_loops", s.number_of_boundary_loops);
+      .member("number_of_moving_curve_vertices", s.number_of_moving_curve_vertices)
+      .member("number_of_boundary_loops", s.number_of_boundary_loops)
+      .member("number_of_curves", s.number_of_curves)
+      .member("number_of_corners", s.number_of_corners);
   json.end_object();
 }
 

@@ -49,7 +49,8 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "
      << count_text(p.threads, "thread") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "
-     << s.number_of_moving_boundary_vertices << " on its boundary.\n"
+     << s.number_of_moving_curve_vertices << " on " << count_text(s.number_of_curves, "curve")
+     << " (boundaries and features), which end at " << count_text(s.number_of_corners, "fixed corner") << ".\n"
      << "Vertices moved from the input by " << length_text(r.moved.mean, edge) << " on average, at most "
      << length_text(r.moved.max, edge) << ".\n"
      << "Mean curvature magnitude (H_avg): " << change_text(r.before.H_avg, r.after.H_avg) << ".\n"

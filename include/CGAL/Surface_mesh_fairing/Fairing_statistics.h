@@ -120,26 +120,26 @@ struct Fairing_criteria
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// Writes the statistics as `name: value` lines.
+/// Writes the statistics as `name: value` lines, in plain words.
 inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
 {
   return os << "iterations: " << s.number_of_iterations << "\n"
-            << "stop reason: "
-            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal average move"
-                                                                  : "maximum number of iterations")
+            << "stopped because: "
+            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "the vertices moved less than the minimal average move"
+                                                                  : "the iteration limit was reached")
             << "\n"
-            << "last average move: " << s.last_average_move << "\n"
-            << "theta_mov: " << s.minimal_average_move << "\n"
+            << "average move of the last iteration: " << s.last_average_move << "\n"
+            << "minimal average move: " << s.minimal_average_move << "\n"
             << "mean edge length: " << s.mean_edge_length << "\n"
-            << "moving inner vertices: " << s.number_of_moving_inner_vertices << "\n"
-            << "moving curve vertices: " << s.number_of_moving_curve_vertices << "\n"
+            << "vertices moved on the surface: " << s.number_of_moving_inner_vertices << "\n"
+            << "vertices moved along curves: " << s.number_of_moving_curve_vertices << "\n"
             << "boundary loops: " << s.number_of_boundary_loops << "\n"
-            << "curves: " << s.number_of_curves << "\n"
+            << "curves (boundaries, features): " << s.number_of_curves << "\n"
             << "corners: " << s.number_of_corners << "\n"
-            << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
-            << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n"
-            << "moves undone to keep faces from folding: " << s.number_of_reverted_moves << "\n"
-            << "moves shortened to keep faces from folding: " << s.number_of_shortened_moves << "\n";
+            << "moves skipped, target curvature out of reach: " << s.number_of_no_admissible_root_moves << "\n"
+            << "moves skipped, degenerate neighbourhood: " << s.number_of_degenerate_moves << "\n"
+            << "moves undone so as not to fold a face: " << s.number_of_reverted_moves << "\n"
+            << "moves shortened so as not to fold a face: " << s.number_of_shortened_moves << "\n";
 }
 
 } // namespace Surface_mesh_fairing

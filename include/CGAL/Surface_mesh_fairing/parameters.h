@@ -57,14 +57,9 @@ whose members, \cgal's (`number_of_iterations()`, `vertex_point_map()`,
 `vertex_is_constrained_map()`, `visitor()`, `use_safety_constraints()`, ...)
 and the package's (`curvature_diffusion_rate()`, `fairing_schedule()`, ...),
 all return a `Fairing_parameters` again, so that a pack started from
-`CGAL::Surface_mesh_fairing::parameters` takes both kinds in any order:
-\code{.cpp}
-namespace SMF = CGAL::Surface_mesh_fairing;
-SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(12)
-                         .curvature_diffusion_rate(0.2)
-                         .fairing_schedule({2, 1})
-                         .vertex_is_constrained_map(is_fixed));
-\endcode
+`CGAL::Surface_mesh_fairing::parameters` takes both kinds in any order
+(from \ref Surface_mesh_fairing/fair_parameters_example.cpp):
+\snippet Surface_mesh_fairing/fair_parameters_example.cpp chained
 Since it is a \cgal pack, \cgal functions accept it and ignore the
 package's parameters. Users never name this type.
 */

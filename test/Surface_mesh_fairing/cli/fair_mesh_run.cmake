@@ -73,7 +73,9 @@ function(check_counters summary json)
                            "degenerate_moves:([0-9]+) because their neighbourhood was degenerate"
                            "shortened_moves:([0-9]+) shortened" "reverted_moves:([0-9]+) undone"
                            "moving_inner_vertices:([0-9]+) inside the surface"
-                           "moving_boundary_vertices:([0-9]+) on its boundary")
+                           "moving_curve_vertices:([0-9]+) on [0-9]+ curves? "
+                           "curves:([0-9]+) curves? \\(boundaries"
+                           "corners:([0-9]+) fixed corners?")
     string(REGEX REPLACE ":.*" "" name "${counter}")
     string(REGEX REPLACE "^[^:]*:" "" regex "${counter}")
     summary_number(said "${summary}" "${regex}")
@@ -85,7 +87,7 @@ function(check_counters summary json)
   endforeach()
 endfunction()
 check_counters("${run_out}" "${run_json}")
-json_get(boundary "${run_json}" statistics number_of_moving_boundary_vertices)
+json_get(boundary "${run_json}" statistics number_of_moving_curve_vertices)
 smf_expect_less("report: the boundary moves" 0 "${boundary}")
 
 # The schedule 2:1: curvature, curvature, irregularity, and again.
@@ -203,7 +205,7 @@ smf_expect_equal("--min-move: one iteration" "${stop_iterations}" 1)
 smf_expect_match("--min-move: summary" "${stop_out}" "stopped because the vertices moved less than [^ ]+ \\(1e\\+06 mean edge lengths\\) on average")
 
 fair(fixed fixed.json --constrain-boundary --iterations 2 patch.off fixed.off)
-json_get(boundary "${fixed_json}" statistics number_of_moving_boundary_vertices)
+json_get(boundary "${fixed_json}" statistics number_of_moving_curve_vertices)
 json_get(constrained "${fixed_json}" parameters constrain_boundary)
 smf_expect_equal("--constrain-boundary: no boundary vertex moves" "${boundary}" 0)
 smf_expect_equal("--constrain-boundary: report" "${constrained}" ON)
