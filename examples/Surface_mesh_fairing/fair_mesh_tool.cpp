@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 
 #include "fair_mesh_tool_io.h"
 
@@ -44,6 +45,25 @@ Mesh::Property_map<Mesh::Vertex_index, bool> constrained_vertices(Mesh& mesh, bo
   return fixed;
 }
 
+/// The edges sharper than `s.sharp_angle` degrees, found on a copy of the mesh
+/// faired `s.sharp_prefair` iterations by the noise preset (the recipe of the
+/// manual's section on feature curves); none without --sharp-angle.
+Mesh::Property_map<Mesh::Edge_index, bool> feature_edges(Mesh& mesh, const smf_cli::Fairing_settings& s,
+                                                         std::size_t& count)
+{
+  auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:fair_mesh_sharp", false).first;
+  count = 0;
+  if(s.sharp_angle == 0.)
+    return sharp;
+  Mesh copy = mesh;
+  if(s.sharp_prefair > 0)
+    SMF::fair_mesh<CGAL::Parallel_if_available_tag>(copy, SMF::presets::noise().number_of_iterations(s.sharp_prefair));
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, s.sharp_angle, sharp);  // the copy has the mesh's indices
+  for(Mesh::Edge_index e : edges(mesh))
+    count += sharp[e];
+  return sharp;
+}
+
 /// How far each vertex is from its input position `input[i]`.
 smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const Mesh& mesh)
 {
@@ -67,20 +87,24 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_
   r.settings = smf_cli::settings_of(preset, o.requested, o.threads);
   const auto fixed = constrained_vertices(mesh, r.settings.constrain_boundary);
   const std::vector<K::Point_3> input(mesh.points().begin(), mesh.points().end());
-  const auto measure = preset.vertex_is_constrained_map(fixed);
   try
   {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
+#endif
+    const auto sharp = feature_edges(mesh, r.settings, r.sharp_edges);
+    const auto measure = preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp);
     smf_cli::Stopwatch measuring;
     r.before = SMF::fairing_criteria(mesh, measure);
     r.time.measure = measuring.seconds();
 
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
-#endif
     smf_cli::Stopwatch fairing;
     smf_cli::Fairing_log log(progress, r.settings.iterations);
     r.stats = SMF::fair_mesh<CGAL::Parallel_if_available_tag>(
-        mesh, smf_cli::parameters_of(preset, r.settings).vertex_is_constrained_map(fixed).visitor(std::ref(log)));
+        mesh, smf_cli::parameters_of(preset, r.settings)
+                  .vertex_is_constrained_map(fixed)
+                  .edge_is_constrained_map(sharp)
+                  .visitor(std::ref(log)));
     r.time.fair = fairing.seconds();
     progress.finish(r.stats.number_of_iterations, r.time.fair);
     r.iterations = log.records();

@@ -70,6 +70,15 @@ inline double to_non_negative(const std::string& what, const std::string& text)
   return x;
 }
 
+/// An angle in degrees, strictly between 0 and 180.
+inline double to_angle(const std::string& what, const std::string& text)
+{
+  const double x = to_number(what, text);
+  if(!(x > 0. && x < 180.))
+    throw Usage_error(what + " must lie strictly between 0 and 180 degrees, not '" + text + "'");
+  return x;
+}
+
 /// A schedule `C:I`: C curvature iterations, then I irregularity
 /// iterations, at least one of them.
 inline CGAL::Surface_mesh_fairing::Fairing_schedule to_schedule(const std::string& what, const std::string& text)

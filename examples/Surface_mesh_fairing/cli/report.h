@@ -49,6 +49,8 @@ inline void write_parameters(Json_writer& json, const Run_result& r)
       .member("min_move", r.stats.minimal_average_move)
       .member("safety", s.safety)
       .member("constrain_boundary", s.constrain_boundary)
+      .member("sharp_angle", s.sharp_angle)
+      .member("sharp_prefair", s.sharp_prefair)
       .member("threads", s.threads);
   json.end_object();
 }
@@ -102,6 +104,7 @@ inline void write_report(std::ostream& os, const Run_result& r)
       .member("vertices", r.vertices)
       .member("faces", r.faces)
       .member("boundary_loops", r.stats.number_of_boundary_loops)
+      .member("sharp_edges", r.sharp_edges)
       .member("mean_edge_length", edge);
   json.end_object();
   json.key("output").begin_object().member("file", r.output).end_object();

@@ -10,6 +10,7 @@
 #include "text.h"
 
 #include <ostream>
+#include <sstream>
 #include <string>
 
 namespace smf_cli {
@@ -35,6 +36,22 @@ inline std::string change_text(double before, double after)
   return text;
 }
 
+/// The line on the features --sharp-angle found, if asked for.
+inline std::string features_text(const Run_result& r)
+{
+  const Fairing_settings& p = r.settings;
+  if(p.sharp_angle == 0.)
+    return "";
+  std::ostringstream os;
+  os << "Features: " << count_text(r.sharp_edges, "edge") << " sharper than " << p.sharp_angle << " degrees, found on ";
+  if(p.sharp_prefair == 0)
+    os << "the input as read";
+  else
+    os << "a copy faired " << count_text(p.sharp_prefair, "iteration") << " with the noise preset";
+  os << ".\n";
+  return os.str();
+}
+
 inline void print_summary(std::ostream& os, const Run_result& r)
 {
   const SMF::Fairing_statistics& s = r.stats;
@@ -46,6 +63,7 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
      << p.irregularity_rate << ", schedule " << schedule_text(p.schedule) << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
+     << features_text(r)
      << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "
      << count_text(p.threads, "thread") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "

@@ -211,6 +211,22 @@ smf_expect_equal("--constrain-boundary: no boundary vertex moves" "${boundary}" 
 smf_expect_equal("--constrain-boundary: report" "${constrained}" ON)
 smf_expect_match("--constrain-boundary: summary" "${fixed_out}" "boundary kept in place")
 
+# --sharp-angle: CGAL's fandisk, its sharp edges found on a pre-faired copy, faired as curves.
+fair(sharp sharp.json --sharp-angle 40 --iterations 4 ${CGAL_DATA}/meshes/fandisk.off sharp.off)
+json_get(sharp_edges "${sharp_json}" input sharp_edges)
+json_get(curves "${sharp_json}" statistics number_of_curves)
+json_get(curve_vertices "${sharp_json}" statistics number_of_moving_curve_vertices)
+json_get(prefair "${sharp_json}" parameters sharp_prefair)
+smf_expect_less("--sharp-angle: edges found" 100 "${sharp_edges}")
+smf_expect_less("--sharp-angle: feature curves" 10 "${curves}")
+smf_expect_less("--sharp-angle: vertices on them" 100 "${curve_vertices}")
+smf_expect_equal("--sharp-angle: default pre-fairing" "${prefair}" 5)
+smf_expect_match("--sharp-angle: summary" "${sharp_out}"
+                 "Features: ${sharp_edges} edges sharper than 40 degrees, found on a copy faired 5 iterations")
+fair(unsharp unsharp.json --iterations 4 ${CGAL_DATA}/meshes/fandisk.off unsharp.off)
+json_get(no_curves "${unsharp_json}" statistics number_of_curves)
+smf_expect_equal("no --sharp-angle: no feature curve" "${no_curves}" 0)
+
 fair(unsafe unsafe.json --no-safety --iterations 2 patch.off unsafe.off)
 json_get(safety "${unsafe_json}" parameters safety)
 smf_expect_equal("--no-safety: report" "${safety}" OFF)
