@@ -49,6 +49,8 @@ inline void write_parameters(Json_writer& json, const Run_result& r)
       .member("min_move", r.stats.minimal_average_move)
       .member("safety", s.safety)
       .member("constrain_boundary", s.constrain_boundary)
+      .member("sharp_angle", s.sharp_angle)
+      .member("sharp_prefair", s.sharp_prefair)
       .member("threads", s.threads);
   json.end_object();
 }
@@ -84,8 +86,10 @@ inline void write_statistics(Json_writer& json, const SMF::Fairing_statistics& s
       .member("number_of_reverted_moves", s.number_of_reverted_moves)
       .member("number_of_shortened_moves", s.number_of_shortened_moves)
       .member("number_of_moving_inner_vertices", s.number_of_moving_inner_vertices)
-      .member("number_of_moving_boundary_vertices", s.number_of_moving_boundary_vertices)
-      .member("number_of_boundary_loops", s.number_of_boundary_loops);
+      .member("number_of_moving_curve_vertices", s.number_of_moving_curve_vertices)
+      .member("number_of_boundary_loops", s.number_of_boundary_loops)
+      .member("number_of_curves", s.number_of_curves)
+      .member("number_of_corners", s.number_of_corners);
   json.end_object();
 }
 
@@ -100,6 +104,7 @@ inline void write_report(std::ostream& os, const Run_result& r)
       .member("vertices", r.vertices)
       .member("faces", r.faces)
       .member("boundary_loops", r.stats.number_of_boundary_loops)
+      .member("sharp_edges", r.sharp_edges)
       .member("mean_edge_length", edge);
   json.end_object();
   json.key("output").begin_object().member("file", r.output).end_object();

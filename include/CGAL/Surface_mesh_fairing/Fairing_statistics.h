@@ -93,12 +93,16 @@ struct Fairing_statistics
   /// Vertex moves halved (once to three times) so as not to fold a face
   /// (only with `use_safety_constraints`, the default).
   std::size_t number_of_shortened_moves = 0;
-  /// Inner vertices moved by Alg. 2.
+  /// Inner surface vertices moved by Alg. 2.
   std::size_t number_of_moving_inner_vertices = 0;
-  /// Boundary vertices moved by Alg. 1.
-  std::size_t number_of_moving_boundary_vertices = 0;
-  /// Boundary loops found.
+  /// Curve vertices moved by Alg. 1: on boundary loops, feature curves and a faired region border.
+  std::size_t number_of_moving_curve_vertices = 0;
+  /// Boundary loops (border cycles) of the input.
   std::size_t number_of_boundary_loops = 0;
+  /// Curves faired by Alg. 1, open and closed.
+  std::size_t number_of_curves = 0;
+  /// Corners: vertices where curves end or meet, which never move.
+  std::size_t number_of_corners = 0;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -116,24 +120,26 @@ struct Fairing_criteria
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// Writes the statistics as `name: value` lines.
+/// Writes the statistics as `name: value` lines, in plain words.
 inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
 {
   return os << "iterations: " << s.number_of_iterations << "\n"
-            << "stop reason: "
-            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal average move"
-                                                                  : "maximum number of iterations")
+            << "stopped because: "
+            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "the vertices moved less than the minimal average move"
+                                                                  : "the iteration limit was reached")
             << "\n"
-            << "last average move: " << s.last_average_move << "\n"
-            << "theta_mov: " << s.minimal_average_move << "\n"
+            << "average move of the last iteration: " << s.last_average_move << "\n"
+            << "minimal average move: " << s.minimal_average_move << "\n"
             << "mean edge length: " << s.mean_edge_length << "\n"
-            << "moving inner vertices: " << s.number_of_moving_inner_vertices << "\n"
-            << "moving boundary vertices: " << s.number_of_moving_boundary_vertices << "\n"
+            << "vertices moved on the surface: " << s.number_of_moving_inner_vertices << "\n"
+            << "vertices moved along curves: " << s.number_of_moving_curve_vertices << "\n"
             << "boundary loops: " << s.number_of_boundary_loops << "\n"
-            << "moves without admissible root: " << s.number_of_no_admissible_root_moves << "\n"
-            << "moves skipped on degenerate rings: " << s.number_of_degenerate_moves << "\n"
-            << "moves undone to keep faces from folding: " << s.number_of_reverted_moves << "\n"
-            << "moves shortened to keep faces from folding: " << s.number_of_shortened_moves << "\n";
+            << "curves (boundaries, features): " << s.number_of_curves << "\n"
+            << "corners: " << s.number_of_corners << "\n"
+            << "moves skipped, target curvature out of reach: " << s.number_of_no_admissible_root_moves << "\n"
+            << "moves skipped, degenerate neighbourhood: " << s.number_of_degenerate_moves << "\n"
+            << "moves undone so as not to fold a face: " << s.number_of_reverted_moves << "\n"
+            << "moves shortened so as not to fold a face: " << s.number_of_shortened_moves << "\n";
 }
 
 } // namespace Surface_mesh_fairing

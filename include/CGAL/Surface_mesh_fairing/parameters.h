@@ -14,6 +14,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <type_traits>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
@@ -56,14 +57,9 @@ whose members, \cgal's (`number_of_iterations()`, `vertex_point_map()`,
 `vertex_is_constrained_map()`, `visitor()`, `use_safety_constraints()`, ...)
 and the package's (`curvature_diffusion_rate()`, `fairing_schedule()`, ...),
 all return a `Fairing_parameters` again, so that a pack started from
-`CGAL::Surface_mesh_fairing::parameters` takes both kinds in any order:
-\code{.cpp}
-namespace SMF = CGAL::Surface_mesh_fairing;
-SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(12)
-                         .curvature_diffusion_rate(0.2)
-                         .fairing_schedule({2, 1})
-                         .vertex_is_constrained_map(is_fixed));
-\endcode
+`CGAL::Surface_mesh_fairing::parameters` takes both kinds in any order
+(from \ref Surface_mesh_fairing/fair_parameters_example.cpp):
+\snippet Surface_mesh_fairing/fair_parameters_example.cpp chained
 Since it is a \cgal pack, \cgal functions accept it and ignore the
 package's parameters. Users never name this type.
 */
@@ -152,6 +148,18 @@ auto combine(const Named_function_parameters<T1, Tag1, Base1>& np1,
 }
 
 } // namespace parameters
+
+namespace internal {
+
+// Whether T is a named parameter pack: a CGAL function overloaded as
+// f(range, mesh, np = defaults) and f(mesh, np) must not take a pack for the mesh.
+template <typename T, typename Tag, typename Base>
+std::true_type is_pack_test(const CGAL::Named_function_parameters<T, Tag, Base>*);
+std::false_type is_pack_test(...);
+template <typename T>
+struct is_named_parameter_pack : decltype(is_pack_test(static_cast<const T*>(nullptr))) {};
+
+} // namespace internal
 } // namespace Surface_mesh_fairing
 } // namespace CGAL
 
