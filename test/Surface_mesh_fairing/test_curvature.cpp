@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The curvature and irregularity of the default traits against the values the
-// paper states for regular shapes (Sec. 2.1, 2.2, 3.1) and NOTES.md checks.
+// paper states for regular shapes (Sec. 2.1, 2.2, 3.1) and ../shared/paper/NOTES.md checks.
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
@@ -90,7 +90,7 @@ void regular_polygon()
     }
 }
 
-// NOTES.md: the apex of a pyramid over a regular n-gon of apothem a and
+// ../shared/paper/NOTES.md: the apex of a pyramid over a regular n-gon of apothem a and
 // height h has H = 1.5 h / (a^2 + h^2), largest at h = a (Fig. 4(b)).
 void pyramid_apex()
 {
@@ -112,7 +112,7 @@ void pyramid_apex()
     }
 }
 
-// On a fine valence-6 sphere H tends to 1/r (NOTES.md). A Loop-subdivided,
+// On a fine valence-6 sphere H tends to 1/r (../shared/paper/NOTES.md). A Loop-subdivided,
 // projected icosahedron has uneven rings near the 12 valence-5 vertices,
 // where H overshoots (at level 4 the 90% quantile is 1.27/r, the largest
 // 2.5/r, growing with the level): the check is on the bulk, the median.
