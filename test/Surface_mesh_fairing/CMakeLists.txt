@@ -19,7 +19,7 @@ smf_add_test(test_robustness)
 # The quality benchmark's metrics, which users may reuse (fairing_metrics).
 smf_add_test(test_quality_metrics)
 target_include_directories(test_quality_metrics PRIVATE
-                           ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/quality/include)
+                           ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/lib/include)
 if(SMF_BUILD_FUZZER)
   add_subdirectory(fuzz)
 endif()

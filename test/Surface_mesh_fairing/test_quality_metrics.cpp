@@ -1,18 +1,18 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The quality benchmark's metrics (benchmark/Surface_mesh_fairing/quality,
-// smf_quality/metrics.h, also the fairing_metrics CLI) on cases whose values
+// The quality benchmark's metrics (benchmark/Surface_mesh_fairing/lib,
+// smf_bench/metrics.h, also the fairing_metrics CLI) on cases whose values
 // are known: a mesh against itself, a scaled copy, and a fold made by moving
 // one vertex of a flat patch, with the flipped faces counted independently
 // by CGAL's 2D orientation predicate.
 #include <smf_test/meshes.h>
-#include <smf_quality/metrics.h>
+#include <smf_bench/metrics.h>
 
 #include <CGAL/Kernel/global_functions_2.h>
 
 using namespace smf_test;
-namespace Q = smf_quality;
+namespace Q = smf_bench;
 
 std::vector<Point> scaled(const std::vector<Point>& p, double s)
 {

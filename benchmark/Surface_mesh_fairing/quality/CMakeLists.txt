@@ -1,26 +1,19 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Quality benchmark (issue 4): metrics header + CLI, and the experiments of
-# run_quality_experiments.sh. OpenMesh (Debian libopenmesh-dev) is optional:
-# without it the OpenMesh peers are left out.
-find_package(OpenMesh QUIET CONFIG)
-
-add_library(smf_quality_metrics INTERFACE)
-target_include_directories(smf_quality_metrics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(smf_quality_metrics INTERFACE CGAL::CGAL)
+# Quality benchmark: one driver per experiment (JSON out), tables and plots by
+# run_quality_experiments.sh, and the metrics CLI.
+foreach(driver denoise raw_scan diagnosis history stability)
+  add_executable(${driver} ${driver}.cpp)
+  target_link_libraries(${driver} PRIVATE smf_bench)
+endforeach()
 
 add_executable(fairing_metrics fairing_metrics.cpp)
-target_link_libraries(fairing_metrics PRIVATE smf_quality_metrics)
+target_link_libraries(fairing_metrics PRIVATE smf_bench)
 
-add_executable(quality_experiments quality_experiments.cpp)
-target_include_directories(quality_experiments PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../../test/Surface_mesh_fairing/include)
-target_link_libraries(quality_experiments PRIVATE Surface_mesh_fairing smf_quality_metrics)
-target_compile_definitions(quality_experiments PRIVATE
-                           SMF_DEFAULT_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
-if(TARGET OpenMeshCore AND TARGET OpenMeshTools)
-  message(STATUS "quality_experiments: OpenMesh peers enabled")
-  target_compile_definitions(quality_experiments PRIVATE SMF_QUALITY_WITH_OPENMESH _USE_MATH_DEFINES)
-  target_link_libraries(quality_experiments PRIVATE OpenMeshCore OpenMeshTools)
-else()
-  message(STATUS "quality_experiments: OpenMesh not found, its peers are left out")
+# Smoke test so the harness cannot rot: the saddle (seconds), its tables and
+# the summary, into the build tree.
+if(BUILD_TESTING AND Python3_Interpreter_FOUND)
+  add_test(NAME quality_benchmark_quick
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_quality_experiments.sh --only saddle)
+  set_tests_properties(quality_benchmark_quick PROPERTIES TIMEOUT 300 LABELS benchmark
+    ENVIRONMENT "SMF_BIN_DIR=${CMAKE_CURRENT_BINARY_DIR};SMF_RESULTS=${CMAKE_CURRENT_BINARY_DIR}/quick_results;PYTHON=${Python3_EXECUTABLE}")
 endif()

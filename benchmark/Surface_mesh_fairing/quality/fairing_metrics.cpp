@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // fairing_metrics REFERENCE FAIRED [--rings R] [--csv]
-// Compares two triangle meshes of the same connectivity (see smf_quality/metrics.h).
-#include <smf_quality/metrics.h>
+// Compares two triangle meshes of the same connectivity (see smf_bench/metrics.h).
+#include <smf_bench/metrics.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -12,14 +12,14 @@
 #include <iostream>
 #include <string>
 
-typedef CGAL::Surface_mesh<smf_quality::Point> Mesh;
+typedef CGAL::Surface_mesh<smf_bench::Point> Mesh;
 
 int main(int argc, char* argv[])
 {
   std::string files[2];
   int nfiles = 0;
   bool csv = false;
-  smf_quality::Shape_options so;
+  smf_bench::Shape_options so;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -42,14 +42,14 @@ int main(int argc, char* argv[])
     }
   try
   {
-    const smf_quality::Flat_mesh ref = smf_quality::flatten(m[0]), got = smf_quality::flatten(m[1]);
+    const smf_bench::Flat_mesh ref = smf_bench::flatten(m[0]), got = smf_bench::flatten(m[1]);
     if(ref.f != got.f)
     {
       std::cerr << "the meshes do not have the same connectivity\n";
       return EXIT_FAILURE;
     }
-    const smf_quality::Reference reference(ref, so);
-    const smf_quality::Metrics r = reference.evaluate(got);
+    const smf_bench::Reference reference(ref, so);
+    const smf_bench::Metrics r = reference.evaluate(got);
     if(csv)
     {
       std::cout << "normal_error_deg,flipped,mean_dist,max_dist,hausdorff,volume_ratio,area_ratio,"
@@ -64,7 +64,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cout << "reference mean edge length: " << reference.mean_edge_length() << "\n";
-      smf_quality::print(std::cout, r);
+      smf_bench::print(std::cout, r);
     }
   }
   catch(const std::exception& e)

@@ -1,34 +1,59 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Quality benchmark of Surface_mesh_fairing (issue 4): configures a Release
-# build with the benchmarks, builds the quality targets, runs the experiments
-# and writes tables (Markdown, CSV) and PNG plots/renders into results/ beside
-# this script. Re-runnable; every input is generated or read, nothing is cached.
+# Quality benchmark of Surface_mesh_fairing: builds the drivers (Release,
+# -DSMF_BUILD_BENCHMARKS=ON), runs each on its sets, builds the tables with
+# quality_tables.py, the plots with gnuplot and the renders with f3d, into
+# results/ beside this script. Re-runnable; every input is generated or read.
+# Only summary.md, targets.md and diagnosis.md are committed.
 #
-#   run_quality_experiments.sh [extra quality_experiments options, e.g. --only bunny,vase]
+#   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,histograms,diagnosis]
 #
-# Environment: BUILD_DIR (default /tmp/build_quality), JOBS (default 1),
-# SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped).
-# Optional tools: gnuplot (plots), xvfb-run + f3d (renders), montage (render sheets).
+# Environment: BUILD_DIR (default <repo>/build_quality), JOBS (build jobs, default 2),
+# SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped),
+# SMF_BIN_DIR (drivers built already: no configure, no build), SMF_RESULTS (output folder),
+# PYTHON (default /usr/bin/python3). Optional tools: gnuplot (plots), xvfb-run + f3d (renders),
+# montage (render sheets).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../../.." && pwd)"
-build="${BUILD_DIR:-/tmp/build_quality}"
-jobs="${JOBS:-1}"
-data="${SMF_DATA:-$(cd "$(dirname "$0")/../../.." && pwd)/../shared/data/meshes}"
-out="$here/results"
-meshes="$build/quality_meshes"
+# shellcheck source=../scripts/run_common.sh
+source "$here/../scripts/run_common.sh"
+smf_setup "$here"
+only=""
+if [ "${1:-}" = "--only" ]; then only=",${2:?--only needs a list},"; fi
 start=$(date +%s)
+smf_build quality denoise raw_scan diagnosis history stability fairing_metrics
+meshes="$out/meshes"
+mkdir -p "$meshes"
+rm -f "$meshes/renders.txt"
 
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON > "$build.cmake.log" 2>&1 \
-  || { cat "$build.cmake.log"; exit 1; }
-cmake --build "$build" --target quality_experiments fairing_metrics -j "$jobs"
-bin="$(dirname "$(find "$build" -name quality_experiments -type f -perm -u+x | head -1)")"
+# experiment: driver set ...   (the experiments --only selects)
+plan=(
+  "saddle: denoise saddle; history saddle"
+  "vase: denoise vase; stability vase"
+  "bunny: denoise bunny"
+  "horse: denoise horse"
+  "open_scan: denoise open_scan"
+  "face_scan: raw_scan face_scan"
+  "histograms: raw_scan rangescan; raw_scan nicolo_scan; raw_scan dragon50k"
+  "diagnosis: diagnosis vase; diagnosis bunny; diagnosis horse; diagnosis open_scan; diagnosis rangescan"
+)
+for entry in "${plan[@]}"; do
+  experiment="${entry%%:*}"
+  [ -z "$only" ] || [[ "$only" == *",$experiment,"* ]] || continue
+  t0=$(date +%s)
+  IFS=';' read -ra runs <<< "${entry#*:}"
+  for run in "${runs[@]}"; do
+    read -r driver set <<< "$run"
+    extra=()
+    [ "$driver" = diagnosis ] || [ "$driver" = history ] || extra=(--meshes "$meshes")
+    "$bin/$driver" --set "$set" --data "$data" --out "$out/${driver}_$set.json" "${extra[@]}"
+  done
+  echo "-- $experiment done in $(( $(date +%s) - t0 )) s"
+done | tee "$out/run.log"
 
-mkdir -p "$out" "$meshes"
-rm -f "$meshes/renders.txt" "$meshes"/*.ply
-"$bin/quality_experiments" --out "$out" --meshes "$meshes" --data "$data" "$@" | tee "$out/run.log"
+core="$(smf_core)"
+"$python" "$here/quality_tables.py" "$out" --core "$core"
 
 # the CLI on one pair, as a usage example
 if [ -f "$meshes/bunny_0_clean.ply" ]; then
@@ -38,16 +63,18 @@ fi
 # ------------------------------------------------------------------ plots
 if command -v gnuplot > /dev/null; then
   term="set terminal pngcairo size 1000,600 font ',11' noenhanced; set datafile separator ','; set key outside right; set grid"
-  if [ -f "$out/saddle_history.csv" ]; then
-    gnuplot -e "$term; set output '$out/saddle_history.png';
-      set title 'Saddle, sigma = 2 E_avg: H_avg and U_avg per iteration (Fig. 5); log scales';
+  for hist in "$out"/*_history.csv; do
+    [ -f "$hist" ] || continue
+    set_name="$(basename "$hist" _history.csv)"
+    gnuplot -e "$term; set output '$out/${set_name}_history.png';
+      set title '$set_name: H_avg and U_avg per iteration (Fig. 5); log scales';
       set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
       set logscale y; set logscale y2;
-      plot '$out/saddle_history.csv' every ::1 using 1:3 with lines lw 2 title 'H_avg',
+      plot '$hist' every ::1 using 1:3 with lines lw 2 title 'H_avg',
            '' every ::1 using 1:4 axes x1y2 with lines lw 2 title 'U_avg',
            '' every ::1 using 1:6 with lines lw 1 dt 2 title 'H_avg, no safety',
            '' every ::1 using 1:7 axes x1y2 with lines lw 1 dt 2 title 'U_avg, no safety'"
-  fi
+  done
   for grid in "$out"/*_grid.csv; do
     [ -f "$grid" ] || continue
     set_name="$(basename "$grid" _grid.csv)"
@@ -87,7 +114,7 @@ fi
 
 # ------------------------------------------------------------------ renders
 if command -v xvfb-run > /dev/null && command -v f3d > /dev/null && [ -f "$meshes/renders.txt" ]; then
-  tiles="$build/quality_renders"
+  tiles="$out/render_tiles"
   rm -rf "$tiles" && mkdir -p "$tiles"
   while read -r name ply view; do
     # shellcheck disable=SC2086
@@ -106,11 +133,4 @@ else
   echo "xvfb-run/f3d not found: no renders" >&2
 fi
 
-# which core the numbers are for (the core changes independently of this harness)
-{
-  echo "core: $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  git -C "$root" status --short -- include 2>/dev/null | sed 's/^/  uncommitted: /'
-  echo "run: $(date -u '+%Y-%m-%d %H:%M UTC'), $(( $(date +%s) - start )) s"
-} > "$out/core_version.txt"
-cat "$out/core_version.txt"
-echo "results in $out"
+echo "core $core; $(( $(date +%s) - start )) s; results in $out"

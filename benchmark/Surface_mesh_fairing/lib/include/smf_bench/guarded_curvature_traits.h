@@ -19,8 +19,8 @@
 //                   loop neighbours (curve).
 // Curve moves (boundary loops) are capped by CAP only; the other guards leave
 // them unchanged (the traits do not see the inner neighbours of a loop vertex).
-#ifndef SMF_QUALITY_GUARDED_CURVATURE_TRAITS_H
-#define SMF_QUALITY_GUARDED_CURVATURE_TRAITS_H
+#ifndef SMF_BENCH_GUARDED_CURVATURE_TRAITS_H
+#define SMF_BENCH_GUARDED_CURVATURE_TRAITS_H
 
 #include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
 
@@ -28,7 +28,7 @@
 #include <limits>
 #include <string>
 
-namespace smf_quality {
+namespace smf_bench {
 
 enum class Guard { NONE, NO_FOLD, NORMAL, CAP };
 
@@ -148,6 +148,6 @@ private:
   double fraction_;
 };
 
-} // namespace smf_quality
+} // namespace smf_bench
 
-#endif // SMF_QUALITY_GUARDED_CURVATURE_TRAITS_H
+#endif // SMF_BENCH_GUARDED_CURVATURE_TRAITS_H

@@ -1,0 +1,97 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Where the benchmarks find their meshes: CGAL's data set (unpacked by CMake)
+// and the third-party scans of ../shared/data/meshes beside the repository
+// (SMF_DEFAULT_MESH_DIR, set by CMake). A mesh that is not there is skipped by
+// the caller, with a note.
+#ifndef SMF_BENCH_MESH_IO_H
+#define SMF_BENCH_MESH_IO_H
+
+#include <smf_test/meshes.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/config.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#ifndef SMF_DEFAULT_MESH_DIR
+#define SMF_DEFAULT_MESH_DIR "../shared/data/meshes"
+#endif
+
+namespace smf_bench {
+
+typedef smf_test::Mesh Mesh;
+
+inline bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
+
+/// Reads a non-empty triangle mesh; false if the file is missing or is not one.
+inline bool read_triangle_mesh(const std::string& path, Mesh& m)
+{
+  if(!file_exists(path)) return false;
+  m.clear();
+  return CGAL::IO::read_polygon_mesh(path, m) && CGAL::is_triangle_mesh(m) && num_faces(m) > 0;
+}
+
+/// `dir/name` if it exists, else "".
+inline std::string data_mesh(const std::string& dir, const std::string& name)
+{
+  const std::string p = dir + "/" + name;
+  return file_exists(p) ? p : std::string();
+}
+
+/// A mesh of CGAL's data set (meshes/name) if it exists, else "".
+inline std::string cgal_mesh(const std::string& name)
+{
+  const std::string p = CGAL::data_file_path("meshes/" + name);
+  return file_exists(p) ? p : std::string();
+}
+
+/// The open grid patch of smf_test::make_patch (n x n quads over [-1,1]^2,
+/// (n+1)^2 vertices, 2n^2 triangles) lifted by a smooth bump, with Gaussian
+/// noise of 0.1 mean edge length on every coordinate (fixed seed).
+inline Mesh make_noisy_patch(std::size_t n)
+{
+  const double pi = std::acos(-1.);
+  Mesh m = smf_test::make_patch(n, [pi](double x, double y) { return 0.25 * std::sin(pi * x) * std::sin(pi * y); });
+  smf_test::add_noise(m, 0.1 * smf_test::mean_edge_length(m), 12345u);
+  return m;
+}
+
+/// The mesh a command line names: patch:N (make_noisy_patch(N)), cgal:NAME
+/// (CGAL's meshes/NAME.off), data:NAME (dir/NAME.off) or a file. Returns its
+/// description, or "" if it is not there.
+inline std::string mesh_from_spec(const std::string& spec, const std::string& dir, Mesh& m)
+{
+  const std::size_t colon = spec.find(':');
+  const std::string kind = colon == std::string::npos ? "" : spec.substr(0, colon), what = spec.substr(colon + 1);
+  if(kind == "patch")
+  {
+    m = make_noisy_patch(std::stoul(what));
+    return "generated open grid patch " + what + "x" + what + " (bump + noise 0.1 mean edge)";
+  }
+  const std::string file =
+      kind == "cgal" ? cgal_mesh(what + ".off") : kind == "data" ? data_mesh(dir, what + ".off") : spec;
+  if(!read_triangle_mesh(file, m)) return "";
+  return kind == "cgal" ? "CGAL data meshes/" + what + ".off" : kind == "data" ? "scan " + what + ".off" : file;
+}
+
+/// Writes `m` as `dir/name.ply` and lists it in `dir/renders.txt` with the f3d
+/// options `view`, for the renders of the run scripts. Nothing if `dir` is empty.
+inline void save_for_render(const std::string& dir, const Mesh& m, const std::string& name,
+                            const std::string& view = std::string())
+{
+  if(dir.empty()) return;
+  const std::string ply = dir + "/" + name + ".ply";
+  if(!CGAL::IO::write_polygon_mesh(ply, m, CGAL::parameters::stream_precision(10)))
+    throw std::runtime_error("cannot write " + ply);
+  std::ofstream(dir + "/renders.txt", std::ios::app) << name << " " << ply << (view.empty() ? "" : " " + view) << "\n";
+}
+
+} // namespace smf_bench
+
+#endif // SMF_BENCH_MESH_IO_H

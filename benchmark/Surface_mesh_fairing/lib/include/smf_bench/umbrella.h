@@ -1,0 +1,78 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Uniform-weight (umbrella) Laplacian steps on a Surface_mesh, as a user would
+// write them with its property maps: x <- x + f (mean of the 1-ring - x), every
+// delta from the same positions (Jacobi). One step with f = 0.5 is the
+// uniform Laplacian; a step with lambda then one with mu is a Taubin iteration.
+#ifndef SMF_BENCH_UMBRELLA_H
+#define SMF_BENCH_UMBRELLA_H
+
+#include <smf_bench/parallel.h>
+
+#include <smf_test/meshes.h>
+
+#include <CGAL/boost/graph/helpers.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace smf_bench {
+
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+class Umbrella_smoother
+{
+  typedef smf_test::Mesh Mesh;
+  typedef smf_test::Vector Vector;
+  typedef Mesh::Vertex_index Vertex;
+
+public:
+  /// With `fix_border`, border vertices keep their positions.
+  Umbrella_smoother(Mesh& m, bool fix_border)
+    : m_(m), delta_(m.add_property_map<Vertex, Vector>("v:smf_umbrella_delta", CGAL::NULL_VECTOR).first),
+      fixed_(num_vertices(m), 0)
+  {
+    if(m.has_garbage()) throw std::invalid_argument("Umbrella_smoother: collect the garbage first");
+    if(fix_border)
+      for(Vertex v : vertices(m)) fixed_[v] = CGAL::is_border(v, m) ? 1 : 0;
+  }
+  ~Umbrella_smoother() { m_.remove_property_map(delta_); }
+  Umbrella_smoother(const Umbrella_smoother&) = delete;
+  Umbrella_smoother& operator=(const Umbrella_smoother&) = delete;
+
+  void step(double factor)
+  {
+    for_each_index<ConcurrencyTag>(fixed_.size(), [&](std::size_t i) {
+      const Vertex v(static_cast<Mesh::size_type>(i));
+      Vector s = CGAL::NULL_VECTOR;
+      std::size_t k = 0;
+      if(!fixed_[i] && halfedge(v, m_) != Mesh::null_halfedge())
+        for(auto h : CGAL::halfedges_around_target(v, m_))
+        {
+          s = s + (m_.point(source(h, m_)) - CGAL::ORIGIN);
+          ++k;
+        }
+      delta_[v] = k == 0 ? CGAL::NULL_VECTOR : s / double(k) - (m_.point(v) - CGAL::ORIGIN);
+    });
+    for_each_index<ConcurrencyTag>(fixed_.size(), [&](std::size_t i) {
+      const Vertex v(static_cast<Mesh::size_type>(i));
+      if(!fixed_[i]) m_.point(v) = m_.point(v) + factor * delta_[v];
+    });
+  }
+
+  /// n times: one step per factor, in order.
+  void iterate(const std::vector<double>& factors, unsigned int n)
+  {
+    for(unsigned int i = 0; i < n; ++i)
+      for(double f : factors) step(f);
+  }
+
+private:
+  Mesh& m_;
+  Mesh::Property_map<Vertex, Vector> delta_;
+  std::vector<char> fixed_;
+};
+
+} // namespace smf_bench
+
+#endif // SMF_BENCH_UMBRELLA_H
