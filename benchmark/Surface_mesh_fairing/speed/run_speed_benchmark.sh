@@ -1,14 +1,61 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds and runs the fair_mesh speed benchmark (Release), writing
-# speed.md, speed.csv and speed_ns_per_vertex.png into results/ next to this
-# script. Extra arguments go to the benchmark (e.g. --quick, --reps 3).
-#   BUILD_DIR  build directory (default: <repo>/build_speed_benchmark)
-#   JOBS       parallel build jobs (default: 2)
-set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../../.." && pwd)
-build=${BUILD_DIR:-$repo/build_speed_benchmark}
-cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON
-cmake --build "$build" --target fairing_speed_benchmark -j "${JOBS:-2}"
-exec "$build/benchmark/Surface_mesh_fairing/speed/fairing_speed_benchmark" --out "$here/results" "$@"
+# Speed benchmark of fair_mesh(): builds the drivers (Release,
+# -DSMF_BUILD_BENCHMARKS=ON), runs iteration_cost once per mesh and
+# safety_cost, and writes speed.md, speed.csv, speed_ns_per_vertex.png and
+# safety_cost.md into results/ beside this script (speed_tables.py, gnuplot).
+# Only speed.md and safety_cost.md are committed.
+#
+#   run_speed_benchmark.sh [--quick] [iteration_cost options, e.g. --reps 3]
+#   --quick: small meshes, 1 repetition (the smoke test of ctest -L benchmark)
+#
+# Environment: BUILD_DIR (default <repo>/build_speed), JOBS (build jobs, default 2),
+# SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped),
+# SMF_BIN_DIR (drivers built already: no configure, no build), SMF_RESULTS (output folder),
+# PYTHON (default /usr/bin/python3).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=../scripts/run_common.sh
+source "$here/../scripts/run_common.sh"
+smf_setup "$here"
+quick=()
+if [ "${1:-}" = "--quick" ]; then quick=(--quick); shift; fi
+smf_build speed iteration_cost safety_cost
+rm -f "$out"/iteration_cost_*.json "$out/safety_cost.json"
+
+# name spec [--series]: the generated size series (10k -> 1M vertices), then the other meshes.
+if [ ${#quick[@]} -gt 0 ]; then
+  meshes=("patch_49 patch:49 --series" "patch_99 patch:99 --series" "bunny00 cgal:bunny00")
+  reps=(--reps 1)
+  safety=(--repetitions 1 --iterations 2 cgal:bunny00 0.2)
+else
+  meshes=("patch_99 patch:99 --series" "patch_172 patch:172 --series" "patch_315 patch:315 --series"
+          "patch_547 patch:547 --series" "patch_707 patch:707 --series" "patch_999 patch:999 --series"
+          "bunny00 cgal:bunny00" "horse_cyberware data:horse_cyberware" "igea_cyberware data:igea_cyberware"
+          "patch_927_1.7M patch:927")
+  reps=()
+  safety=(--repetitions 25 cgal:bunny00 0.2 cgal:bunny00 1 data:bunny_rangescan_bun000 0)
+fi
+order=""
+for m in "${meshes[@]}"; do
+  read -r name spec series <<< "$m"
+  order="$order${order:+,}$name"
+  json="$out/iteration_cost_$name.json"
+  # shellcheck disable=SC2086
+  "$bin/iteration_cost" --mesh "$spec" --name "$name" $series --data "$data" --out "$json" "${reps[@]}" "$@" \
+    || printf '{"mesh": {"name": "%s", "failed": "iteration_cost exited with status %s"}}\n' "$name" "$?" > "$json"
+done
+"$bin/safety_cost" --data "$data" --out "$out/safety_cost.json" "${safety[@]}"
+
+core="$(smf_core)"
+status=0
+"$python" "$here/speed_tables.py" "$out" "${quick[@]}" --core "$core" --order "$order" || status=$?
+if command -v gnuplot > /dev/null; then
+  (cd "$out" && { gnuplot speed.gp 2> /dev/null || sed 's/pngcairo/png/' speed.gp | gnuplot; }) \
+    || echo "gnuplot failed: no plot" >&2
+else
+  echo "gnuplot not found (apt-get install gnuplot-nox): no plot" >&2
+fi
+cat "$out/speed.md"
+echo "results in $out"
+exit $status

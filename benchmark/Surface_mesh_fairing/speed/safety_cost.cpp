@@ -2,71 +2,75 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Cost of the flip safety (use_safety_constraints, on by default): fair_mesh()
-// with and without it on the same noisy input, in the same process. Prints a
-// Markdown row per mesh: the minimum over the repetitions of the wall time of
-// a whole fair_mesh() call, the ratio, and the moves the safety shortened and
-// undid. Usage:
-//   safety_cost [--iterations K] [--repetitions R] MESH SIGMA [MESH SIGMA ...]
-// SIGMA is the noise relative to the mean edge length (0: the mesh as read).
-#include <smf_test/meshes.h>
-
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+// with and without it on the same noisy input, in the same process: the
+// minimum over the repetitions of the wall time of a whole call, and the
+// moves the safety shortened and undid. Writes JSON; speed_tables.py builds
+// the table.
+//
+// usage: safety_cost --out FILE.json [--iterations K] [--repetitions R] [--data DIR] MESH SIGMA [MESH SIGMA ...]
+//   MESH: a mesh spec of mesh_io.h (cgal:bunny00, data:NAME, a file); SIGMA: the
+//   noise / mean edge length (0: the mesh as read), seed 7.
+#include <smf_bench/args.h>
+#include <smf_bench/fair_configs.h>
+#include <smf_bench/json.h>
+#include <smf_bench/mesh_io.h>
 
 #include <algorithm>
-#include <chrono>
 #include <iostream>
-#include <string>
-#include <vector>
 
-namespace SMF = CGAL::Surface_mesh_fairing;
-namespace P = SMF::parameters;
+using namespace smf_bench;
 
-double fastest_call(const smf_test::Mesh& input, unsigned int k, int repetitions, bool safety,
-                    SMF::Fairing_statistics& stats)
+namespace {
+
+// The fastest of `repetitions` calls, and the statistics of the last.
+Fair_run fastest(const Fair_config& c, const Mesh& input, unsigned int k, unsigned int repetitions)
 {
-  double best = HUGE_VAL;
-  for(int r = 0; r < repetitions; ++r)
+  Fair_run best = c.run(input, k);
+  for(unsigned int r = 1; r < repetitions; ++r)
   {
-    smf_test::Mesh m = input;
-    const auto t0 = std::chrono::steady_clock::now();
-    stats = SMF::fair_mesh(m, P::number_of_iterations(k).use_safety_constraints(safety));
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    Fair_run next = c.run(input, k);
+    next.seconds = std::min(next.seconds, best.seconds);
+    best = std::move(next);
   }
   return best;
 }
 
+} // namespace
+
 int main(int argc, char* argv[])
 {
-  unsigned int k = 20;
-  int repetitions = 15;
-  std::vector<std::pair<std::string, double> > inputs;
-  for(int i = 1; i < argc; ++i)
+  Args args(argc, argv,
+            "safety_cost --out FILE.json [--iterations K] [--repetitions R] [--data DIR] MESH SIGMA [MESH SIGMA ...]");
+  const std::string out = args.get("--out"), data = args.get("--data", SMF_DEFAULT_MESH_DIR);
+  const unsigned int k = unsigned(args.get_unsigned("--iterations", 20));
+  const unsigned int repetitions = unsigned(args.get_unsigned("--repetitions", 15));
+  args.done();
+  const std::vector<std::string>& inputs = args.positional();
+  if(inputs.empty() || inputs.size() % 2 != 0) args.fail(2, "give MESH SIGMA pairs");
+  std::vector<Json> rows;
+  for(std::size_t i = 0; i < inputs.size(); i += 2)
   {
-    const std::string a = argv[i];
-    if(a == "--iterations" && i + 1 < argc) k = unsigned(std::stoul(argv[++i]));
-    else if(a == "--repetitions" && i + 1 < argc) repetitions = std::stoi(argv[++i]);
-    else if(i + 1 < argc) { inputs.emplace_back(a, std::stod(argv[i + 1])); ++i; }
-    else { std::cerr << "usage: safety_cost [--iterations K] [--repetitions R] MESH SIGMA [MESH SIGMA ...]\n"; return 1; }
-  }
-  std::cout << "| mesh | σ / E | iterations | without (ms) | with (ms) | ratio | shortened | undone |\n"
-               "|---|--:|--:|--:|--:|--:|--:|--:|\n";
-  for(const auto& in : inputs)
-  {
-    smf_test::Mesh m;
-    if(!CGAL::IO::read_polygon_mesh(in.first, m) || !CGAL::is_triangle_mesh(m))
+    Mesh m;
+    const double sigma = std::stod(inputs[i + 1]);
+    if(mesh_from_spec(inputs[i], data, m).empty())
     {
-      std::cerr << "cannot read a triangle mesh from " << in.first << "\n";
-      return 1;
+      std::cerr << "cannot read a triangle mesh from " << inputs[i] << "\n";
+      return EXIT_FAILURE;
     }
-    if(in.second > 0.)
-      smf_test::add_noise(m, in.second * smf_test::mean_edge_length(m), 7);
-    SMF::Fairing_statistics off, on;
-    const double t_off = fastest_call(m, k, repetitions, false, off);
-    const double t_on = fastest_call(m, k, repetitions, true, on);
-    std::cout << "| " << in.first.substr(in.first.find_last_of('/') + 1) << " | " << in.second << " | " << k << " | "
-              << 1e3 * t_off << " | " << 1e3 * t_on << " | " << t_on / t_off << " | " << on.number_of_shortened_moves
-              << " | " << on.number_of_reverted_moves << " |" << std::endl;
+    if(sigma > 0.) smf_test::add_noise(m, sigma * smf_test::mean_edge_length(m), 7);
+    const Fair_run off = fastest(without_safety(), m, k, repetitions);
+    const Fair_run on = fastest(package_defaults(), m, k, repetitions);
+    std::cout << inputs[i] << " σ " << sigma << ": " << on.seconds / off.seconds << std::endl;
+    rows.push_back(Json()
+                       .set("mesh", inputs[i])
+                       .set("sigma", sigma)
+                       .set("iterations", k)
+                       .set("repetitions", repetitions)
+                       .set("without_ms", 1e3 * off.seconds)
+                       .set("with_ms", 1e3 * on.seconds)
+                       .set("shortened", on.stats.number_of_shortened_moves)
+                       .set("undone", on.stats.number_of_reverted_moves));
   }
-  return 0;
+  Json().set("driver", "safety_cost").set("rows", rows).write(out);
+  return EXIT_SUCCESS;
 }
