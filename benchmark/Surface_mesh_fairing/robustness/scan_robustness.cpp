@@ -5,7 +5,8 @@
 // with the default parameters and reports, per mesh: whether fair_mesh threw,
 // non-finite coordinates written, faces whose normal turned by 90 degrees or
 // more in one iteration and the new folds among them (the flip safety should
-// make these 0), and the counts of the statistics. Exit status 1 if any mesh failed.
+// make these 0), and the counts of the statistics, as CSV on the standard
+// output. Exit status 1 if any mesh failed.
 // Usage: scan_robustness [MESH_DIR [ITERATIONS]]
 #include <smf_test/meshes.h>
 
@@ -37,15 +38,14 @@ int main(int argc, char* argv[])
     std::cerr << "no .off mesh in " << dir << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "| mesh | V | loops | result | non-finite | flips | new folds | no root | degenerate | shortened | undone |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "mesh,vertices,boundary_loops,result,non_finite,flips,new_folds,no_root,degenerate,shortened,undone\n";
   int failures = 0;
   for(const auto& f : files)
   {
     Mesh m;
     if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(f.string(), m) || !CGAL::is_triangle_mesh(m))
     {
-      std::cout << "| " << f.filename().string() << " | | | unreadable | | | | | | |\n";
+      std::cout << f.filename().string() << ",,,unreadable,,,,,,,\n";
       continue;
     }
     smf_test::Flip_counter counter(m);
@@ -64,11 +64,10 @@ int main(int argc, char* argv[])
       non_finite += !(std::isfinite(m.point(v).x()) && std::isfinite(m.point(v).y()) && std::isfinite(m.point(v).z()));
     const bool failed = result != "ok" || non_finite > 0 || counter.folds > 0;
     failures += failed;
-    std::cout << "| " << f.filename().string() << " | " << num_vertices(m) << " | " << s.number_of_boundary_loops
-              << " | " << (failed && result == "ok" ? "FAILED" : result) << " | " << non_finite << " | "
-              << counter.flips << " | " << counter.folds << " | " << s.number_of_no_admissible_root_moves << " | "
-              << s.number_of_degenerate_moves << " | " << s.number_of_shortened_moves << " | "
-              << s.number_of_reverted_moves << " |" << std::endl;
+    std::cout << f.filename().string() << "," << num_vertices(m) << "," << s.number_of_boundary_loops << ",\""
+              << (failed && result == "ok" ? "FAILED" : result) << "\"," << non_finite << "," << counter.flips << ","
+              << counter.folds << "," << s.number_of_no_admissible_root_moves << "," << s.number_of_degenerate_moves
+              << "," << s.number_of_shortened_moves << "," << s.number_of_reverted_moves << std::endl;
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
