@@ -29,12 +29,11 @@ class Umbrella_smoother
 public:
   /// With `fix_border`, border vertices keep their positions.
   Umbrella_smoother(Mesh& m, bool fix_border)
-    : m_(m), delta_(m.add_property_map<Vertex, Vector>("v:smf_umbrella_delta", CGAL::NULL_VECTOR).first),
-      fixed_(num_vertices(m), 0)
+    : m_(m), delta_(m.add_property_map<Vertex, Vector>("v:smf_umbrella_delta", CGAL::NULL_VECTOR).first)
   {
     if(m.has_garbage()) throw std::invalid_argument("Umbrella_smoother: collect the garbage first");
     if(fix_border)
-      for(Vertex v : vertices(m)) fixed_[v] = CGAL::is_border(v, m) ? 1 : 0;
+      for(Vertex v : vertices(m)) fixed_.push_back(CGAL::is_border(v, m) ? 1 : 0);
   }
   ~Umbrella_smoother() { m_.remove_property_map(delta_); }
   Umbrella_smoother(const Umbrella_smoother&) = delete;
@@ -42,21 +41,25 @@ public:
 
   void step(double factor)
   {
-    for_each_index<ConcurrencyTag>(fixed_.size(), [&](std::size_t i) {
+    // locals, not members, in the loops: the compiler need not reload them
+    Mesh& m = m_;
+    auto& delta = delta_;
+    const char* fixed = fixed_.empty() ? nullptr : fixed_.data();
+    for_each_index<ConcurrencyTag>(num_vertices(m), [&](std::size_t i) {
       const Vertex v(static_cast<Mesh::size_type>(i));
       Vector s = CGAL::NULL_VECTOR;
       std::size_t k = 0;
-      if(!fixed_[i] && halfedge(v, m_) != Mesh::null_halfedge())
-        for(auto h : CGAL::halfedges_around_target(v, m_))
+      if(!(fixed && fixed[i]) && halfedge(v, m) != Mesh::null_halfedge())
+        for(auto h : CGAL::halfedges_around_target(v, m))
         {
-          s = s + (m_.point(source(h, m_)) - CGAL::ORIGIN);
+          s = s + (m.point(source(h, m)) - CGAL::ORIGIN);
           ++k;
         }
-      delta_[v] = k == 0 ? CGAL::NULL_VECTOR : s / double(k) - (m_.point(v) - CGAL::ORIGIN);
+      delta[v] = k == 0 ? CGAL::NULL_VECTOR : s / double(k) - (m.point(v) - CGAL::ORIGIN);
     });
-    for_each_index<ConcurrencyTag>(fixed_.size(), [&](std::size_t i) {
+    for_each_index<ConcurrencyTag>(num_vertices(m), [&](std::size_t i) {
       const Vertex v(static_cast<Mesh::size_type>(i));
-      if(!fixed_[i]) m_.point(v) = m_.point(v) + factor * delta_[v];
+      if(!(fixed && fixed[i])) m.point(v) = m.point(v) + factor * delta[v];
     });
   }
 
@@ -70,7 +73,7 @@ public:
 private:
   Mesh& m_;
   Mesh::Property_map<Vertex, Vector> delta_;
-  std::vector<char> fixed_;
+  std::vector<char> fixed_;  // empty: every vertex moves
 };
 
 } // namespace smf_bench
