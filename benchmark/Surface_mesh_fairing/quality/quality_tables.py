@@ -11,6 +11,7 @@ import datetime
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 from smf_tables import fixed, g6, load_all, md_table, num, sig, write, write_csv  # noqa: E402
 

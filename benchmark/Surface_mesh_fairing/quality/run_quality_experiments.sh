@@ -123,8 +123,9 @@ if command -v xvfb-run > /dev/null && command -v f3d > /dev/null && [ -f "$meshe
   done < "$meshes/renders.txt"
   for prefix in $(ls "$tiles" | sed -E 's/_[0-9]_.*//' | sort -u); do
     if command -v montage > /dev/null; then
-      montage -label '%t' -pointsize 14 "$tiles/${prefix}"_[0-9]_*.png -tile x1 -geometry 400x300+3+3 \
-        -colorspace Gray -depth 8 "$out/${prefix}_renders.png"
+      montage -label '%t' -font DejaVu-Sans -pointsize 14 "$tiles/${prefix}"_[0-9]_*.png -tile x1 \
+        -geometry 400x300+3+3 -colorspace Gray -depth 8 "$out/${prefix}_renders.png" \
+        || echo "montage of $prefix failed" >&2
     else
       mkdir -p "$out/renders" && cp "$tiles/${prefix}"_[0-9]_*.png "$out/renders/"
     fi

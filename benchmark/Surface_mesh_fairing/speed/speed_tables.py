@@ -12,6 +12,7 @@ import math
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 from smf_tables import finite, g6, load, load_all, md_table, num, write  # noqa: E402
 
