@@ -4,7 +4,7 @@
 #   smf_build HARNESS TARGET.. installs python3 if missing, configures BUILD_DIR (default
 #                              <repo>/build_HARNESS), builds the targets, sets bin; with
 #                              SMF_BIN_DIR set, only sets bin
-#   smf_core                   prints the core commit the numbers are for
+#   smf_core                   prints the core commit the numbers are for: the last that changed include/
 smf_setup() {
   root="$(cd "$1/../../.." && pwd)"
   data="${SMF_DATA:-$root/../shared/data/meshes}"
@@ -30,7 +30,8 @@ smf_build() {
 
 smf_core() {
   local core changed
-  core="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  core="$(git -C "$root" log -1 --format=%h -- include 2>/dev/null || true)"
+  [ -n "$core" ] || core=unknown
   changed="$(git -C "$root" status --short -- include 2>/dev/null | wc -l)"
   [ "$changed" -eq 0 ] || core="$core + $changed uncommitted files in include/"
   echo "$core"
