@@ -23,7 +23,7 @@ smf_add_test(test_robustness)
 # The quality benchmark's metrics, which users may reuse (fairing_metrics).
 smf_add_test(test_quality_metrics)
 target_include_directories(test_quality_metrics PRIVATE
-                           ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/quality/include)
+                           ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/lib/include)
 # The fair-mesh tool and the examples' command lines.
 add_subdirectory(cli)
 if(SMF_BUILD_FUZZER)

@@ -13,7 +13,7 @@
 //                   preset; saddle_history.dat, the paper's Fig. 5, for the defaults
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
-#include <smf_quality/peers.h>
+#include <smf_bench/peers.h>
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
@@ -166,9 +166,9 @@ void bunny()
   write_ply(noisy, "bunny_1_noisy");
   write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m); }), "bunny_2_fair_mesh_20");
   write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise()); }), "bunny_3_noise_preset_20");
-  write_ply(processed(noisy, [](Mesh& m) { smf_quality::taubin_peer().apply(m, 20); }), "bunny_4_taubin_20");
-#ifdef SMF_QUALITY_WITH_OPENMESH
-  write_ply(processed(noisy, [](Mesh& m) { smf_quality::openmesh_peer(true).apply(m, 50); }),
+  write_ply(processed(noisy, [](Mesh& m) { smf_bench::taubin_peer().apply(m, 20); }), "bunny_4_taubin_20");
+#ifdef SMF_BENCH_WITH_OPENMESH
+  write_ply(processed(noisy, [](Mesh& m) { smf_bench::openmesh_peer(true).apply(m, 50); }),
             "bunny_5_openmesh_c1_50");
 #endif
 }
@@ -184,7 +184,7 @@ void open_scan(const std::string& path)
   const double E = smf_test::mean_edge_length(clean);
   const Mesh noisy = noisy_copy(clean, 0.2, 41);
   const Mesh faired = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m); });
-  const Mesh taubin = processed(noisy, [](Mesh& m) { smf_quality::taubin_peer().apply(m, 20); });
+  const Mesh taubin = processed(noisy, [](Mesh& m) { smf_bench::taubin_peer().apply(m, 20); });
   write_ply(clean, "scan_0_clean", 0.3 * E);
   write_ply(noisy, "scan_1_noisy", 0.3 * E);
   write_ply(faired, "scan_2_fair_mesh_20", 0.3 * E);
