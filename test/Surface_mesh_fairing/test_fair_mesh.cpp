@@ -256,7 +256,7 @@ void noisy_saddle_keeps_its_shape()
     std::vector<SMF::Iteration_report> reports;
     void after_iteration(const SMF::Iteration_report& r) { reports.push_back(r); }
   } record;
-  SMF::fair_mesh(m, P::number_of_iterations(150).visitor(std::ref(record)).use_safety_constraints(false));
+  SMF::fair_mesh(m, P::number_of_iterations(150).minimal_move_decrease(0.).visitor(std::ref(record)).use_safety_constraints(false));
   SMF_CHECK(record.reports.size() == 150);
   const double K_centre = gaussian_sign_near(m, Point(0, 0, 0), 0.4);
   std::cout << "  H_avg " << record.reports.front().H_avg << " -> " << record.reports.back().H_avg << ", U_avg "
@@ -373,12 +373,16 @@ void every_parameter_has_an_effect()
   run(P::number_of_iterations(4).visitor(std::ref(criteria)));
   SMF_CHECK(criteria.seen == "HUHU");
 
-  // theta_mov, absolute and relative: a large one stops after the first iteration.
+  // theta_mov, absolute and relative: a large one stops after the first cycle
+  // of the schedule, whose mean move step 10 compares.
   const auto stop = run(P::minimal_average_move(1.0).number_of_iterations(10));
-  SMF_CHECK(stop.second.number_of_iterations == 1 &&
+  SMF_CHECK(stop.second.number_of_iterations == 2 &&
             stop.second.stop_reason == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE);
+  const auto stop_cycle = run(P::minimal_average_move(1.0).number_of_iterations(10).fairing_schedule(
+      SMF::Fairing_schedule{3, 1}));
+  SMF_CHECK(stop_cycle.second.number_of_iterations == 4);
   const auto stop_rel = run(P::relative_minimal_average_move(10.).number_of_iterations(10));
-  SMF_CHECK(stop_rel.second.number_of_iterations == 1 &&
+  SMF_CHECK(stop_rel.second.number_of_iterations == 2 &&
             stop_rel.second.minimal_average_move == 10. * stop_rel.second.mean_edge_length);
   const auto keep = run(P::number_of_iterations(10).minimal_average_move(0.));
   SMF_CHECK(keep.second.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS);
@@ -461,6 +465,40 @@ void criteria_are_measured_without_moving()
             num_vertices(m) - 1);
 }
 
+// A long run stops once the mean move of a cycle fell by less than
+// minimal_move_decrease over 10 cycles; the rule is checked against the
+// moves the visitor saw, and 0 turns it off.
+void long_runs_stop_once_converged()
+{
+  struct Moves : SMF::Fairing_visitor_base
+  {
+    std::vector<double> move;
+    void after_iteration(const SMF::Iteration_report& r) { move.push_back(r.average_move); }
+  };
+  for(const double r : {0.1, 0.2})
+  {
+    Mesh m = noisy_sphere(7);
+    Moves moves;
+    const auto s = SMF::fair_mesh(m, P::number_of_iterations(1000).minimal_move_decrease(r).visitor(std::ref(moves)));
+    std::vector<double> cycle;
+    for(std::size_t k = 1; k < moves.move.size(); k += 2)
+      cycle.push_back(0.5 * (moves.move[k - 1] + moves.move[k]));
+    std::size_t stop = 0;
+    for(std::size_t c = 10; c < cycle.size() && stop == 0; ++c)
+      if(cycle[c] > (1. - r) * cycle[c - 10])
+        stop = 2 * (c + 1);
+    std::cout << "  minimal_move_decrease(" << r << "): converged after " << s.number_of_iterations
+              << " iterations, mean move of the last cycle " << s.last_cycle_average_move / s.mean_edge_length
+              << " E" << std::endl;
+    SMF_CHECK(s.stop_reason == SMF::Stop_reason::CONVERGED && s.number_of_iterations == stop);
+    SMF_CHECK(s.number_of_iterations > 20 && s.number_of_iterations < 1000);
+    SMF_CHECK(s.last_cycle_average_move == cycle.back());
+  }
+  Mesh m = noisy_sphere(7);
+  const auto all = SMF::fair_mesh(m, P::number_of_iterations(300).minimal_move_decrease(0.));
+  SMF_CHECK(all.number_of_iterations == 300 && all.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS);
+}
+
 // Out-of-range parameters and non-triangle meshes throw before anything is written.
 void bad_parameters_throw()
 {
@@ -482,6 +520,8 @@ void bad_parameters_throw()
   SMF_CHECK(throws(P::irregularity_diffusion_rate(-0.1)));
   SMF_CHECK(throws(P::minimal_average_move(-1.)));
   SMF_CHECK(throws(P::fairing_schedule(SMF::Fairing_schedule{0, 0})));
+  SMF_CHECK(throws(P::minimal_move_decrease(1.)));
+  SMF_CHECK(throws(P::minimal_move_decrease(-0.1)));
   Mesh quad;
   CGAL::make_quad(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), quad);
   bool threw = false;
@@ -508,5 +548,6 @@ int main()
                     {"every named parameter has an effect", every_parameter_has_an_effect},
                     {"presets are the documented packs", presets_are_the_documented_packs},
                     {"fairing_criteria() measures without moving", criteria_are_measured_without_moving},
+                    {"long runs stop once converged", long_runs_stop_once_converged},
                     {"bad parameters throw, mesh untouched", bad_parameters_throw}});
 }

@@ -139,7 +139,7 @@ void open_wave()
     c.push_back(Point_2(x + noise(rng), 0.5 * std::sin(x) + noise(rng)));
   }
   const std::vector<Point_2> noisy = c;
-  const auto s = SMF::fair_polyline(c, P::number_of_iterations(100));
+  const auto s = SMF::fair_polyline(c, P::number_of_iterations(100).minimal_move_decrease(0.));
   std::cout << "  inflections " << inflections(clean) << " (clean), " << inflections(noisy) << " (noisy), "
             << inflections(c) << " (faired); roughness " << roughness(noisy) << " -> " << roughness(c) << std::endl;
   SMF_CHECK(c.front() == noisy.front() && c.back() == noisy.back());

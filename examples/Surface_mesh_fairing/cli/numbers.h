@@ -70,6 +70,15 @@ inline double to_non_negative(const std::string& what, const std::string& text)
   return x;
 }
 
+/// A fraction in [0, 1).
+inline double to_fraction(const std::string& what, const std::string& text)
+{
+  const double x = to_number(what, text);
+  if(!(x >= 0. && x < 1.))
+    throw Usage_error(what + " must lie in [0, 1), not '" + text + "'");
+  return x;
+}
+
 /// An angle in degrees, strictly between 0 and 180.
 inline double to_angle(const std::string& what, const std::string& text)
 {

@@ -23,7 +23,9 @@ inline const char* criterion_name(SMF::Fairing_criterion c)
 
 inline const char* stop_reason_name(SMF::Stop_reason r)
 {
-  return r == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal_average_move" : "maximum_number_of_iterations";
+  return r == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal_average_move"
+         : r == SMF::Stop_reason::CONVERGED        ? "converged"
+                                                   : "maximum_number_of_iterations";
 }
 
 inline void write_criteria(Json_writer& json, const std::string& key, const SMF::Fairing_criteria& c)
@@ -47,6 +49,7 @@ inline void write_parameters(Json_writer& json, const Run_result& r)
   json.end_object();
   json.member("relative_min_move", s.relative_min_move)
       .member("min_move", r.stats.minimal_average_move)
+      .member("min_decrease", s.min_decrease)
       .member("safety", s.safety)
       .member("constrain_boundary", s.constrain_boundary)
       .member("sharp_angle", s.sharp_angle)
@@ -79,6 +82,7 @@ inline void write_statistics(Json_writer& json, const SMF::Fairing_statistics& s
   json.member("number_of_iterations", s.number_of_iterations)
       .member("stop_reason", stop_reason_name(s.stop_reason))
       .member("last_average_move", s.last_average_move)
+      .member("last_cycle_average_move", s.last_cycle_average_move)
       .member("minimal_average_move", s.minimal_average_move)
       .member("mean_edge_length", s.mean_edge_length)
       .member("number_of_no_admissible_root_moves", s.number_of_no_admissible_root_moves)

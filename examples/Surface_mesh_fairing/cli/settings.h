@@ -26,6 +26,7 @@ struct Requested_settings
   std::optional<double> curvature_rate;
   std::optional<double> irregularity_rate;
   std::optional<double> relative_min_move;
+  std::optional<double> min_decrease;
   std::optional<SMF::Fairing_schedule> schedule;
   bool no_safety = false;
   bool constrain_boundary = false;
@@ -46,6 +47,8 @@ struct Fairing_settings
   double irregularity_rate = 0.;
   /// The stop threshold in mean edge lengths (relative_minimal_average_move).
   double relative_min_move = 0.;
+  /// The convergence rule, minimal_move_decrease.
+  double min_decrease = 0.;
   SMF::Fairing_schedule schedule;
   bool safety = true;
   bool constrain_boundary = false;
@@ -81,6 +84,8 @@ Fairing_settings settings_of(const Preset& preset, const Requested_settings& r, 
       value_in(preset, SMF::fairing_np::irregularity_diffusion_rate, SMF::default_irregularity_diffusion_rate));
   s.relative_min_move = r.relative_min_move.value_or(value_in(
       preset, SMF::fairing_np::relative_minimal_average_move, SMF::default_relative_minimal_average_move));
+  s.min_decrease = r.min_decrease.value_or(
+      value_in(preset, SMF::fairing_np::minimal_move_decrease, SMF::default_minimal_move_decrease));
   s.schedule = r.schedule.value_or(value_in(preset, SMF::fairing_np::fairing_schedule, SMF::Fairing_schedule()));
   s.safety = !r.no_safety && value_in(preset, CGAL::internal_np::use_safety_constraints, true);
   s.constrain_boundary = r.constrain_boundary;
@@ -98,6 +103,7 @@ auto parameters_of(const Preset& preset, const Fairing_settings& s)
       .curvature_diffusion_rate(s.curvature_rate)
       .irregularity_diffusion_rate(s.irregularity_rate)
       .relative_minimal_average_move(s.relative_min_move)
+      .minimal_move_decrease(s.min_decrease)
       .fairing_schedule(s.schedule)
       .use_safety_constraints(s.safety);
 }

@@ -22,9 +22,12 @@ inline std::string stop_text(const Run_result& r)
   if(s.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS)
     return "it reached the iteration limit (" + std::to_string(r.settings.iterations) + ")";
   if(s.number_of_iterations == 0)
-    return "no vertex can move (all are constrained, isolated, or on boundary loops of fewer than 3 vertices)";
+    return "no vertex can move (all are constrained, isolated, corners, or on boundary loops of fewer than 5 vertices)";
+  if(s.stop_reason == SMF::Stop_reason::CONVERGED)
+    return "the moves had settled: their average over a cycle of the schedule fell by less than " +
+           short_number(100. * r.settings.min_decrease) + " % over the last 10 cycles";
   return "the vertices moved less than " + length_text(s.minimal_average_move, s.mean_edge_length) +
-         " on average in the last iteration";
+         " on average over the last cycle of the schedule";
 }
 
 /// Before and after, with the change in percent.

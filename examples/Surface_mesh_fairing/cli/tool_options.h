@@ -93,15 +93,19 @@ inline std::vector<Option> tool_options(Tool_options& o)
       {"--schedule", "C:I", "C curvature iterations, then I irregularity iterations, and again (default " +
                                  schedule_text(SMF::Fairing_schedule()) + ")",
        [&](const std::string& v) { r.schedule = to_schedule("--schedule", v); }},
-      {"--min-move", "X", "stop once an iteration moves the vertices by less than X mean edge lengths on average "
-                          "(default " + to_text(SMF::default_relative_minimal_average_move) + ")",
+      {"--min-move", "X", "stop once the vertices move by less than X mean edge lengths on average over a cycle "
+                          "of the schedule (default " + to_text(SMF::default_relative_minimal_average_move) + ")",
        [&](const std::string& v) { r.relative_min_move = to_non_negative("--min-move", v); }},
+      {"--min-decrease", "R", "stop once that average fell by less than the fraction R, in [0, 1), over the last "
+                              "10 cycles; 0 never (default " + to_text(SMF::default_minimal_move_decrease) +
+                              ", the noise preset 0.2)",
+       [&](const std::string& v) { r.min_decrease = to_fraction("--min-decrease", v); }},
       {"--no-safety", "", "let moves fold faces, as the paper does (default: shorten or undo such moves)",
        [&](const std::string&) { r.no_safety = true; }},
       {"--constrain-boundary", "", "keep the boundary vertices in place (default: boundary loops are faired too)",
        [&](const std::string&) { r.constrain_boundary = true; }},
       {"--sharp-angle", "DEG", "keep the edges sharper than DEG degrees (dihedral angle) as feature curves, found "
-                               "with CGAL's detect_sharp_edges() on a pre-faired copy (default: no features)",
+                               "with CGAL's detect_sharp_edges() on a copy faired first (default: no features)",
        [&](const std::string& v) { r.sharp_angle = to_angle("--sharp-angle", v); }},
       {"--sharp-prefair", "N", "iterations of the noise preset that fair that copy, 0 to detect on the input as read "
                                "(default " + std::to_string(default_sharp_prefair) + ")",
@@ -164,7 +168,7 @@ inline void print_presets(std::ostream& os)
       const Fairing_settings s = settings_of(preset, r, 1);
       os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
          << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
-         << "\n";
+         << ", min decrease " << s.min_decrease << "\n";
     });
 }
 

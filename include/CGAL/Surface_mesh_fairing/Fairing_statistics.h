@@ -30,9 +30,12 @@ enum class Stop_reason
 {
   /// \f$ k_{max} \f$ iterations were run.
   MAXIMUM_NUMBER_OF_ITERATIONS,
-  /// The average move of the last iteration was smaller than \f$ \theta_{mov} \f$,
-  /// or no vertex can move (then no iteration runs).
-  MINIMAL_AVERAGE_MOVE
+  /// The average move over the last cycle of the schedule was smaller than
+  /// \f$ \theta_{mov} \f$ (step 10), or no vertex can move (then no iteration runs).
+  MINIMAL_AVERAGE_MOVE,
+  /// The fairing converged: the average move over a cycle of the schedule fell
+  /// by less than `minimal_move_decrease` over the last 10 cycles.
+  CONVERGED
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -79,6 +82,9 @@ struct Fairing_statistics
   Stop_reason stop_reason = Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS;
   /// Average move of the last iteration run (0 if none ran).
   double last_average_move = 0.;
+  /// Average move per iteration over the last complete cycle of the schedule,
+  /// which step 10 compares (0 if no cycle was completed).
+  double last_cycle_average_move = 0.;
   /// The \f$ \theta_{mov} \f$ used, in mesh units.
   double minimal_average_move = 0.;
   /// \f$ E_{avg} \f$, the mean edge length of the input.
@@ -126,9 +132,11 @@ inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
   return os << "iterations: " << s.number_of_iterations << "\n"
             << "stopped because: "
             << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "the vertices moved less than the minimal average move"
-                                                                  : "the iteration limit was reached")
+                : s.stop_reason == Stop_reason::CONVERGED ? "the moves no longer decreased (converged)"
+                                                          : "the iteration limit was reached")
             << "\n"
             << "average move of the last iteration: " << s.last_average_move << "\n"
+            << "average move over the last cycle: " << s.last_cycle_average_move << "\n"
             << "minimal average move: " << s.minimal_average_move << "\n"
             << "mean edge length: " << s.mean_edge_length << "\n"
             << "vertices moved on the surface: " << s.number_of_moving_inner_vertices << "\n"

@@ -44,8 +44,9 @@ become more regular.
   so a curve is either closed or open between two fixed corners;
 - (Sec. 4) \f$ \bar{H} \f$ of a surface vertex averages only its surface
   neighbours: for the surface, a curve acts like a boundary.
-It stops after \f$ k_{max} \f$ iterations, or earlier when an iteration moves
-the vertices by less than \f$ \theta_{mov} \f$ on average (step 10).
+It stops after \f$ k_{max} \f$ iterations, or earlier (step 10) when the
+vertices move by less than \f$ \theta_{mov} \f$ on average over a cycle of
+the schedule, or when that average no longer decreases (`minimal_move_decrease`).
 
 Only vertices of `faces` move; those also on a face out of `faces` (the
 region's border) stay in place unless `fair_region_border` is `true`.
@@ -88,7 +89,9 @@ are written.
     \cgalParamDefault{0.01}
   \cgalParamNEnd
   \cgalParamNBegin{minimal_average_move}
-    \cgalParamDescription{\f$ \theta_{mov} \f$ in mesh units; takes precedence over `relative_minimal_average_move`}
+    \cgalParamDescription{\f$ \theta_{mov} \f$ in mesh units: step 10 stops when the average vertex move
+      per iteration over the last cycle of the schedule is smaller; takes precedence over
+      `relative_minimal_average_move`}
     \cgalParamType{double}
     \cgalParamDefault{`relative_minimal_average_move` times \f$ E_{avg} \f$}
   \cgalParamNEnd
@@ -96,6 +99,15 @@ are written.
     \cgalParamDescription{\f$ \theta_{mov} \f$ relative to the mean edge length \f$ E_{avg} \f$ of the input}
     \cgalParamType{double}
     \cgalParamDefault{1e-5}
+  \cgalParamNEnd
+  \cgalParamNBegin{minimal_move_decrease}
+    \cgalParamDescription{a fraction \f$ r \in [0, 1) \f$: the fairing stops, converged, once the average vertex
+      move per iteration over a cycle of the schedule fell by less than \f$ r \f$ of itself over the last 10
+      cycles; 0 disables this rule. The moves never vanish (the diffusion keeps smoothing, slowly), so
+      \f$ \theta_{mov} \f$ alone ends a long run only if it is chosen for the mesh; this rule ends every run
+      once its moves have settled}
+    \cgalParamType{double}
+    \cgalParamDefault{`default_minimal_move_decrease` (0.1)}
   \cgalParamNEnd
   \cgalParamNBegin{fairing_schedule}
     \cgalParamDescription{how many curvature iterations, then how many irregularity iterations, a cycle runs}

@@ -31,10 +31,12 @@ inline auto paper()
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Noisy input at the paper's iteration counts:
-/// \f$ \lambda = 0.3 \f$, \f$ \lambda_u = 0.1 \f$.
+/// \f$ \lambda = 0.3 \f$, \f$ \lambda_u = 0.1 \f$. Its larger rates
+/// converge faster, so a long run stops once the moves fell by less than
+/// 20 % over 10 cycles (`minimal_move_decrease(0.2)`).
 inline auto noise()
 {
-  return parameters::curvature_diffusion_rate(0.3).irregularity_diffusion_rate(0.1);
+  return parameters::curvature_diffusion_rate(0.3).irregularity_diffusion_rate(0.1).minimal_move_decrease(0.2);
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/Stopping_rule.h>
 #include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -32,7 +34,8 @@ struct Engine_settings
   std::size_t k_max = 0;
   double lambda = 0.1;    // curvature diffusion rate, eq. (1), (8)
   double lambda_u = 0.01; // irregularity diffusion rate, eq. (7), (13)
-  double theta_mov = 0.;  // minimal average move, mesh units
+  double theta_mov = 0.;  // minimal average move, engine units
+  double move_decrease = 0.1;  // minimal decrease of the average move over the convergence window
   Fairing_schedule schedule;
   bool prevent_flips = true;
   bool preserve_curve_area = true;
@@ -94,6 +97,7 @@ public:
     }
     const std::size_t cycle = settings_.schedule.curvature_iterations
                             + settings_.schedule.irregularity_iterations;
+    Stopping_rule stop(cycle, settings_.theta_mov, settings_.move_decrease);
     for(std::size_t k = 1; k <= settings_.k_max; ++k)
     {
       Iteration_report report;
@@ -125,9 +129,11 @@ public:
       stats.number_of_reverted_moves += t.reverted;
       stats.number_of_shortened_moves += t.shortened;
       visitor_.after_iteration(report);
-      if(average_move < settings_.theta_mov)  // step 10
+      const std::optional<Stop_reason> reason = stop.after_iteration(average_move);  // step 10
+      stats.last_cycle_average_move = stop.last_cycle_average_move() * scale;
+      if(reason)
       {
-        stats.stop_reason = Stop_reason::MINIMAL_AVERAGE_MOVE;
+        stats.stop_reason = *reason;
         break;
       }
     }

@@ -35,6 +35,11 @@ constexpr double default_irregularity_diffusion_rate = 0.01;
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Default \f$ \theta_{mov} \f$ relative to \f$ E_{avg} \f$ (the paper sets no value).
 constexpr double default_relative_minimal_average_move = 1e-5;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default `minimal_move_decrease`: a run stops once the average move per
+/// iteration fell by less than 10 % over 10 cycles of the schedule, which
+/// ended every measured run near the iteration count with the smallest error.
+constexpr double default_minimal_move_decrease = 0.1;
 
 namespace internal {
 
@@ -46,6 +51,8 @@ inline void check_settings(const Engine_settings& s)
     throw_precondition("0 < irregularity_diffusion_rate < 1", "lambda_u must lie in (0, 1), eq. (7)");
   if(!(s.theta_mov >= 0.) || !std::isfinite(s.theta_mov))
     throw_precondition("minimal_average_move >= 0", "theta_mov must be finite and non-negative");
+  if(!(s.move_decrease >= 0. && s.move_decrease < 1.))
+    throw_precondition("0 <= minimal_move_decrease < 1", "the minimal decrease of the moves must lie in [0, 1)");
   if(s.schedule.curvature_iterations + s.schedule.irregularity_iterations == 0)
     throw_precondition("schedule not empty", "the schedule must run at least one iteration a cycle");
 }
@@ -76,6 +83,8 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   s.theta_mov = relative_theta * mean_edge_length;
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fairing_np::minimal_average_move_t>::value)
     s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.) / scale;
+  s.move_decrease = choose_parameter(get_parameter(np, fairing_np::minimal_move_decrease),
+                                     default_minimal_move_decrease);
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
   s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
   s.preserve_curve_area = choose_parameter(get_parameter(np, fairing_np::preserve_curve_area), true);

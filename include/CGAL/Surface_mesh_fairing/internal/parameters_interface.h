@@ -15,3 +15,4 @@ CGAL_SMF_add_named_parameter(curvature_traits_t, curvature_traits, curvature_tra
 CGAL_SMF_add_named_parameter(irregularity_traits_t, irregularity_traits, irregularity_traits)
 CGAL_SMF_add_named_parameter(fair_region_border_t, fair_region_border, fair_region_border)
 CGAL_SMF_add_named_parameter(preserve_curve_area_t, preserve_curve_area, preserve_curve_area)
+CGAL_SMF_add_named_parameter(minimal_move_decrease_t, minimal_move_decrease, minimal_move_decrease)
