@@ -3,7 +3,7 @@
 //
 // Fairs a noisy Moebius strip, a non-orientable surface that no halfedge
 // data structure holds, given as a triangle soup, and writes the result.
-// Usage: fair_triangle_soup_example [OUTPUT [ITERATIONS]]
+// Usage: fair_triangle_soup_example [OUTPUT]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh_fairing/fair_triangle_soup.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -54,7 +54,7 @@ void noisy_moebius_strip(std::size_t around, std::size_t across, double sigma,
 int main(int argc, char* argv[])
 {
   const std::string output = argc > 1 ? argv[1] : "faired_moebius.off";
-  const unsigned int iterations = argc > 2 ? unsigned(std::stoul(argv[2])) : 40u;
+  const unsigned int iterations = 40;
 
   std::vector<Point> points;
   std::vector<Triangle> triangles;

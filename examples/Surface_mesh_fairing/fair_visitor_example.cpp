@@ -4,7 +4,7 @@
 // Follows the iterations of fair_mesh() with a visitor: prints, per
 // iteration, the criterion diffused, H_avg and U_avg at its start and the
 // average move (the curves of the paper's Fig. 5).
-// Usage: fair_visitor_example [INPUT [ITERATIONS]]
+// Usage: fair_visitor_example [INPUT]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
@@ -32,7 +32,7 @@ struct Logger : SMF::Fairing_visitor_base
 int main(int argc, char* argv[])
 {
   const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/bunny00.off");
-  const unsigned int iterations = argc > 2 ? unsigned(std::stoul(argv[2])) : 20u;
+  const unsigned int iterations = 20;
 
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(input, mesh) || !CGAL::is_triangle_mesh(mesh))
