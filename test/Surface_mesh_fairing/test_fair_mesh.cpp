@@ -76,15 +76,7 @@ void data_structures_and_kernels_agree()
   typedef CGAL::Simple_cartesian<double> SC;
   const Mesh noisy = noisy_sphere(5);
   std::vector<Point> pts = positions(noisy);
-  std::vector<Triangle> tris;
-  for(auto f : faces(noisy))
-  {
-    Triangle t;
-    std::size_t k = 0;
-    for(auto v : vertices_around_face(halfedge(f, noisy), noisy))
-      t[k++] = std::size_t(v);
-    tris.push_back(t);
-  }
+  const std::vector<Triangle> tris = triangles_of(noisy);
   Mesh sm = make_mesh<Mesh>(pts, tris);
   auto poly = make_mesh<CGAL::Polyhedron_3<K> >(pts, tris);
   std::vector<SC::Point_3> sc_pts;

@@ -275,15 +275,7 @@ void soup_features_agree()
   const Edge_flags sharp = sharp_edges(m);
   add_noise(m, 0.1 * mean_edge_length(m), 17);
   std::vector<Point> points = positions(m);
-  std::vector<Triangle> triangles;
-  for(auto f : faces(m))
-  {
-    Triangle t;
-    std::size_t k = 0;
-    for(auto v : vertices_around_face(halfedge(f, m), m))
-      t[k++] = std::size_t(v);
-    triangles.push_back(t);
-  }
+  const std::vector<Triangle> triangles = triangles_of(m);
   std::map<std::pair<std::size_t, std::size_t>, bool> soup_sharp;
   for(auto e : edges(m))
     if(sharp[e])

@@ -63,16 +63,11 @@ Mesh sphere_with_holes()
     if(cap)
       removed.insert(f);
   }
+  const std::vector<Triangle> all = triangles_of(s);  // in the order of faces(s)
   std::vector<Triangle> t;
   for(auto f : faces(s))
     if(!removed.count(f))
-    {
-      Triangle tri;
-      std::size_t k = 0;
-      for(auto v : vertices_around_face(halfedge(f, s), s))
-        tri[k++] = std::size_t(v);
-      t.push_back(tri);
-    }
+      t.push_back(all[std::size_t(f)]);
   Mesh m = make_mesh(positions(s), t);
   add_noise(m, 0.2 * mean_edge_length(m), 31);
   return m;

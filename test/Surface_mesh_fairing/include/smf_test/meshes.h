@@ -334,6 +334,21 @@ double mean_edge_length(const TM& tm)
   return sum / double(num_edges(tm));
 }
 
+/// The triangles of a Surface_mesh as index triples, for a soup of its points.
+inline std::vector<Triangle> triangles_of(const Mesh& m)
+{
+  std::vector<Triangle> triangles;
+  for(auto f : faces(m))
+  {
+    Triangle t;
+    std::size_t k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      t[k++] = std::size_t(v);
+    triangles.push_back(t);
+  }
+  return triangles;
+}
+
 template <typename TM>
 std::vector<Point> positions(const TM& tm)
 {
