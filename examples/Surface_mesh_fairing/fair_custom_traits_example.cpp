@@ -4,7 +4,7 @@
 // Plugs curvature traits of one's own into fair_mesh(): the default traits,
 // with each move of an inner vertex limited to a fraction of its distance to
 // the point of the move line where its curvature is 0.
-// Usage: fair_custom_traits_example [INPUT [MAX_RATIO]]
+// Usage: fair_custom_traits_example [INPUT]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
@@ -51,7 +51,7 @@ int main(int argc, char* argv[])
 
   /// [use_traits]
   Clamped_curvature_traits traits;
-  traits.max_ratio = argc > 2 ? std::stod(argv[2]) : 0.25;
+  traits.max_ratio = 0.25;
   const SMF::Fairing_statistics stats = SMF::fair_mesh(mesh, SMF::parameters::curvature_traits(traits));
   /// [use_traits]
 
