@@ -5,8 +5,10 @@
 // smf_bench/metrics.h, also the fairing_metrics CLI) on cases whose values
 // are known: a mesh against itself, a scaled copy, and a fold made by moving
 // one vertex of a flat patch, with the flipped faces counted independently
-// by CGAL's 2D orientation predicate.
+// by CGAL's 2D orientation predicate; and the per-loop metrics
+// (smf_bench/loops.h) on an annulus whose inner loop is scaled or collapsed.
 #include <smf_test/meshes.h>
+#include <smf_bench/loops.h>
 #include <smf_bench/metrics.h>
 
 #include <CGAL/Kernel/global_functions_2.h>
@@ -94,9 +96,70 @@ void a_fold()
   SMF_CHECK(back.flipped_faces == expected && back.flipped_creased_faces == expected && back.new_folds == 0);
 }
 
+// A flat annulus: a regular n-gon of radius 1 inside one of radius 2,
+// vertices 0..n-1 inside, n..2n-1 outside, two triangles per sector.
+Q::Flat_mesh annulus(std::size_t n)
+{
+  Q::Flat_mesh m;
+  for(double r : {1., 2.})
+    for(std::size_t k = 0; k < n; ++k)
+      m.p.emplace_back(r * std::cos(2 * Q::pi * k / n), r * std::sin(2 * Q::pi * k / n), 0.);
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t l = (k + 1) % n;
+    m.f.push_back({k, n + k, n + l});
+    m.f.push_back({k, n + l, l});
+  }
+  m.build();
+  return m;
+}
+
+// The inner n-gon scaled by s about its centre: area ratio s^2, radius ratio
+// s; the outer loop, unchanged, 1 and 1; no degenerate triangle.
+void loops_of_a_scaled_hole()
+{
+  const std::size_t n = 9;
+  const double s = 0.7;
+  const Q::Flat_mesh m = annulus(n);
+  std::vector<Point> q = m.p;
+  for(std::size_t k = 0; k < n; ++k) q[k] = CGAL::ORIGIN + s * (q[k] - CGAL::ORIGIN);
+  const std::vector<Q::Loop> loops = Q::boundary_loops(m);
+  SMF_CHECK(loops.size() == 2 && loops[0].size() == n && loops[1].size() == n);
+  SMF_CHECK_NEAR(Q::enclosed_area(m.p, loops[0]), 0.5 * n * std::sin(2 * Q::pi / n) * (loops[0][0] < n ? 1. : 4.),
+                 1e-12);
+  const Q::Loops_quality r = Q::loop_quality(m, Q::with_positions(m, q));
+  SMF_CHECK(r.loops.size() == 2 && r.degenerate_created == 0);
+  for(std::size_t i = 0; i < 2; ++i)
+  {
+    const bool inner = loops[i][0] < n;
+    std::cout << "  loop " << i << (inner ? " (inner)" : " (outer)") << ": area ratio " << r.loops[i].area_ratio
+              << ", radius ratio " << r.loops[i].radius_ratio << std::endl;
+    SMF_CHECK(r.loops[i].vertices == n && r.loops[i].degenerate_created == 0);
+    SMF_CHECK_NEAR(r.loops[i].area_ratio, inner ? s * s : 1., 1e-12);
+    SMF_CHECK_NEAR(r.loops[i].radius_ratio, inner ? s : 1., 1e-12);
+  }
+}
+
+// One inner vertex moved onto its neighbour: the one triangle with both
+// becomes degenerate (zero area), and both loops touch it.
+void a_degenerate_triangle_near_a_loop()
+{
+  const std::size_t n = 8;
+  const Q::Flat_mesh m = annulus(n);
+  std::vector<Point> q = m.p;
+  q[0] = q[1];
+  const Q::Loops_quality r = Q::loop_quality(m, Q::with_positions(m, q));
+  SMF_CHECK(r.degenerate_created == 1);
+  SMF_CHECK(r.loops.size() == 2 && r.loops[0].degenerate_created == 1 && r.loops[1].degenerate_created == 1);
+  // against itself, nothing is created
+  SMF_CHECK(Q::loop_quality(Q::with_positions(m, q), Q::with_positions(m, q)).degenerate_created == 0);
+}
+
 int main()
 {
   return run_tests({{"a mesh against itself", a_mesh_against_itself},
                     {"a scaled copy", a_scaled_copy},
-                    {"a fold, and the fold as the reference", a_fold}});
+                    {"a fold, and the fold as the reference", a_fold},
+                    {"loops of a scaled hole", loops_of_a_scaled_hole},
+                    {"a degenerate triangle near a loop", a_degenerate_triangle_near_a_loop}});
 }
