@@ -11,11 +11,17 @@
 //                        mean edge length)
 // The perimeter is not a size measure here: fairing also removes the zig-zag
 // of a clean boundary. Independent of the fairing package.
+//
+// Where two loops touch (a vertex with four border edges, 51 of them on the
+// range scan bun000) the split into loops is not given by the faces alone:
+// border_cycles() takes the one of a halfedge graph, which is the one
+// fair_mesh() fairs; boundary_loops() of a Flat_mesh picks one.
 #ifndef SMF_BENCH_LOOPS_H
 #define SMF_BENCH_LOOPS_H
 
 #include <smf_bench/flat_mesh.h>
 
+#include <array>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -57,6 +63,30 @@ inline std::vector<Loop> boundary_loops(const Flat_mesh& m)
     if(v != start) throw std::runtime_error("boundary_loops(): a border that does not close");
     loops.push_back(std::move(loop));
   }
+  return loops;
+}
+
+/// The border cycles of a halfedge graph, vertices numbered in the order of
+/// `vertices(tm)` (as flatten() does).
+template <typename TriangleMesh>
+std::vector<Loop> border_cycles(const TriangleMesh& tm)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(tm)) id.emplace(v, id.size());
+  std::set<halfedge_descriptor> seen;
+  std::vector<Loop> loops;
+  for(halfedge_descriptor h : halfedges(tm))
+    if(is_border(h, tm) && seen.insert(h).second)
+    {
+      Loop loop;
+      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
+      {
+        seen.insert(g);
+        loop.push_back(id.at(target(g, tm)));
+      }
+      loops.push_back(std::move(loop));
+    }
   return loops;
 }
 
@@ -108,10 +138,14 @@ struct Loops_quality
 {
   std::vector<Loop_quality> loops;
   std::size_t degenerate_created = 0;  // each face once, over all loops
+  /// Of each of those faces: minimum angle (degrees) and area / E^2, in the input and faired.
+  std::vector<std::array<double, 4> > created;
 };
 
-/// Every boundary loop of `input`, compared with the same vertices in `faired`.
-inline Loops_quality loop_quality(const Flat_mesh& input, const Flat_mesh& faired)
+/// The loops of `input` (its boundary loops, or border_cycles() of the mesh it
+/// was flattened from), compared with the same vertices in `faired`.
+inline Loops_quality loop_quality(const Flat_mesh& input, const Flat_mesh& faired,
+                                  const std::vector<Loop>& loops)
 {
   if(input.p.size() != faired.p.size() || input.f != faired.f)
     throw std::runtime_error("loop_quality(): the meshes do not have the same connectivity");
@@ -123,7 +157,7 @@ inline Loops_quality loop_quality(const Flat_mesh& input, const Flat_mesh& faire
 
   Loops_quality r;
   std::set<std::size_t> created;
-  for(const Loop& loop : boundary_loops(input))
+  for(const Loop& loop : loops)
   {
     Loop_quality q;
     q.vertices = loop.size();
@@ -138,7 +172,15 @@ inline Loops_quality loop_quality(const Flat_mesh& input, const Flat_mesh& faire
     r.loops.push_back(q);
   }
   r.degenerate_created = created.size();
+  const std::vector<double> angle_before = minimum_angles(input), angle_after = minimum_angles(faired);
+  for(std::size_t fi : created)
+    r.created.push_back({angle_before[fi], input.face_area(fi) / (E * E), angle_after[fi], faired.face_area(fi) / (E * E)});
   return r;
+}
+
+inline Loops_quality loop_quality(const Flat_mesh& input, const Flat_mesh& faired)
+{
+  return loop_quality(input, faired, boundary_loops(input));
 }
 
 } // namespace smf_bench
