@@ -11,7 +11,8 @@
 // each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise()
 // (lambda = 0.3, lambda_u = 0.1), at the counts of `fair_grid` (one run each);
 // Taubin over its counts and bilateral normal filtering over its grid
-// (sigma_s, normal and vertex iterations). Writes a JSON record per result;
+// (sigma_s, normal and vertex iterations), and also in repeated passes
+// (smf_bench/bilateral.h). Writes a JSON record per result;
 // loops_features_tables.py picks each method's best setting (smallest mean
 // normal error) for results/features.md.
 //
@@ -41,6 +42,7 @@ const std::vector<unsigned int> taubin_grid = {1, 2, 5, 10, 20, 50, 100, 200};
 const std::vector<double> bilateral_sigma_s = {0.2, 0.35, 0.5};
 const std::vector<unsigned int> bilateral_normal_iterations = {5, 10, 20};
 const std::vector<unsigned int> bilateral_vertex_iterations = {10, 20};
+const std::vector<unsigned int> bilateral_passes = {10, 20, 40, 80};
 constexpr double clean_angle = 60., detected_angle = 40.;
 constexpr unsigned int prefair_iterations = 5;
 
@@ -134,6 +136,16 @@ struct Cad_run
           best = std::min(best, add("peer", p.name, "", p.setting, k, b).metrics.normal_error_deg);
         }
       }
+    for(double sigma_s : bilateral_sigma_s)
+    {
+      const Peer p = iterated_bilateral_peer(sigma_s);
+      for(unsigned int k : bilateral_passes)
+      {
+        Mesh b = noisy;
+        p.apply(b, k);
+        best = std::min(best, add("peer", p.name, "", p.setting, k, b).metrics.normal_error_deg);
+      }
+    }
     std::cout << "  bilateral: best normal error " << best << " deg" << std::endl;
   }
 

@@ -12,6 +12,11 @@
 //  2. Vertices, `vertex_iterations` times (their Eq. 9, Sun et al. 2007):
 //       x_i += 1/|F_i| sum_{f in F_i} n_f (n_f . (c_f - x_i)),
 //     c_f from the current positions, n_f the filtered normals.
+// That is one pass, the scheme as published. With `passes` > 1 the two steps
+// are repeated, the normals taken from the mesh of the previous pass: on
+// fandisk with noise 0.3 E a single pass keeps much of the noise (the noisy
+// normals differ from their neighbours by more than sigma_s, so they are kept
+// like features), repeated passes of one normal iteration do better.
 // Border vertices stay, as with every peer of smf_bench/peers.h.
 #ifndef SMF_BENCH_BILATERAL_H
 #define SMF_BENCH_BILATERAL_H
@@ -33,6 +38,7 @@ struct Bilateral_settings
   double sigma_s = 0.35;
   unsigned int normal_iterations = 10;
   unsigned int vertex_iterations = 20;
+  unsigned int passes = 1;
 };
 
 namespace bilateral {
@@ -144,7 +150,8 @@ inline void fit_vertices(Mesh& m, const std::vector<Vector>& n, unsigned int ite
 inline void bilateral_normal_filtering(smf_test::Mesh& m, const Bilateral_settings& s)
 {
   const auto N = bilateral::vertex_neighbours(m);
-  bilateral::fit_vertices(m, bilateral::filtered_normals(m, N, s), s.vertex_iterations);
+  for(unsigned int pass = 0; pass < s.passes; ++pass)
+    bilateral::fit_vertices(m, bilateral::filtered_normals(m, N, s), s.vertex_iterations);
 }
 
 /// The peer at one sigma_s and vertex iteration count; its count is the
@@ -156,6 +163,20 @@ inline Peer bilateral_peer(double sigma_s, unsigned int vertex_iterations)
   Peer p{"bilateral", "bilateral normal filtering", setting.str(),
          [sigma_s, vertex_iterations](smf_test::Mesh& m, unsigned int n) {
            bilateral_normal_filtering(m, Bilateral_settings{sigma_s, n, vertex_iterations});
+         }};
+  p.restart = true;
+  return p;
+}
+
+/// Repeated passes of one normal iteration and 10 vertex iterations; its count
+/// is the number of passes (a fresh run on the input for each).
+inline Peer iterated_bilateral_peer(double sigma_s)
+{
+  std::ostringstream setting;
+  setting << "sigma_s=" << sigma_s << ", passes of 1 normal and 10 vertex iterations, border fixed";
+  Peer p{"bilateral_passes", "bilateral normal filtering, repeated passes", setting.str(),
+         [sigma_s](smf_test::Mesh& m, unsigned int n) {
+           bilateral_normal_filtering(m, Bilateral_settings{sigma_s, 1, 10, n});
          }};
   p.restart = true;
   return p;
