@@ -161,6 +161,11 @@ def features_md(d, provenance):
                             f"{da:.4f} E ({100 * (da / dp - 1):+.0f} %)", f"≤ {1.25 * dp:.4f} E (1.25 × {dp:.4f})",
                             "met" if da <= 1.25 * dp else "MISSED"])
     text += "\n## Targets\n\n" + md_table(["mesh", "target", "value", "threshold", "result"], targets)
+    text += ("\nThe targets are relative to this implementation of the peer at its best over the grid. At σ = 0.3 E "
+             "the published single pass keeps much of the noise (the noisy normals differ from their neighbours by "
+             "more than σ_s, so they are kept as features); repeated passes do better, and their best is often at "
+             "the grid's largest count. Neither reaches the ≈ 3° that issue 10 quotes for feature-preserving "
+             "denoisers; on the same fandisk with σ = 0.1 E one pass reaches about 1.5°.\n")
     return text
 
 
