@@ -11,8 +11,13 @@
 //   saddle_*.ply    the saddle z = x^2 - y^2 with noise sigma = 2 E_avg (seed 1),
 //                   and after 150 iterations, with the defaults and the noise
 //                   preset; saddle_history.dat, the paper's Fig. 5, for the defaults
+//   fandisk_*.ply   CGAL's fandisk with noise sigma = 0.3 E_avg (seed 3, as the
+//                   features driver of the quality benchmark), faired by
+//                   presets::noise() without features, with the edges detected on
+//                   a pre-faired copy, and with the clean model's sharp edges
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
+#include <smf_bench/evaluation.h>
 #include <smf_bench/peers.h>
 #include <smf_test/meshes.h>
 
@@ -20,6 +25,7 @@
 #include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/IO/Color.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -226,6 +232,47 @@ void saddle()
             << after.U_avg << " after 150 iterations\n";
 }
 
+// The sharp edges of `source` as the property "e:sharp" of `m`, a copy of it.
+Mesh::Property_map<Mesh::Edge_index, bool> sharp_edges(const Mesh& source, Mesh& m, double angle)
+{
+  Mesh copy = source;
+  auto found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, angle, found);
+  auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  for(Mesh::Edge_index e : edges(m))
+    sharp[e] = found[e];
+  return sharp;
+}
+
+// The settings of results/features.md at their best counts there.
+void fandisk()
+{
+  Mesh clean;
+  if(!CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean))
+  {
+    std::cerr << "cannot read CGAL's fandisk.off\n";
+    std::exit(EXIT_FAILURE);
+  }
+  const Mesh noisy = noisy_copy(clean, 0.3, 3);
+  const smf_bench::Evaluator eval(clean);
+  const auto with_features = [&noisy](const Mesh& source, double angle, unsigned int k) {
+    return processed(noisy, [&](Mesh& m) {
+      SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(k).edge_is_constrained_map(sharp_edges(source, m, angle)));
+    });
+  };
+  const Mesh none = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(50)); });
+  const Mesh prefaired = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(5)); });
+  const Mesh detected = with_features(prefaired, 40., 100), known = with_features(clean, 60., 100);
+  write_view("fandisk", clean, Vector(-1, 1.2, 1.6), Vector(0, 0, 1));
+  write_ply(noisy, "fandisk_0_noisy");
+  write_ply(none, "fandisk_1_no_features_50");
+  write_ply(detected, "fandisk_2_detected_features_100");
+  write_ply(known, "fandisk_3_clean_features_100");
+  std::cout << "fandisk: mean normal error (deg) noisy " << eval(noisy).normal_error_deg << ", no features "
+            << eval(none).normal_error_deg << ", detected features " << eval(detected).normal_error_deg
+            << ", clean model's features " << eval(known).normal_error_deg << "\n";
+}
+
 int main(int argc, char* argv[])
 {
   if(argc != 3)
@@ -237,5 +284,6 @@ int main(int argc, char* argv[])
   bunny();
   open_scan(argv[2]);
   saddle();
+  fandisk();
   return EXIT_SUCCESS;
 }

@@ -90,6 +90,12 @@ gnuplot -e "set terminal pngcairo size 1000,330 font 'DejaVu Sans,11' noenhanced
 montage "$work/saddle_renders.png" "$work/saddle_plot.png" -tile 1x -geometry +0+0 -colorspace Gray -depth 8 \
   "$fig/saddle_criteria.png"
 
+# Fig. 5: feature curves on a noisy fandisk (results/features.md of the quality benchmark).
+figure "$fig/fandisk_features.png" 2 Gray "$(cat "$work/fandisk_view.txt")" \
+  fandisk_0_noisy "noisy, sigma = 0.3 E" fandisk_1_no_features_50 "presets::noise(), no features, 50 it." \
+  fandisk_2_detected_features_100 "features detected on a pre-faired copy, 100 it." \
+  fandisk_3_clean_features_100 "the clean model's sharp edges, 100 it."
+
 # Fig. 4: the Moebius strip of the soup example.
 figure "$fig/moebius.png" 2 Gray "--up=+Z --camera-elevation-angle=35 --camera-azimuth-angle=30" \
   moebius_0_noisy "noisy Moebius strip (a soup)" moebius_1_fair_mesh_40 "fair_triangle_soup, 40 iterations"
