@@ -17,7 +17,9 @@
 // normal error) for results/features.md.
 //
 // usage: features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME]
-//   --meshes: writes the noisy fandisk and its results there (for the manual's figure).
+//   --meshes: writes each noisy mesh and the best result of each fair_mesh
+//   configuration there (PLY, listed in renders.txt; the manual's figure is
+//   made by figures/manual_figures.cpp).
 #include <smf_bench/args.h>
 #include <smf_bench/bilateral.h>
 #include <smf_bench/evaluation.h>
@@ -113,6 +115,19 @@ struct Cad_run
     save_for_render(meshes, out[best_i], name + "_" + (f.name.empty() ? "none" : f.name.substr(2)) + "_" + config);
   }
 
+  // A peer run afresh on the noisy input at each count; its smallest normal error.
+  double fresh_runs(const Peer& p, const std::vector<unsigned int>& counts)
+  {
+    double best = HUGE_VAL;
+    for(unsigned int k : counts)
+    {
+      Mesh m = noisy;
+      p.apply(m, k);
+      best = std::min(best, add("peer", p.name, "", p.setting, k, m).metrics.normal_error_deg);
+    }
+    return best;
+  }
+
   void peers()
   {
     Mesh m = noisy;
@@ -126,25 +141,10 @@ struct Cad_run
     }
     double best = HUGE_VAL;
     for(double sigma_s : bilateral_sigma_s)
-      for(unsigned int vertex_iterations : bilateral_vertex_iterations)
-      {
-        const Peer p = bilateral_peer(sigma_s, vertex_iterations);
-        for(unsigned int k : bilateral_normal_iterations)
-        {
-          Mesh b = noisy;
-          p.apply(b, k);
-          best = std::min(best, add("peer", p.name, "", p.setting, k, b).metrics.normal_error_deg);
-        }
-      }
-    for(double sigma_s : bilateral_sigma_s)
     {
-      const Peer p = iterated_bilateral_peer(sigma_s);
-      for(unsigned int k : bilateral_passes)
-      {
-        Mesh b = noisy;
-        p.apply(b, k);
-        best = std::min(best, add("peer", p.name, "", p.setting, k, b).metrics.normal_error_deg);
-      }
+      for(unsigned int vertex_iterations : bilateral_vertex_iterations)
+        best = std::min(best, fresh_runs(bilateral_peer(sigma_s, vertex_iterations), bilateral_normal_iterations));
+      best = std::min(best, fresh_runs(iterated_bilateral_peer(sigma_s), bilateral_passes));
     }
     std::cout << "  bilateral: best normal error " << best << " deg" << std::endl;
   }
