@@ -1,0 +1,153 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Issue 12: candidates for a more accurate fairing, each at its best (oracle)
+// iteration count over a grid, with the peers Taubin and OpenMesh Jacobi C1 in
+// the same run. Writes one JSON record per evaluated mesh; accuracy_tables.py
+// builds results/accuracy.md.
+//
+// usage: accuracy --set NAME --out FILE.json [--data DIR] [--only ID,ID,...]
+#include <smf_bench/evaluation.h>
+#include <smf_bench/fair_configs.h>
+#include <smf_bench/peers.h>
+#include <smf_bench/records.h>
+#include <smf_bench/set_driver.h>
+
+#include <CGAL/Surface_mesh_fairing/Cotangent_curvature_traits.h>
+
+#include <iostream>
+#include <sstream>
+
+using namespace smf_bench;
+
+namespace {
+
+const std::vector<unsigned int> fair_grid = {5, 10, 20, 50, 100, 200};
+const std::vector<unsigned int> peer_grid = {1, 2, 5, 10, 20, 50, 100, 200};
+
+Fair_config rates(const std::string& id, double lambda, double lambda_u, SMF::Fairing_schedule s = {1, 1})
+{
+  return make_config(id, id, id, setting_label(lambda, lambda_u, &s),
+                     SMF::parameters::curvature_diffusion_rate(lambda).irregularity_diffusion_rate(lambda_u)
+                         .fairing_schedule(s));
+}
+
+Fair_config cotangent(const std::string& id, double lambda, double lambda_u, bool normal_moves,
+                      SMF::Fairing_schedule s = {1, 1})
+{
+  return make_config(id, id, id,
+                     setting_label(lambda, lambda_u, &s, std::string("Cotangent_curvature_traits") +
+                                                             (normal_moves ? "(normal moves)" : "")),
+                     SMF::parameters::curvature_diffusion_rate(lambda).irregularity_diffusion_rate(lambda_u)
+                         .fairing_schedule(s)
+                         .curvature_traits(SMF::Cotangent_curvature_traits(normal_moves)));
+}
+
+// The candidates, in the order of the table.
+std::vector<Fair_config> candidates()
+{
+  std::vector<Fair_config> c = {package_defaults(), noise_option()};
+  for(double l : {0.3, 0.5})
+    for(double lu : {0.01, 0.1})
+    {
+      std::ostringstream id;
+      id << "rates λ=" << l << " λu=" << lu;
+      c.push_back(rates(id.str(), l, lu));
+    }
+  c.push_back(rates("schedule {2,1} λ=0.3 λu=0.1", 0.3, 0.1, {2, 1}));
+  c.push_back(rates("schedule {1,2} λ=0.3 λu=0.1", 0.3, 0.1, {1, 2}));
+  for(double l : {0.1, 0.3, 0.5})
+    for(bool n : {false, true})
+    {
+      std::ostringstream id;
+      id << "cotangent" << (n ? " normal" : "") << " λ=" << l << " λu=0.1";
+      c.push_back(cotangent(id.str(), l, 0.1, n));
+    }
+  return c;
+}
+
+bool selected(const std::string& only, const std::string& id)
+{
+  if(only.empty()) return true;
+  std::stringstream ss(only);
+  for(std::string s; std::getline(ss, s, ',');)
+    if(id.find(s) != std::string::npos) return true;
+  return false;
+}
+
+struct Study
+{
+  const Input_set& set;
+  const Evaluator eval;
+  std::vector<Record> records;
+
+  explicit Study(const Input_set& s) : set(s), eval(s.mesh) {}
+
+  Record& add(const std::string& kind, const std::string& method, unsigned int k, double seconds, const Mesh& m)
+  {
+    records.push_back({kind, method, "", "", k, seconds, eval(m), Json()});
+    return records.back();
+  }
+
+  void candidate(const Fair_config& c, const Mesh& noisy)
+  {
+    double best = HUGE_VAL;
+    unsigned int best_k = 0;
+    for(unsigned int k : fair_grid)
+    {
+      const Fair_run r = c.run(noisy, k);
+      Record& rec = add("fair", c.method, k, r.seconds, r.mesh);
+      rec.config = c.id;
+      rec.setting = c.setting;
+      rec.extra.set("stats", to_json(r.stats));
+      if(rec.metrics.mean_distance < best) best = rec.metrics.mean_distance, best_k = k;
+    }
+    std::cout << "  " << c.method << ": best d/E " << best << " at " << best_k << std::endl;
+  }
+
+  void peer(const Peer& p, const Mesh& noisy)
+  {
+    Mesh m = noisy;
+    unsigned int done = 0;
+    double elapsed = 0., best = HUGE_VAL;
+    for(unsigned int n : peer_grid)
+    {
+      const Clock::time_point t0 = Clock::now();
+      p.apply(m, n - done);
+      elapsed += seconds_since(t0);
+      done = n;
+      Record& rec = add("peer", p.name, n, elapsed, m);
+      rec.setting = p.setting;
+      best = std::min(best, rec.metrics.mean_distance);
+    }
+    std::cout << "  " << p.name << ": best d/E " << best << std::endl;
+  }
+
+  void run(const std::string& only)
+  {
+    const Mesh noisy = set.noisy();
+    add("reference", "reference (clean)", 0, 0., set.mesh);
+    add("input", "noisy input", 0, 0., noisy);
+    peer(taubin_peer(0.5, -0.53), noisy);
+#ifdef SMF_BENCH_WITH_OPENMESH
+    peer(openmesh_peer(true), noisy);
+#endif
+    for(const Fair_config& c : candidates())
+      if(selected(only, c.id)) candidate(c, noisy);
+  }
+};
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Set_driver d(argc, argv, "accuracy", "[--only ID,...]");
+  const std::string only = d.args.get("--only", "");
+  if(!d.start()) return EXIT_SUCCESS;
+  if(d.set.raw()) d.args.fail(2, d.name + " is a raw scan: the study needs a clean reference");
+  Study s(d.set);
+  s.run(only);
+  d.json.set("records", to_json(s.records));
+  d.write();
+  return EXIT_SUCCESS;
+}
