@@ -13,7 +13,7 @@
 #include <smf_bench/records.h>
 #include <smf_bench/set_driver.h>
 
-#include <CGAL/Surface_mesh_fairing/Cotangent_curvature_traits.h>
+#include <CGAL/Surface_mesh_fairing/Laplacian_curvature_traits.h>
 
 #include <iostream>
 #include <sstream>
@@ -25,44 +25,55 @@ namespace {
 const std::vector<unsigned int> fair_grid = {5, 10, 20, 50, 100, 200};
 const std::vector<unsigned int> peer_grid = {1, 2, 5, 10, 20, 50, 100, 200};
 
-Fair_config rates(const std::string& id, double lambda, double lambda_u, SMF::Fairing_schedule s = {1, 1})
+// A candidate: the rates, the schedule, the curvature model and the flip safety.
+struct Candidate
 {
-  return make_config(id, id, id, setting_label(lambda, lambda_u, &s),
-                     SMF::parameters::curvature_diffusion_rate(lambda).irregularity_diffusion_rate(lambda_u)
-                         .fairing_schedule(s));
-}
+  double lambda, lambda_u;
+  SMF::Fairing_schedule schedule;
+  enum Model { KOSTLIVA, COTANGENT, UNIFORM } model;
+  bool normal_moves = false;
+  bool safety = true;
 
-Fair_config cotangent(const std::string& id, double lambda, double lambda_u, bool normal_moves,
-                      SMF::Fairing_schedule s = {1, 1})
-{
-  return make_config(id, id, id,
-                     setting_label(lambda, lambda_u, &s, std::string("Cotangent_curvature_traits") +
-                                                             (normal_moves ? "(normal moves)" : "")),
-                     SMF::parameters::curvature_diffusion_rate(lambda).irregularity_diffusion_rate(lambda_u)
-                         .fairing_schedule(s)
-                         .curvature_traits(SMF::Cotangent_curvature_traits(normal_moves)));
-}
+  std::string id() const
+  {
+    std::ostringstream os;
+    os << (model == KOSTLIVA ? "Kostliva" : model == COTANGENT ? "cotangent" : "uniform")
+       << (normal_moves ? " normal" : "") << " λ=" << lambda << " λu=" << lambda_u << " {"
+       << schedule.curvature_iterations << "," << schedule.irregularity_iterations << "}"
+       << (safety ? "" : " no safety");
+    return os.str();
+  }
+
+  Fair_config config() const
+  {
+    const auto np = SMF::parameters::curvature_diffusion_rate(lambda)
+                        .irregularity_diffusion_rate(lambda_u)
+                        .fairing_schedule(schedule)
+                        .use_safety_constraints(safety);
+    const std::string name = id();
+    if(model == KOSTLIVA) return make_config(name, name, name, name, np);
+    const SMF::Laplacian_weights w =
+        model == COTANGENT ? SMF::Laplacian_weights::COTANGENT : SMF::Laplacian_weights::UNIFORM;
+    return make_config(name, name, name, name, np.curvature_traits(SMF::Laplacian_curvature_traits(w, normal_moves)));
+  }
+};
 
 // The candidates, in the order of the table.
 std::vector<Fair_config> candidates()
 {
   std::vector<Fair_config> c = {package_defaults(), noise_option()};
+  const SMF::Fairing_schedule alternate{1, 1};
   for(double l : {0.3, 0.5})
-    for(double lu : {0.01, 0.1})
-    {
-      std::ostringstream id;
-      id << "rates λ=" << l << " λu=" << lu;
-      c.push_back(rates(id.str(), l, lu));
-    }
-  c.push_back(rates("schedule {2,1} λ=0.3 λu=0.1", 0.3, 0.1, {2, 1}));
-  c.push_back(rates("schedule {1,2} λ=0.3 λu=0.1", 0.3, 0.1, {1, 2}));
-  for(double l : {0.1, 0.3, 0.5})
+    for(double lu : {0.01, 0.1}) c.push_back(Candidate{l, lu, alternate, Candidate::KOSTLIVA}.config());
+  c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::KOSTLIVA}.config());
+  c.push_back(Candidate{0.3, 0.1, {1, 2}, Candidate::KOSTLIVA}.config());
+  for(Candidate::Model m : {Candidate::COTANGENT, Candidate::UNIFORM})
     for(bool n : {false, true})
-    {
-      std::ostringstream id;
-      id << "cotangent" << (n ? " normal" : "") << " λ=" << l << " λu=0.1";
-      c.push_back(cotangent(id.str(), l, 0.1, n));
-    }
+      for(double l : {0.1, 0.3, 0.5, 0.9})
+        for(double lu : {0.01, 0.1}) c.push_back(Candidate{l, lu, alternate, m, n}.config());
+  c.push_back(Candidate{0.3, 0.1, alternate, Candidate::COTANGENT, false, false}.config());
+  c.push_back(Candidate{0.3, 0.1, {1, 0}, Candidate::COTANGENT}.config());
+  c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::COTANGENT}.config());
   return c;
 }
 

@@ -1,0 +1,184 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A second curvature model for Alg. 2: the mean-curvature normal of a
+// weighted Laplacian (cotangent, Meyer et al. 2003, or uniform) with the
+// step-4 move along its direction. Boundary loops keep the paper's eq. (4)
+// and Alg. 1 step 4.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_LAPLACIAN_CURVATURE_TRAITS_H
+#define CGAL_SURFACE_MESH_FAIRING_LAPLACIAN_CURVATURE_TRAITS_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingTraits
+/// The edge weights of `Laplacian_curvature_traits`.
+enum class Laplacian_weights
+{
+  /// \f$ w_i = \max(0, \frac12(\cot\alpha_i + \cot\beta_i)) \f$.
+  COTANGENT,
+  /// \f$ w_i = 1 \f$ (the umbrella operator).
+  UNIFORM
+};
+
+/// \ingroup PkgSurfaceMeshFairingTraits
+/// \cgalModels `FairingCurvatureTraits`
+///
+/// The mean-curvature normal of a weighted Laplacian in place of eq. (10),
+/// with the same diffusion of its magnitude (eq. (8)) and a step-4 move along
+/// its direction. Optional: the paper's `Kostliva_curvature_traits` stays the default.
+///
+/// <b>Surface.</b> With the weights \f$ w_i \f$ of the edges \f$ (x, x_i) \f$
+/// (`Laplacian_weights`; cotangent weights of an obtuse pair are clamped at 0
+/// so that the centre below stays in the ring's hull),
+/// \f$ W = \sum w_i \f$ and the weighted centre \f$ c = \sum w_i x_i / W \f$,
+/// the flow points from \f$ c \f$ to \f$ x \f$:
+/// - cotangent: the mean-curvature normal \f$ \mathbf{H} = \frac{3}{2A} \sum w_i (x - x_i) = \frac{3W}{2A}(x - c) \f$,
+///   \f$ A \f$ the area of the ring's triangles (\f$ A/3 \f$ is the vertex's barycentric area);
+/// - uniform: \f$ \mathbf{H} = 2 (x - c) / \bar{e}^2 \f$, \f$ \bar{e}^2 \f$ the mean
+///   squared length of the edges \f$ (x, x_i) \f$ (the sagitta of a regular ring).
+///
+/// Both have norm \f$ 1/r \f$ at the vertices of a fine regular tessellation of a
+/// sphere of radius \f$ r \f$ (property (2) of the paper).
+///
+/// <b>Step 4.</b> The vertex moves on the line \f$ x(t) = c + t\,(x - c) \f$.
+/// Holding the weights and the normalisation at their values at \f$ x \f$,
+/// \f$ H(t) = t H \f$, so the signed target \f$ H' \f$ is reached at
+/// \f$ t = H'/H \f$: a weighted Laplacian step of length \f$ (1 - H'/H) \f$
+/// towards \f$ c \f$. As with the paper's ascending branch, the move is
+/// admissible while the vertex stays within the height at which a pyramid
+/// over the ring has its peak curvature, \f$ |t|\,|x - c| \le \bar{a} \f$ with
+/// \f$ \bar{a} \f$ the mean distance of the ring to \f$ c \f$; beyond it the
+/// vertex is kept (`Move_status::NO_ADMISSIBLE_ROOT`). A ring of zero area or
+/// without a positive weight, and \f$ x = c \f$ with a non-zero target, are
+/// `Move_status::DEGENERATE`.
+///
+/// <b>Normal-only moves</b> (`normal_moves = true`): the flow and the line of
+/// step 4 are projected onto the unit normal \f$ n \f$ of the ring (the sum of its
+/// triangles' normals): \f$ \mathbf{H} \leftarrow (\mathbf{H} \cdot n) n \f$ and
+/// \f$ x(t) = x + (t - 1)((x - c) \cdot n) n \f$, so that the curvature step never
+/// slides the vertex along the surface and the tangential part of the
+/// Laplacian (noise, irregular valences) does not inflate the magnitudes that
+/// are diffused; tangential regularisation is left to the irregularity iterations.
+///
+/// Everything is relative to the ring (equivariant under translation,
+/// rotation and uniform scaling).
+class Laplacian_curvature_traits
+{
+public:
+  /// What Alg. 2 step 2 computes at an inner vertex and step 4 needs.
+  struct Surface_curvature
+  {
+    Vector_3d H = Vector_3d::Zero();       ///< the flow \f$ \mathbf{H} \f$
+    Vector_3d offset = Vector_3d::Zero();  ///< \f$ x - c \f$, the line of step 4 (normal part for normal moves)
+    double reach = 0.;                     ///< \f$ \bar{a} \f$
+    bool degenerate = true;                ///< whether the ring is degenerate
+
+    /// The curvature flow.
+    const Vector_3d& flow() const { return H; }
+    /// Returns `degenerate`.
+    bool is_degenerate() const { return degenerate; }
+  };
+  /// The paper's curve estimate, eq. (4).
+  typedef Kostliva_curvature_traits::Curve_curvature Curve_curvature;
+
+  /// The weights, and whether step 4 moves along the ring normal only.
+  explicit Laplacian_curvature_traits(Laplacian_weights weights = Laplacian_weights::COTANGENT,
+                                      bool normal_moves = false)
+    : weights_(weights), normal_moves_(normal_moves)
+  {}
+
+  /// The mean-curvature normal at `x` with ordered one-ring `ring`.
+  Surface_curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
+  {
+    Surface_curvature k;
+    const std::size_t n = ring.size();
+    if(n < 3)
+      return k;
+    double W = 0., area2 = 0., e2 = 0.;
+    Vector_3d weighted = Vector_3d::Zero(), normal = Vector_3d::Zero();
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Vector_3d& prev = ring[(i + n - 1) % n];
+      const Vector_3d& xi = ring[i];
+      const Vector_3d& next = ring[(i + 1) % n];
+      const double w = weights_ == Laplacian_weights::UNIFORM
+                           ? 1.
+                           : std::max(0., 0.5 * (cot(x, prev, xi) + cot(x, next, xi)));
+      W += w;
+      e2 += (xi - x).squaredNorm();
+      weighted += w * (xi - x);
+      const Vector_3d face = (xi - x).cross(next - x);
+      normal += face;
+      area2 += face.norm();
+    }
+    if(!(W > 0.) || !(area2 > 0.) || !(normal.norm() > 0.) || !std::isfinite(W))
+      return k;
+    const Vector_3d c = x + weighted / W;
+    k.offset = x - c;
+    k.H = weights_ == Laplacian_weights::UNIFORM ? Vector_3d((-2. * double(n) / (W * e2)) * weighted)
+                                                 : Vector_3d((-3. / area2) * weighted);  // 2A = area2
+    if(normal_moves_)
+    {
+      const Vector_3d u = normal.normalized();
+      k.H = k.H.dot(u) * u;
+      k.offset = k.offset.dot(u) * u;
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      k.reach += (ring[i] - c).norm();
+    k.reach /= double(n);
+    k.degenerate = !std::isfinite(k.H.squaredNorm());
+    return k;
+  }
+
+  /// Alg. 1 step 2, as in `Kostliva_curvature_traits`.
+  Curve_curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x, const Vector_3d& next) const
+  {
+    return kostliva_.curve_curvature(prev, x, next);
+  }
+
+  /// Step 4 on the line \f$ x(t) = x + (t - 1)\,\f$`k.offset` at \f$ t = H'/H \f$.
+  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k, double H_target) const
+  {
+    if(k.degenerate)
+      return Move_result::kept(Move_status::DEGENERATE);
+    const double H = k.H.norm();
+    if(!(H > 0.))
+      return H_target == 0. ? Move_result::moved(x) : Move_result::kept(Move_status::DEGENERATE);
+    const double t = H_target / H;
+    if(!(std::abs(t) * k.offset.norm() <= k.reach))
+      return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
+    return Move_result::moved(x + (t - 1.) * k.offset);
+  }
+
+  /// Alg. 1 step 4, as in `Kostliva_curvature_traits`.
+  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
+  {
+    return kostliva_.curve_move(x, k, H_target);
+  }
+
+private:
+  // cot of the angle at `apex` in the triangle (a, b, apex).
+  static double cot(const Vector_3d& a, const Vector_3d& apex, const Vector_3d& b)
+  {
+    const Vector_3d u = a - apex, v = b - apex;
+    const double s = u.cross(v).norm();
+    return s > 0. ? u.dot(v) / s : 0.;
+  }
+
+  Kostliva_curvature_traits kostliva_;
+  Laplacian_weights weights_;
+  bool normal_moves_;
+};
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_LAPLACIAN_CURVATURE_TRAITS_H
