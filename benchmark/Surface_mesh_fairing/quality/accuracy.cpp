@@ -6,7 +6,7 @@
 // the same run. Writes one JSON record per evaluated mesh; accuracy_tables.py
 // builds results/accuracy.md.
 //
-// usage: accuracy --set NAME --out FILE.json [--data DIR] [--only ID,ID,...]
+// usage: accuracy --set NAME --out FILE.json [--data DIR] [--only ID;ID;...] (substrings of the candidates' ids)
 #include <smf_bench/evaluation.h>
 #include <smf_bench/fair_configs.h>
 #include <smf_bench/peers.h>
@@ -22,7 +22,7 @@ using namespace smf_bench;
 
 namespace {
 
-const std::vector<unsigned int> fair_grid = {5, 10, 20, 50, 100, 200};
+const std::vector<unsigned int> fair_grid = {5, 10, 20, 30, 50, 70, 100, 200};
 const std::vector<unsigned int> peer_grid = {1, 2, 5, 10, 20, 50, 100, 200};
 
 // A candidate: the rates, the schedule, the curvature model and the flip safety.
@@ -71,6 +71,10 @@ std::vector<Fair_config> candidates()
     for(bool n : {false, true})
       for(double l : {0.1, 0.3, 0.5, 0.9})
         for(double lu : {0.01, 0.1}) c.push_back(Candidate{l, lu, alternate, m, n}.config());
+  for(double l : {0.2, 0.3})
+    for(double lu : {0.05, 0.2}) c.push_back(Candidate{l, lu, alternate, Candidate::UNIFORM, true}.config());
+  c.push_back(Candidate{0.2, 0.1, alternate, Candidate::UNIFORM, true}.config());
+  c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::UNIFORM, true}.config());
   c.push_back(Candidate{0.3, 0.1, alternate, Candidate::COTANGENT, false, false}.config());
   c.push_back(Candidate{0.3, 0.1, {1, 0}, Candidate::COTANGENT}.config());
   c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::COTANGENT}.config());
@@ -81,7 +85,7 @@ bool selected(const std::string& only, const std::string& id)
 {
   if(only.empty()) return true;
   std::stringstream ss(only);
-  for(std::string s; std::getline(ss, s, ',');)
+  for(std::string s; std::getline(ss, s, ';');)
     if(id.find(s) != std::string::npos) return true;
   return false;
 }
@@ -152,7 +156,7 @@ struct Study
 
 int main(int argc, char* argv[])
 {
-  Set_driver d(argc, argv, "accuracy", "[--only ID,...]");
+  Set_driver d(argc, argv, "accuracy", "[--only ID;...]");
   const std::string only = d.args.get("--only", "");
   if(!d.start()) return EXIT_SUCCESS;
   if(d.set.raw()) d.args.fail(2, d.name + " is a raw scan: the study needs a clean reference");

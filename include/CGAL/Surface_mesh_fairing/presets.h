@@ -8,6 +8,7 @@
 #ifndef CGAL_SURFACE_MESH_FAIRING_PRESETS_H
 #define CGAL_SURFACE_MESH_FAIRING_PRESETS_H
 
+#include <CGAL/Surface_mesh_fairing/Laplacian_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 
 #include <array>
@@ -47,10 +48,24 @@ inline auto regularity()
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// The names `with_preset()` takes, in the order of the manual.
-inline const std::array<const char*, 3>& names()
+/// Accuracy on noisy scans (issue 12): the curvature step of
+/// `Laplacian_curvature_traits` with uniform weights and normal-only moves,
+/// \f$ \lambda = 0.3 \f$, \f$ \lambda_u = 0.1 \f$, 50 iterations (its best count on
+/// the quality benchmark's scans). Not the paper's curvature estimate: see
+/// the manual's \ref SMF_usage_choosing for what it gains and what it costs.
+inline auto accurate()
 {
-  static const std::array<const char*, 3> n = {{"paper", "noise", "regularity"}};
+  return parameters::curvature_diffusion_rate(0.3)
+      .irregularity_diffusion_rate(0.1)
+      .curvature_traits(Laplacian_curvature_traits(Laplacian_weights::UNIFORM, true))
+      .number_of_iterations(50);
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The names `with_preset()` takes, in the order of the manual.
+inline const std::array<const char*, 4>& names()
+{
+  static const std::array<const char*, 4> n = {{"paper", "noise", "regularity", "accurate"}};
   return n;
 }
 
@@ -67,6 +82,8 @@ bool with_preset(const std::string& name, F&& f)
     f(noise());
   else if(name == "regularity")
     f(regularity());
+  else if(name == "accurate")
+    f(accurate());
   else
     return false;
   return true;
