@@ -50,6 +50,7 @@ computed in irregularity iterations, for \f$ H_{avg} \f$ of the
 no particular order and should depend on their arguments only.
 
 \cgalHasModel `CGAL::Surface_mesh_fairing::Kostliva_curvature_traits`
+\cgalHasModel `CGAL::Surface_mesh_fairing::Laplacian_curvature_traits`
 
 \sa `FairingIrregularityTraits`
 */
