@@ -195,6 +195,21 @@ json_get(irregularity "${preset_json}" parameters irregularity_rate)
 smf_expect_equal("--preset noise" "${preset}" noise)
 smf_expect_same_number("--curvature-rate overrides the preset" "${rate}" 0.2)
 smf_expect_same_number("the preset's irregularity rate, as --help states it" "${irregularity}" "${noise_rate}")
+# presets::accurate() carries its model and its iteration count through the tool.
+fair(accurate accurate.json --preset accurate patch.off accurate.off)
+json_get(preset "${accurate_json}" parameters preset)
+json_get(iterations "${accurate_json}" parameters iterations)
+json_get(rate "${accurate_json}" parameters curvature_rate)
+smf_expect_equal("--preset accurate" "${preset}" accurate)
+smf_expect_equal("--preset accurate: its 50 iterations" "${iterations}" 50)
+smf_expect_same_number("--preset accurate: lambda" "${rate}" 0.3)
+file(SHA256 ${WORK_DIR}/accurate.off accurate_hash)
+fair(accurate_paper accurate_paper.json --preset paper --curvature-rate 0.3 --irregularity-rate 0.1 --iterations 50
+     patch.off accurate_paper.off)
+file(SHA256 ${WORK_DIR}/accurate_paper.off accurate_paper_hash)
+if(accurate_hash STREQUAL accurate_paper_hash)
+  smf_fail("--preset accurate: same mesh as the paper's curvature model at its rates")
+endif()
 
 # --- Stopping on a small move, and the options of the moves ------------------------
 fair(stop stop.json --min-move 1e6 patch.off stop.off)
