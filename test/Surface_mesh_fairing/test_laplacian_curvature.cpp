@@ -31,9 +31,26 @@ SMF::internal::Ring_complex rings_of(const Mesh& m)
   return rc;
 }
 
-// Property (2): H = 1/r on a fine sphere (valence-6 vertices), pointing outwards.
+// Property (2): H = 1/r on a fine sphere (valence-6 vertices), pointing outwards;
+// the LENGTH flow is the umbrella vector, the sagitta e^2 / (2r) of the ring.
 void sphere_curvature()
 {
+  {
+    const Mesh m = make_sphere(4, 2.);
+    const auto rc = rings_of(m);
+    const SMF::Laplacian_curvature_traits length(SMF::Laplacian_weights::UNIFORM, true, SMF::Laplacian_magnitude::LENGTH);
+    const SMF::Laplacian_curvature_traits curvature(SMF::Laplacian_weights::UNIFORM, true);
+    for(auto v : rc.surface_moving)
+    {
+      const SMF::Ring ring = rc.ring_of(v, rc.x);
+      const auto k = length.surface_curvature(rc.x[v], ring);
+      double e2 = 0.;
+      for(std::size_t i = 0; i < ring.size(); ++i) e2 += (ring[i] - rc.x[v]).squaredNorm();
+      e2 /= double(ring.size());
+      SMF_CHECK(k.flow().dot(rc.x[v]) > 0.);
+      SMF_CHECK_NEAR(2. * k.flow().norm() / e2, curvature.surface_curvature(rc.x[v], ring).flow().norm(), 1e-9);
+    }
+  }
   const double r = 2.;
   const Mesh m = make_sphere(4, r);
   const auto rc = rings_of(m);
@@ -83,15 +100,17 @@ void equivariance()
       const std::uint32_t idx[6] = {0, 1, 2, 3, 4, 5};
       for(SMF::Laplacian_weights w : both)
         for(bool normal : {false, true})
+          for(SMF::Laplacian_magnitude h : {SMF::Laplacian_magnitude::CURVATURE, SMF::Laplacian_magnitude::LENGTH})
         {
-          const SMF::Laplacian_curvature_traits ct(w, normal);
+          const SMF::Laplacian_curvature_traits ct(w, normal, h);
           const auto k = ct.surface_curvature(p[6], SMF::Ring(p.data(), idx, 6));
           const auto l = ct.surface_curvature(q[6], SMF::Ring(q.data(), idx, 6));
           if(k.is_degenerate()) continue;
           SMF_CHECK(!l.is_degenerate());
-          SMF_CHECK((l.flow() - R * k.flow() / s).norm() <= 1e-9 * k.flow().norm() / s);
+          const double f = h == SMF::Laplacian_magnitude::LENGTH ? s : 1. / s;  // a length or a curvature
+          SMF_CHECK((l.flow() - R * k.flow() * f).norm() <= 1e-9 * k.flow().norm() * f);
           const double target = 0.6 * k.flow().norm();
-          const auto a = ct.surface_move(p[6], k, target), b = ct.surface_move(q[6], l, target / s);
+          const auto a = ct.surface_move(p[6], k, target), b = ct.surface_move(q[6], l, target * f);
           SMF_CHECK(a.status == b.status);
           if(a.status == SMF::Move_status::MOVED)
             SMF_CHECK((b.position - (s * (R * a.position) + shift)).norm() <= 1e-9 * s);
@@ -115,8 +134,9 @@ void moves()
   normal.normalize();
   for(SMF::Laplacian_weights w : both)
     for(bool normal_moves : {false, true})
+      for(SMF::Laplacian_magnitude h : {SMF::Laplacian_magnitude::CURVATURE, SMF::Laplacian_magnitude::LENGTH})
     {
-      const SMF::Laplacian_curvature_traits ct(w, normal_moves);
+      const SMF::Laplacian_curvature_traits ct(w, normal_moves, h);
       const auto k = ct.surface_curvature(rc.x[v], ring);
       const double H = k.flow().norm();
       for(double f : {0.5, 0.9, -0.3})

@@ -22,24 +22,8 @@ using namespace smf_bench;
 
 namespace {
 
-const std::vector<unsigned int> fair_grid = {5, 10, 20, 30, 50, 70, 100, 200};
+const std::vector<unsigned int> fair_grid = {5, 10, 20, 30, 40, 50, 70, 100, 200};
 const std::vector<unsigned int> peer_grid = {1, 2, 5, 10, 20, 50, 100, 200};
-
-// Study only: the uniform Laplacian model with the flow x - m itself (a
-// length, as the iterated umbrella operator diffuses it) instead of the
-// curvature 2 (x - m) / e^2, whose per-vertex normalisation is noisy.
-struct Umbrella_length_traits : SMF::Laplacian_curvature_traits
-{
-  Umbrella_length_traits() : SMF::Laplacian_curvature_traits(SMF::Laplacian_weights::UNIFORM, true) {}
-  Surface_curvature surface_curvature(const SMF::Vector_3d& x, const SMF::Ring& ring) const
-  {
-    Surface_curvature k = SMF::Laplacian_curvature_traits::surface_curvature(x, ring);
-    double e2 = 0.;
-    for(std::size_t i = 0; i < ring.size(); ++i) e2 += (ring[i] - x).squaredNorm();
-    k.H *= 0.5 * e2 / double(ring.size());
-    return k;
-  }
-};
 
 // A candidate: the rates, the schedule, the curvature model and the flip safety.
 struct Candidate
@@ -68,10 +52,12 @@ struct Candidate
                         .use_safety_constraints(safety);
     const std::string name = id();
     if(model == KOSTLIVA) return make_config(name, name, name, name, np);
-    if(model == UMBRELLA_LENGTH) return make_config(name, name, name, name, np.curvature_traits(Umbrella_length_traits()));
     const SMF::Laplacian_weights w =
         model == COTANGENT ? SMF::Laplacian_weights::COTANGENT : SMF::Laplacian_weights::UNIFORM;
-    return make_config(name, name, name, name, np.curvature_traits(SMF::Laplacian_curvature_traits(w, normal_moves)));
+    const SMF::Laplacian_magnitude h =
+        model == UMBRELLA_LENGTH ? SMF::Laplacian_magnitude::LENGTH : SMF::Laplacian_magnitude::CURVATURE;
+    return make_config(name, name, name, name,
+                       np.curvature_traits(SMF::Laplacian_curvature_traits(w, normal_moves, h)));
   }
 };
 
@@ -93,7 +79,10 @@ std::vector<Fair_config> candidates()
   c.push_back(Candidate{0.2, 0.1, alternate, Candidate::UNIFORM, true}.config());
   c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::UNIFORM, true}.config());
   c.push_back(Candidate{0.3, 0.1, alternate, Candidate::COTANGENT, false, false}.config());
-  for(double l : {0.2, 0.3, 0.5}) c.push_back(Candidate{l, 0.1, alternate, Candidate::UMBRELLA_LENGTH, true}.config());
+  for(double l : {0.2, 0.3, 0.5, 0.7})
+    for(double lu : {0.05, 0.1}) c.push_back(Candidate{l, lu, alternate, Candidate::UMBRELLA_LENGTH, true}.config());
+  c.push_back(Candidate{0.5, 0.1, alternate, Candidate::UMBRELLA_LENGTH, false}.config());
+  for(double l : {0.7}) c.push_back(Candidate{l, 0.1, alternate, Candidate::UNIFORM, true}.config());
   c.push_back(Candidate{0.3, 0.1, {1, 0}, Candidate::COTANGENT}.config());
   c.push_back(Candidate{0.3, 0.1, {2, 1}, Candidate::COTANGENT}.config());
   return c;

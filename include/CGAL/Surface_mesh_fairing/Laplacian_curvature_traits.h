@@ -29,6 +29,17 @@ enum class Laplacian_weights
 };
 
 /// \ingroup PkgSurfaceMeshFairingTraits
+/// What `Laplacian_curvature_traits` diffuses.
+enum class Laplacian_magnitude
+{
+  /// The mean curvature (a reciprocal length), as the paper does.
+  CURVATURE,
+  /// The length \f$ |x - c| \f$ of the umbrella vector, as the iterated
+  /// umbrella operator does: no per-vertex normalisation.
+  LENGTH
+};
+
+/// \ingroup PkgSurfaceMeshFairingTraits
 /// \cgalModels `FairingCurvatureTraits`
 ///
 /// The mean-curvature normal of a weighted Laplacian in place of eq. (10),
@@ -48,9 +59,17 @@ enum class Laplacian_weights
 /// Both have norm \f$ 1/r \f$ at the vertices of a fine regular tessellation of a
 /// sphere of radius \f$ r \f$ (property (2) of the paper).
 ///
+/// <b>Length</b> (`Laplacian_magnitude::LENGTH`): the flow is \f$ x - c \f$ itself, so that
+/// step 3 diffuses the length of the umbrella vector, as the iterated umbrella
+/// operator (bi-Laplacian) does, instead of a curvature. The normalisations above
+/// depend on the noisy ring of each vertex, and diffusing them left the result
+/// 15 % farther from the clean bunny (accuracy study of issue 12). The moves
+/// are the same; \f$ H_{avg} \f$ of the `Iteration_report` is then a length (in
+/// engine units) rather than a curvature.
+///
 /// <b>Step 4.</b> The vertex moves on the line \f$ x(t) = c + t\,(x - c) \f$.
-/// Holding the weights and the normalisation at their values at \f$ x \f$,
-/// \f$ H(t) = t H \f$, so the signed target \f$ H' \f$ is reached at
+/// Holding the weights and the normalisation at their values at \f$ x \f$
+/// (they vary to second order with a move along the normal), \f$ H(t) = t H \f$, so the signed target \f$ H' \f$ is reached at
 /// \f$ t = H'/H \f$: a weighted Laplacian step of length \f$ (1 - H'/H) \f$
 /// towards \f$ c \f$. As with the paper's ascending branch, the move is
 /// admissible while the vertex stays within the height at which a pyramid
@@ -89,10 +108,11 @@ public:
   /// The paper's curve estimate, eq. (4).
   typedef Kostliva_curvature_traits::Curve_curvature Curve_curvature;
 
-  /// The weights, and whether step 4 moves along the ring normal only.
+  /// The weights, whether step 4 moves along the ring normal only, and what is diffused.
   explicit Laplacian_curvature_traits(Laplacian_weights weights = Laplacian_weights::COTANGENT,
-                                      bool normal_moves = false)
-    : weights_(weights), normal_moves_(normal_moves)
+                                      bool normal_moves = false,
+                                      Laplacian_magnitude magnitude = Laplacian_magnitude::CURVATURE)
+    : weights_(weights), magnitude_(magnitude), normal_moves_(normal_moves)
   {}
 
   /// The mean-curvature normal at `x` with ordered one-ring `ring`.
@@ -121,10 +141,13 @@ public:
     }
     if(!(W > 0.) || !(area2 > 0.) || !(normal.norm() > 0.) || !std::isfinite(W))
       return k;
-    const Vector_3d c = x + weighted / W;
-    k.offset = x - c;
-    k.H = weights_ == Laplacian_weights::UNIFORM ? Vector_3d((-2. * double(n) / (W * e2)) * weighted)
-                                                 : Vector_3d((-3. / area2) * weighted);  // 2A = area2
+    k.offset = -weighted / W;  // x - c, without the cancellation of x - (x + ...)
+    const Vector_3d c = x - k.offset;
+    if(magnitude_ == Laplacian_magnitude::LENGTH)
+      k.H = k.offset;
+    else
+      k.H = weights_ == Laplacian_weights::UNIFORM ? Vector_3d((-2. * double(n) / (W * e2)) * weighted)
+                                                   : Vector_3d((-3. / area2) * weighted);  // 2A = area2
     if(normal_moves_)
     {
       const Vector_3d u = normal.normalized();
@@ -175,6 +198,7 @@ private:
 
   Kostliva_curvature_traits kostliva_;
   Laplacian_weights weights_;
+  Laplacian_magnitude magnitude_;
   bool normal_moves_;
 };
 
