@@ -172,7 +172,7 @@ void accurate_preset()
   const Mesh input = noisy();
   Mesh m = input;
   const SMF::Fairing_statistics s = SMF::fair_mesh(m, SMF::presets::accurate());
-  SMF_CHECK(s.number_of_iterations == 50 || s.number_of_iterations < 50);
+  SMF_CHECK(s.number_of_iterations <= 40);
   const double volume_change = PMP::volume(m) / PMP::volume(input) - 1.;
   std::cout << "  accurate: RMS distance " << rms_sphere_distance(input, 1.) << " -> " << rms_sphere_distance(m, 1.)
             << ", volume change " << 100. * volume_change << " %" << std::endl;

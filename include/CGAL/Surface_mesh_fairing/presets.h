@@ -49,16 +49,17 @@ inline auto regularity()
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Accuracy on noisy scans (issue 12): the curvature step of
-/// `Laplacian_curvature_traits` with uniform weights and normal-only moves,
-/// \f$ \lambda = 0.3 \f$, \f$ \lambda_u = 0.1 \f$, 50 iterations (its best count on
-/// the quality benchmark's scans). Not the paper's curvature estimate: see
+/// `Laplacian_curvature_traits` with uniform weights, normal-only moves and the
+/// umbrella length as the diffused magnitude (`Laplacian_magnitude::LENGTH`),
+/// \f$ \lambda = 0.5 \f$, \f$ \lambda_u = 0.1 \f$, 40 iterations (near its best count on
+/// the quality benchmark's noisy scans). Not the paper's curvature estimate: see
 /// the manual's \ref SMF_usage_choosing for what it gains and what it costs.
 inline auto accurate()
 {
-  return parameters::curvature_diffusion_rate(0.3)
+  return parameters::curvature_diffusion_rate(0.5)
       .irregularity_diffusion_rate(0.1)
-      .curvature_traits(Laplacian_curvature_traits(Laplacian_weights::UNIFORM, true))
-      .number_of_iterations(50);
+      .curvature_traits(Laplacian_curvature_traits(Laplacian_weights::UNIFORM, true, Laplacian_magnitude::LENGTH))
+      .number_of_iterations(40);
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef

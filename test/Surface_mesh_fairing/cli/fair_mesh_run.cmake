@@ -201,10 +201,10 @@ json_get(preset "${accurate_json}" parameters preset)
 json_get(iterations "${accurate_json}" parameters iterations)
 json_get(rate "${accurate_json}" parameters curvature_rate)
 smf_expect_equal("--preset accurate" "${preset}" accurate)
-smf_expect_equal("--preset accurate: its 50 iterations" "${iterations}" 50)
-smf_expect_same_number("--preset accurate: lambda" "${rate}" 0.3)
+smf_expect_equal("--preset accurate: its 40 iterations" "${iterations}" 40)
+smf_expect_same_number("--preset accurate: lambda" "${rate}" 0.5)
 file(SHA256 ${WORK_DIR}/accurate.off accurate_hash)
-fair(accurate_paper accurate_paper.json --preset paper --curvature-rate 0.3 --irregularity-rate 0.1 --iterations 50
+fair(accurate_paper accurate_paper.json --preset paper --curvature-rate 0.5 --irregularity-rate 0.1 --iterations 40
      patch.off accurate_paper.off)
 file(SHA256 ${WORK_DIR}/accurate_paper.off accurate_paper_hash)
 if(accurate_hash STREQUAL accurate_paper_hash)
