@@ -167,7 +167,7 @@ void bunny()
   write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m); }), "bunny_2_fair_mesh_20");
   write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise()); }), "bunny_3_noise_preset_20");
   write_ply(processed(noisy, [](Mesh& m) { smf_bench::taubin_peer().apply(m, 20); }), "bunny_4_taubin_20");
-  write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::accurate()); }), "bunny_6_accurate_50");
+  write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::accurate()); }), "bunny_6_accurate_40");
 #ifdef SMF_BENCH_WITH_OPENMESH
   write_ply(processed(noisy, [](Mesh& m) { smf_bench::openmesh_peer(true).apply(m, 50); }),
             "bunny_5_openmesh_c1_50");

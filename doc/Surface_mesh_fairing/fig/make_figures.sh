@@ -73,7 +73,7 @@ figure "$fig/bunny_noise.png" 3 Gray "$(cat "$work/bunny_view.txt")" \
   bunny_5_openmesh_c1_50 "OpenMesh Jacobi C1, 50 iterations"
 # Fig. 1b: presets::accurate() against the two peers it is measured with (issue 12).
 figure "$fig/accurate_bunny.png" 4 Gray "$(cat "$work/bunny_view.txt")" \
-  bunny_1_noisy "noisy, sigma = E/5" bunny_6_accurate_50 "presets::accurate(), 50 it." \
+  bunny_1_noisy "noisy, sigma = E/5" bunny_6_accurate_40 "presets::accurate(), 40 it." \
   bunny_5_openmesh_c1_50 "OpenMesh Jacobi C1, 50 iterations" bunny_4_taubin_20 "Taubin, 20 iterations"
 montage "$work/bunny_2_fair_mesh_20.png" -trim -geometry 140x105+0+0 -depth 8 "$fig/fairing_icon.png"
 
