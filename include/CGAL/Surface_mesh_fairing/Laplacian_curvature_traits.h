@@ -63,14 +63,14 @@ enum class Laplacian_magnitude
 /// step 3 diffuses the length of the umbrella vector, as the iterated umbrella
 /// operator (bi-Laplacian) does, instead of a curvature. The normalisations above
 /// depend on the noisy ring of each vertex, and diffusing them left the result
-/// 15 % farther from the clean bunny (accuracy study of issue 12). The moves
+/// about 16 % farther from the clean bunny (accuracy study of issue 12). The moves
 /// are the same; \f$ H_{avg} \f$ of the `Iteration_report` is then a length (in
 /// engine units) rather than a curvature.
 ///
 /// <b>Step 4.</b> The vertex moves on the line \f$ x(t) = c + t\,(x - c) \f$.
 /// Holding the weights and the normalisation at their values at \f$ x \f$
-/// (they vary to second order with a move along the normal), \f$ H(t) = t H \f$, so the signed target \f$ H' \f$ is reached at
-/// \f$ t = H'/H \f$: a weighted Laplacian step of length \f$ (1 - H'/H) \f$
+/// (they vary to second order with a move along the normal), \f$ H(t) = t H \f$,
+/// so the signed target \f$ H' \f$ is reached at \f$ t = H'/H \f$: a weighted Laplacian step of length \f$ (1 - H'/H) \f$
 /// towards \f$ c \f$. As with the paper's ascending branch, the move is
 /// admissible while the vertex stays within the height at which a pyramid
 /// over the ring has its peak curvature, \f$ |t|\,|x - c| \le \bar{a} \f$ with
@@ -87,8 +87,9 @@ enum class Laplacian_magnitude
 /// Laplacian (noise, irregular valences) does not inflate the magnitudes that
 /// are diffused; tangential regularisation is left to the irregularity iterations.
 ///
-/// Everything is relative to the ring (equivariant under translation,
-/// rotation and uniform scaling).
+/// Everything is relative to the ring: the moves are equivariant under
+/// translation, rotation and uniform scaling (a `LENGTH` flow scales with the
+/// mesh, a curvature with its inverse).
 class Laplacian_curvature_traits
 {
 public:
