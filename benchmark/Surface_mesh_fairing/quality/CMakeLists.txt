@@ -6,6 +6,10 @@ foreach(driver denoise raw_scan diagnosis history stability loops features)
   target_link_libraries(${driver} PRIVATE smf_bench)
 endforeach()
 
+# Issue 12: the accuracy study (accuracy_tables.py makes results/accuracy.md).
+add_executable(accuracy accuracy.cpp)
+target_link_libraries(accuracy PRIVATE smf_bench)
+
 add_executable(fairing_metrics fairing_metrics.cpp)
 target_link_libraries(fairing_metrics PRIVATE smf_bench)
 
