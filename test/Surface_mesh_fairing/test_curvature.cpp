@@ -22,7 +22,8 @@ SMF::internal::Ring_complex rings_of(const Mesh& m)
 {
   std::vector<Mesh::Vertex_index> vertex_of;
   auto rc = SMF::internal::read_face_graph(faces(m), m, SMF::parameters::default_values(), vertex_of);
-  SMF::internal::restore_positions(rc);  // back from engine units to the mesh's
+  for(SMF::Vector_3d& p : rc.x)
+    p = rc.units.position_to_mesh(p);  // back from engine units to the mesh's
   return rc;
 }
 

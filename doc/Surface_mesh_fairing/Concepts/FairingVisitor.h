@@ -22,7 +22,8 @@ positions with `Iteration_report::position()`. An exception thrown by the visito
 `fair_mesh()` with the mesh unchanged.
 
 With the visitor type `CGAL::Surface_mesh_fairing::Fairing_visitor_base`
-itself (the default), `fair_mesh()` does not compute the criterion an
+(the default), or a type derived from it that does not declare its own
+`after_iteration()`, `fair_mesh()` does not compute the criterion an
 iteration does not diffuse, and that field of the report is 0.
 
 \cgalHasModel `CGAL::Surface_mesh_fairing::Fairing_visitor_base`

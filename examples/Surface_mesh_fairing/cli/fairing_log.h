@@ -29,8 +29,7 @@ public:
   void after_iteration(const SMF::Iteration_report& r)
   {
     Iteration_record record;
-    record.report = r;
-    record.report.scaled_positions = nullptr;
+    record.report = r;  // for the averages: position() is only valid during this call
     const double now = clock_.seconds();
     record.seconds = now - last_;
     last_ = now;

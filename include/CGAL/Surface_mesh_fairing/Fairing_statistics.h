@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_FAIRING_FAIRING_STATISTICS_H
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/internal/Engine_units.h>
 
 #include <cstddef>
 #include <ostream>
@@ -15,6 +16,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
+namespace internal {
+struct Report_access;
+} // namespace internal
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// The criterion an iteration diffuses (Alg. 1 and 2, step 1).
@@ -54,19 +58,19 @@ struct Iteration_report
   double U_avg = 0.;
   /// Mean distance moved by the moving vertices in this iteration.
   double average_move = 0.;
-  /// The position of vertex `i` after this iteration, `i` in the order of
-  /// `vertices(tm)`, resp. of the soup's points. The mesh itself is only
-  /// written when `fair_mesh()` returns; this is how a visitor observes the
-  /// iterations. Valid during the call to the visitor.
-  Vector_3d position(std::size_t i) const { return (*scaled_positions)[i] * scale; }
-  /// The number of vertices `position()` takes.
-  std::size_t number_of_positions() const { return scaled_positions->size(); }
+  /// The position of vertex `i` after this iteration, in mesh units, `i` in
+  /// the order of `vertices(tm)`, resp. of the soup's points. The mesh itself
+  /// is only written when `fair_mesh()` returns; this is how a visitor
+  /// observes the iterations. Valid during the call to the visitor only
+  /// (also in a copy of the report).
+  Vector_3d position(std::size_t i) const { return units_->position_to_mesh((*x_)[units_->engine_index(i)]); }
+  /// The number of vertices `position()` takes (0 in a report the engine did not fill).
+  std::size_t number_of_positions() const { return units_ == nullptr ? 0 : units_->number_of_vertices(); }
 
-  /// The engine's positions: `scale` times them are the positions in mesh units.
-  const std::vector<Vector_3d>* scaled_positions = nullptr;
-  /// A power of two: the engine works on the positions divided by it, so that
-  /// no unit of the mesh overflows or underflows.
-  double scale = 1.;
+private:
+  friend struct internal::Report_access;
+  const std::vector<Vector_3d>* x_ = nullptr;     // the engine's positions
+  const internal::Engine_units* units_ = nullptr;  // how they map to the mesh
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef

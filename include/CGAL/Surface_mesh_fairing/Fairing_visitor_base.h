@@ -13,8 +13,9 @@ namespace Surface_mesh_fairing {
 /// \cgalModels `FairingVisitor`
 ///
 /// A visitor that does nothing; derive from it and hide the functions you
-/// need. With this exact type `fair_mesh()` skips the work done only to fill
-/// the report (the criterion an iteration does not diffuse).
+/// need. With this type, or a type derived from it that does not declare its
+/// own `after_iteration()`, `fair_mesh()` skips the work done only to fill the
+/// report (the criterion an iteration does not diffuse).
 struct Fairing_visitor_base
 {
   /// Called after each iteration.

@@ -128,6 +128,12 @@ are written.
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{move_filter}
+    \cgalParamDescription{with `use_safety_constraints`, the face test that decides which moves are shortened:
+      the moves of the corners of a face it refuses are halved, as described there}
+    \cgalParamType{a model of `FairingMoveFilter`}
+    \cgalParamDefault{`Fold_move_filter`: the moves must not fold the surface}
+  \cgalParamNEnd
   \cgalParamNBegin{preserve_curve_area}
     \cgalParamDescription{if `true`, every closed curve (boundary loop, closed feature curve) keeps its size:
       after each iteration it is scaled about its centroid back to the enclosed vector area

@@ -32,7 +32,7 @@ Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstr
   if(closed)
     rc.x.pop_back();
   const Index nv = Index(rc.x.size());
-  normalize_positions(rc);
+  rc.units.normalize(rc.x);
   rc.ring_begin.assign(nv + 1, 0);
   rc.has_ring.assign(nv, 0);
   std::vector<Curve_edge> edges;
@@ -98,10 +98,7 @@ Fairing_statistics fair_polyline(PointRange& polyline, const NamedParameters& np
   const bool closed = n > 1 && *polyline.begin() == *std::prev(polyline.end());
   internal::Ring_complex rc = internal::ring_complex_from_polyline(polyline, vcm, closed);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
-  auto p = polyline.begin();
-  for(std::size_t i = 0; i < rc.number_of_vertices(); ++i, ++p)
-    if(rc.moved[i])
-      *p = internal::from_vector_3d<Point>(rc.x[i]);
+  internal::write_back_moved<Point>(rc, [&](std::size_t i, const Point& p) { polyline.begin()[i] = p; });
   if(closed)
     *std::prev(polyline.end()) = *polyline.begin();
   return stats;

@@ -94,9 +94,7 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
     feature[e] = edges.count[e] == 2 && get(ecm, std::pair<std::size_t, std::size_t>(edges.edge[e])) ? 1 : 0;
   internal::Ring_complex rc = internal::ring_complex_from_soup(std::move(x), faces, edges, feature, constrained);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
-  for(std::size_t i = 0; i < nv; ++i)
-    if(rc.moved[i])
-      points[i] = internal::from_vector_3d<Point>(rc.x[i]);
+  internal::write_back_moved<Point>(rc, [&](std::size_t i, const Point& p) { points[i] = p; });
   return stats;
 }
 

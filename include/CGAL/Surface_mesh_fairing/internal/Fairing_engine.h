@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
+#include <CGAL/Surface_mesh_fairing/Fold_move_filter.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/Stopping_rule.h>
@@ -41,6 +42,26 @@ struct Engine_settings
   bool preserve_curve_area = true;
 };
 
+/// Whether `Visitor` reads nothing the engine computes for the report only:
+/// it is `Fairing_visitor_base` or derives from it without its own
+/// `after_iteration()` (an overload set or a template counts as its own).
+template <typename Visitor, typename = void>
+struct skips_report : std::false_type {};
+template <typename Visitor>
+struct skips_report<Visitor, std::enable_if_t<std::is_same<decltype(&Visitor::after_iteration),
+                                                           decltype(&Fairing_visitor_base::after_iteration)>::value> >
+  : std::true_type {};
+
+/// Fills the positions of a report, which only the engine may set.
+struct Report_access
+{
+  static void set_positions(Iteration_report& r, const std::vector<Vector_3d>& x, const Engine_units& units)
+  {
+    r.x_ = &x;
+    r.units_ = &units;
+  }
+};
+
 /// How often the safety halves a move that folds a face before undoing it.
 constexpr std::uint8_t max_move_halvings = 3;
 
@@ -48,7 +69,7 @@ constexpr std::uint8_t max_move_halvings = 3;
 /// x^k and the new positions are written to a second buffer, so the result
 /// does not depend on the order in which vertices are visited, nor on the
 /// number of threads (sums are added in a fixed block order).
-template <typename CurvatureTraits, typename IrregularityTraits, typename Visitor,
+template <typename CurvatureTraits, typename IrregularityTraits, typename MoveFilter, typename Visitor,
           typename ConcurrencyTag>
 class Fairing_engine
 {
@@ -56,18 +77,17 @@ class Fairing_engine
   typedef typename CurvatureTraits::Surface_curvature Surface_curvature;
   typedef typename CurvatureTraits::Curve_curvature Curve_curvature;
 
-  // The default visitor reads nothing: skip what only the report needs.
-  static constexpr bool report_both = !std::is_same<Visitor, Fairing_visitor_base>::value;
+  static constexpr bool report_both = !skips_report<Visitor>::value;
 
 public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
-                 Visitor& visitor, const Engine_settings& settings)
-    : rc_(rc), ct_(ct), it_(it), visitor_(visitor), settings_(settings),
+                 const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
+    : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
       S_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
-      largest_coordinate_(std::numeric_limits<double>::max() / rc.scale),
+      largest_coordinate_(rc.units.largest_coordinate()),
       curve_moving_(rc.slot_vertex.size(), 0),
       executor_(std::max({rc.number_of_vertices(), rc.slot_vertex.size(), rc.triangles.size()}))
   {
@@ -79,11 +99,10 @@ public:
   Fairing_statistics run()
   {
     Fairing_statistics stats;
-    // The engine works in engine units (Ring_complex::scale); what it
-    // reports is in mesh units.
-    const double scale = rc_.scale;
-    stats.minimal_average_move = settings_.theta_mov * scale;
-    stats.mean_edge_length = rc_.mean_edge_length * scale;
+    // The engine works in engine units; what it reports is in mesh units.
+    const Engine_units& units = rc_.units;
+    stats.minimal_average_move = units.length_to_mesh(settings_.theta_mov);
+    stats.mean_edge_length = units.length_to_mesh(rc_.mean_edge_length);
     stats.number_of_moving_inner_vertices = rc_.surface_moving.size();
     stats.number_of_moving_curve_vertices = rc_.slot_moving.size();
     stats.number_of_boundary_loops = rc_.number_of_boundary_loops;
@@ -116,11 +135,10 @@ public:
       }
       const double average_move = mean(moved_distance());
       rc_.x.swap(y_);
-      report.average_move = average_move * scale;
-      report.H_avg /= scale;
-      report.U_avg *= scale;
-      report.scaled_positions = &rc_.x;
-      report.scale = scale;
+      report.average_move = units.length_to_mesh(average_move);
+      report.H_avg = units.curvature_to_mesh(report.H_avg);
+      report.U_avg = units.length_to_mesh(report.U_avg);
+      Report_access::set_positions(report, rc_.x, units);
 
       stats.number_of_iterations = k;
       stats.last_average_move = report.average_move;
@@ -130,7 +148,7 @@ public:
       stats.number_of_shortened_moves += t.shortened;
       visitor_.after_iteration(report);
       const std::optional<Stop_reason> reason = stop.after_iteration(average_move);  // step 10
-      stats.last_cycle_average_move = stop.last_cycle_average_move() * scale;
+      stats.last_cycle_average_move = units.length_to_mesh(stop.last_cycle_average_move());
       if(reason)
       {
         stats.stop_reason = *reason;
@@ -146,8 +164,8 @@ public:
     Fairing_criteria c;
     c.number_of_moving_vertices = number_of_moving();
     estimate_curvature();
-    c.H_avg = H_average() / rc_.scale;
-    c.U_avg = mean(irregularity_sweep(false).U) * rc_.scale;
+    c.H_avg = rc_.units.curvature_to_mesh(H_average());
+    c.U_avg = rc_.units.length_to_mesh(mean(irregularity_sweep(false).U));
     return c;
   }
 
@@ -166,17 +184,36 @@ private:
   // the sine of the angle between the two edges).
   void estimate_curvature()
   {
-    executor_.for_each(rc_.surface_estimated.size(), [&](std::size_t i) {
-      const Index v = rc_.surface_estimated[i];
-      S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    });
-    executor_.for_each(rc_.slot_estimated.size(), [&](std::size_t i) {
-      const Index j = rc_.slot_estimated[i];
+    const std::size_t ns = rc_.surface_estimated.size();
+    executor_.for_each(ns + rc_.slot_estimated.size(), [&](std::size_t i) {
+      if(i < ns)
+        return estimate_surface_curvature(rc_.surface_estimated[i]);
+      const Index j = rc_.slot_estimated[i - ns];
       const Vector_3d &p = slot_x(rc_.slot_prev[j]), &x = slot_x(j), &n = slot_x(rc_.slot_next[j]);
       C_[j] = ct_.curve_curvature(p, x, n);
       const Vector_3d d1 = x - p, d2 = x - n;
       const double scale = d1.norm() * d2.norm();
       binormal_[j] = scale > 0. ? Vector_3d(d1.cross(d2) / scale) : Vector_3d::Zero();
+    });
+  }
+
+  void estimate_surface_curvature(Index v)
+  {
+    S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
+  }
+
+  // Calls `surface(v, tally)` for every moving surface vertex v and
+  // `curve(j, tally)` for every moving curve slot j, in one sweep, and
+  // returns the sum of the tallies: Alg. 2 and Alg. 1 side by side.
+  template <typename SurfaceF, typename CurveF>
+  Sweep_tally sweep_moving(const SurfaceF& surface, const CurveF& curve)
+  {
+    const std::size_t ns = rc_.surface_moving.size();
+    return executor_.sum(ns + rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
+      if(i < ns)
+        surface(rc_.surface_moving[i], s);
+      else
+        curve(rc_.slot_moving[i - ns], s);
     });
   }
 
@@ -258,7 +295,7 @@ private:
     {
       case Move_status::MOVED:
         y_[v] = r.position;
-        rc_.moved[v] = 1;
+        rc_.units.mark_moved(v);
         return;
       case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
       case Move_status::DEGENERATE: ++t.degenerate; break;
@@ -269,16 +306,15 @@ private:
   Sweep_tally curvature_iteration(Iteration_report& report)
   {
     estimate_curvature();
-    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.surface_moving[i];
-      s.H += S_[v].flow().norm();
-      record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
-    });
-    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index j = rc_.slot_moving[i];
-      s.H += C_[j].flow().norm();
-      record(rc_.slot_vertex[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
-    });
+    const Sweep_tally t = sweep_moving(
+        [&](Index v, Sweep_tally& s) {
+          s.H += S_[v].flow().norm();
+          record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
+        },
+        [&](Index j, Sweep_tally& s) {
+          s.H += C_[j].flow().norm();
+          record(rc_.slot_vertex[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
+        });
     report.H_avg = mean(t.H);
     if(report_both)
       report.U_avg = mean(irregularity_sweep(false).U);
@@ -300,21 +336,19 @@ private:
   // Steps 6-8; with `move` false only U is summed (for the report).
   Sweep_tally irregularity_sweep(bool move)
   {
-    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.surface_moving[i];
-      const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
-      s.U += u.flow().norm();
-      if(move)
-        record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u), s);  // steps 7-8
-    });
-    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index j = rc_.slot_moving[i];
-      const auto u = it_.curve_irregularity(slot_x(rc_.slot_prev[j]), slot_x(j), slot_x(rc_.slot_next[j]));
-      s.U += u.flow().norm();
-      if(move)
-        record(rc_.slot_vertex[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
-    });
-    return t;
+    return sweep_moving(
+        [&](Index v, Sweep_tally& s) {
+          const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
+          s.U += u.flow().norm();
+          if(move)
+            record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u), s);  // steps 7-8
+        },
+        [&](Index j, Sweep_tally& s) {
+          const auto u = it_.curve_irregularity(slot_x(rc_.slot_prev[j]), slot_x(j), slot_x(rc_.slot_next[j]));
+          s.U += u.flow().norm();
+          if(move)
+            record(rc_.slot_vertex[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
+        });
   }
 
   // Beyond the paper (preserve_curve_area): each closed curve is scaled about
@@ -372,7 +406,7 @@ private:
         continue;
       const Index v = rc_.slot_vertex[j];
       y_[v] = collapse ? rc_.x[v] : Vector_3d(centre + f * (y_[v] - centre));
-      rc_.moved[v] = 1;
+      rc_.units.mark_moved(v);
       if(after_safety)
         changed_[v] = 1;
     }
@@ -395,17 +429,15 @@ private:
     return 0.5 * a.norm();
   }
 
-  // Safety: a move must not fold the surface. A face folds when its normal at
-  // x^{k+1} points against (or loses) its normal at x^k while it agreed at x^k
-  // with the surface around it (the normals of the rings of its inner
-  // vertices); faces folded by noise may flip back. A folding face sends its
-  // moved inner vertices half-way back to x^k (its boundary vertices if none
-  // of those moved, so that the surface constrains the boundary curves as
-  // little as it can, Sec. 4); a move halved max_move_halvings times is
-  // undone. Repeated until no face folds. Halving, not undoing at once, keeps
-  // the vertices of a noisy region moving: undone moves left them where the
-  // noise had put them (benchmark/.../quality/results/diagnosis.md). Faces of
-  // zero area at x^k have no orientation to keep. After the first round only
+  // Safety (use_safety_constraints): the move filter refuses the moves of
+  // some faces (by default those that fold, Fold_move_filter). A refused
+  // face sends its moved inner vertices half-way back to x^k (its boundary
+  // vertices if none of those moved, so that the surface constrains the
+  // boundary curves as little as it can, Sec. 4); a move halved
+  // max_move_halvings times is undone. Repeated until the filter accepts
+  // every face. Halving, not undoing at once, keeps the vertices of a noisy
+  // region moving: undone moves left them where the noise had put them
+  // (benchmark/.../quality/results/diagnosis.md). After the first round only
   // the faces of the vertices the last round changed can have changed.
   Sweep_tally shorten_folding_moves()
   {
@@ -413,7 +445,7 @@ private:
     std::fill(changed_.begin(), changed_.end(), std::uint8_t(1));
     for(;;)
     {
-      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_folding(rc_.triangles[f]); });
+      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_refused(rc_.triangles[f]); });
       const std::size_t halved = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
         changed_[v] = marked_[v].load(std::memory_order_relaxed);
         if(!changed_[v])
@@ -429,16 +461,13 @@ private:
     }
   }
 
-  void mark_if_folding(const std::array<Index, 3>& v)
+  void mark_if_refused(const std::array<Index, 3>& v)
   {
     if(!changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
       return;
-    const bool moved[3] = {y_[v[0]] != rc_.x[v[0]], y_[v[1]] != rc_.x[v[1]], y_[v[2]] != rc_.x[v[2]]};
-    if(!moved[0] && !moved[1] && !moved[2])
-      return;
-    const Vector_3d n_old = (rc_.x[v[1]] - rc_.x[v[0]]).cross(rc_.x[v[2]] - rc_.x[v[0]]);
-    const Vector_3d n_new = (y_[v[1]] - y_[v[0]]).cross(y_[v[2]] - y_[v[0]]);
-    if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0. || !agrees_with_surface(v, n_old))
+    const Face_move f(rc_.x.data(), y_.data(), v, this, &surface_normal_of);
+    const bool moved[3] = {f.moves(0), f.moves(1), f.moves(2)};
+    if((!moved[0] && !moved[1] && !moved[2]) || filter_.accept(f))
       return;
     const bool inner_moved = (moved[0] && rc_.on_surface[v[0]]) || (moved[1] && rc_.on_surface[v[1]]) ||
                              (moved[2] && rc_.on_surface[v[2]]);
@@ -460,20 +489,19 @@ private:
     });
   }
 
-  // Whether the face `v` with normal `n` at x^k lies on the side its
-  // surroundings face: n against the ring normals of its inner vertices, each
-  // oriented like the face where the ring passes through it (a local
-  // orientation: rings need not agree, as in a soup or on a Moebius strip).
-  bool agrees_with_surface(const std::array<Index, 3>& v, const Vector_3d& n) const
+  // Face_move::surface_normal(): the ring normals of the face's corners,
+  // each oriented like the face where the ring passes through it.
+  static std::optional<Vector_3d> surface_normal_of(const void* engine, const std::array<Index, 3>& v)
   {
+    const Fairing_engine& e = *static_cast<const Fairing_engine*>(engine);
     Vector_3d around = Vector_3d::Zero();
     bool any = false;
     for(int k = 0; k < 3; ++k)
     {
       const Index u = v[k], a = v[(k + 1) % 3], b = v[(k + 2) % 3];
-      if(!rc_.has_ring[u])
+      if(!e.rc_.has_ring[u])
         continue;
-      const Ring ring = rc_.ring_of(u, rc_.x);
+      const Ring ring = e.rc_.ring_of(u, e.rc_.x);
       const std::size_t m = ring.size();
       double side = 0.;
       for(std::size_t i = 0; i < m; ++i)
@@ -485,39 +513,35 @@ private:
           side = -1.;
       }
       if(side != 0.)
-        around += side * ring_normal(u);
+        around += side * e.ring_normal(u);
       any = any || side != 0.;
     }
-    return !any || n.dot(around) > 0.;
+    if(!any)
+      return std::nullopt;
+    return around;
   }
 
   double moved_distance()
   {
-    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.surface_moving[i];
-      s.move += (y_[v] - rc_.x[v]).norm();
-    });
-    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index v = rc_.slot_vertex[rc_.slot_moving[i]];
-      s.move += (y_[v] - rc_.x[v]).norm();
-    });
-    return t.move;
+    return sweep_moving([&](Index v, Sweep_tally& s) { s.move += (y_[v] - rc_.x[v]).norm(); },
+                        [&](Index j, Sweep_tally& s) {
+                          const Index v = rc_.slot_vertex[j];
+                          s.move += (y_[v] - rc_.x[v]).norm();
+                        })
+        .move;
   }
 
   double H_average()
   {
-    Sweep_tally t = executor_.sum(rc_.surface_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      s.H += S_[rc_.surface_moving[i]].flow().norm();
-    });
-    t += executor_.sum(rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
-      s.H += C_[rc_.slot_moving[i]].flow().norm();
-    });
-    return mean(t.H);
+    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += S_[v].flow().norm(); },
+                             [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
+                    .H);
   }
 
   Ring_complex& rc_;
   const CurvatureTraits& ct_;
   const IrregularityTraits& it_;
+  const MoveFilter& filter_;
   Visitor& visitor_;
   Engine_settings settings_;
   std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex

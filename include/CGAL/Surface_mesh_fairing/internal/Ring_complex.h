@@ -9,12 +9,11 @@
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_RING_COMPLEX_H
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/internal/Engine_units.h>
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -51,9 +50,8 @@ struct Ring_complex
   std::vector<Index> slot_estimated;        // slots with a curve estimate (not ends)
 
   std::vector<std::array<Index, 3> > triangles;  // the faces with a moving vertex, for the flip test
-  std::vector<std::uint8_t> moved;  // set by the engine: the vertex was moved at least once
+  Engine_units units;               // scale, numbering and moved flags towards the mesh
   double mean_edge_length = 0.;     // E_avg, engine units
-  double scale = 1.;                // a power of two: mesh units = scale * engine units
   std::size_t number_of_boundary_loops = 0;
   std::size_t number_of_corners = 0;
 
@@ -65,35 +63,6 @@ struct Ring_complex
     return Ring(points.data(), ring.data() + ring_begin[v], ring_begin[v + 1] - ring_begin[v]);
   }
 };
-
-/// Scales the positions by a power of two, which is exact, so that the
-/// largest finite |coordinate| lies in [0.5, 1): curvatures (1/length),
-/// B (length^2) and its determinant (length^6) then neither overflow nor
-/// underflow, whatever the units of the mesh.
-inline void normalize_positions(Ring_complex& rc)
-{
-  double largest = 0.;
-  for(const Vector_3d& p : rc.x)
-    for(int c = 0; c < 3; ++c)
-      if(std::isfinite(p[c]))
-        largest = std::max(largest, std::abs(p[c]));
-  int exponent = 0;
-  if(largest > 0.)
-    std::frexp(largest, &exponent);
-  exponent = std::min(exponent, std::numeric_limits<double>::max_exponent - 1);  // 2^1024 is inf
-  rc.scale = std::ldexp(1., exponent);
-  for(Vector_3d& p : rc.x)
-    for(int c = 0; c < 3; ++c)
-      p[c] = std::ldexp(p[c], -exponent);
-  rc.moved.assign(rc.x.size(), 0);
-}
-
-/// Back to mesh units.
-inline void restore_positions(Ring_complex& rc)
-{
-  for(Vector_3d& p : rc.x)
-    p *= rc.scale;
-}
 
 /// Rotates a cyclic sequence to start at its smallest element, so that two
 /// data structures holding the same mesh give the same arrays.

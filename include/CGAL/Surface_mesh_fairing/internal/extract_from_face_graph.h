@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
+#include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -47,13 +48,6 @@ bool is_consistent_face_graph(const TriangleMesh& tm)
     if(halfedge(f, tm) == GT::null_halfedge() || face(halfedge(f, tm), tm) != f)
       return false;
   return true;
-}
-
-template <typename Point, typename GeomTraits>
-Vector_3d to_vector(const Point& p, const GeomTraits& gt)
-{
-  return Vector_3d(CGAL::to_double(gt.compute_x_3_object()(p)), CGAL::to_double(gt.compute_y_3_object()(p)),
-                   CGAL::to_double(gt.compute_z_3_object()(p)));
 }
 
 /// What the named parameters of `fair_mesh()` say about which vertices and
@@ -96,9 +90,9 @@ Ring_complex extract_ring_complex(
   for(Index i = 0; i < nv; ++i)
   {
     put(vid, vertex_of[i], i);
-    rc.x[i] = to_vector(get(vpm, vertex_of[i]), gt);
+    rc.x[i] = to_vector_3d(get(vpm, vertex_of[i]), gt);
   }
-  normalize_positions(rc);
+  rc.units.normalize(rc.x);
   for(auto f : faces(tm))
     put(in_region, f, false);
   for(auto f : region)
@@ -230,9 +224,8 @@ Ring_complex read_face_graph(const FaceRange& region, const TriangleMesh& tm, co
   return extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
 }
 
-/// Writes the positions of `rc` (in mesh units) through the vertex point map
-/// of `np`, only for the vertices the engine moved, so that the others keep
-/// their exact input value.
+/// Writes the positions of the vertices the engine moved through the vertex
+/// point map of `np`.
 template <typename TriangleMesh, typename NamedParameters>
 void write_back(const Ring_complex& rc,
                 const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of,
@@ -244,10 +237,8 @@ void write_back(const Ring_complex& rc,
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_property_map(CGAL::vertex_point, tm));
-  const auto construct_point = gt.construct_point_3_object();
-  for(std::size_t i = 0; i < vertex_of.size(); ++i)
-    if(rc.moved[i])
-      put(vpm, vertex_of[i], construct_point(rc.x[i][0], rc.x[i][1], rc.x[i][2]));
+  typedef typename boost::property_traits<std::decay_t<decltype(vpm)> >::value_type Point;
+  write_back_moved<Point>(rc, gt, [&](std::size_t i, const Point& p) { put(vpm, vertex_of[i], p); });
 }
 
 } // namespace internal

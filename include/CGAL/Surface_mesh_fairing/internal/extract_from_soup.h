@@ -131,7 +131,7 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
   typedef Ring_complex::Index Index;
   Ring_complex rc;
   rc.x = std::move(points);
-  normalize_positions(rc);
+  rc.units.normalize(rc.x);
   const std::size_t nv = rc.x.size();
 
   // Incident triangles of each vertex, as CSR.

@@ -65,7 +65,7 @@ inline void check_positions(const Ring_complex& rc)
 }
 
 template <typename NamedParameters>
-Engine_settings read_settings(const NamedParameters& np, double mean_edge_length, double scale)
+Engine_settings read_settings(const NamedParameters& np, double mean_edge_length, const Engine_units& units)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -82,7 +82,7 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
       get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
   s.theta_mov = relative_theta * mean_edge_length;
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fairing_np::minimal_average_move_t>::value)
-    s.theta_mov = choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.) / scale;
+    s.theta_mov = units.length_to_engine(choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.));
   s.move_decrease = choose_parameter(get_parameter(np, fairing_np::minimal_move_decrease),
                                      default_minimal_move_decrease);
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
@@ -101,8 +101,7 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
 
-  check_positions(rc);  // before anything else: the mesh stays untouched
-  const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.scale);
+  const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.units);
   if(settings.preserve_curve_area)
     hold_small_closed_curves(rc);
 
@@ -114,29 +113,35 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
   const Irregularity_traits it =
       choose_parameter<Irregularity_traits>(get_parameter(np, fairing_np::irregularity_traits));
 
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      fairing_np::move_filter_t, NamedParameters, Fold_move_filter>::type Move_filter;
+  const Move_filter filter = choose_parameter<Move_filter>(get_parameter(np, fairing_np::move_filter));
+
   Fairing_visitor_base default_visitor;
   typedef typename CGAL::internal_np::Lookup_named_param_def<
       CGAL::internal_np::visitor_t, NamedParameters, Fairing_visitor_base>::reference Visitor_reference;
   Visitor_reference visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor),
                                                default_visitor);
   typedef typename std::remove_reference<Visitor_reference>::type Visitor;
-  Fairing_engine<Curvature_traits, Irregularity_traits, Visitor, ConcurrencyTag> engine(rc, ct, it, visitor, settings);
+  Fairing_engine<Curvature_traits, Irregularity_traits, Move_filter, Visitor, ConcurrencyTag> engine(
+      rc, ct, it, filter, visitor, settings);
   return f(engine);
 }
 
-/// Fairs `rc` in place with the traits, visitor and settings of `np`.
+/// Fairs `rc` in place with the traits, visitor and settings of `np`; its
+/// positions stay in engine units (`rc.units` converts them).
 template <typename ConcurrencyTag, typename NamedParameters>
 Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
-  const Fairing_statistics stats = with_engine<ConcurrencyTag>(rc, np, [](auto& engine) { return engine.run(); });
-  restore_positions(rc);
-  return stats;
+  check_positions(rc);  // before anything else: the mesh stays untouched
+  return with_engine<ConcurrencyTag>(rc, np, [](auto& engine) { return engine.run(); });
 }
 
 /// The criteria of `rc` as the traits of `np` measure them.
 template <typename NamedParameters>
 Fairing_criteria measure_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
+  check_positions(rc);
   return with_engine<CGAL::Sequential_tag>(rc, np, [](auto& engine) { return engine.criteria(); });
 }
 

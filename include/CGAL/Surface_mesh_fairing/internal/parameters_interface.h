@@ -16,3 +16,4 @@ CGAL_SMF_add_named_parameter(irregularity_traits_t, irregularity_traits, irregul
 CGAL_SMF_add_named_parameter(fair_region_border_t, fair_region_border, fair_region_border)
 CGAL_SMF_add_named_parameter(preserve_curve_area_t, preserve_curve_area, preserve_curve_area)
 CGAL_SMF_add_named_parameter(minimal_move_decrease_t, minimal_move_decrease, minimal_move_decrease)
+CGAL_SMF_add_named_parameter(move_filter_t, move_filter, move_filter)
