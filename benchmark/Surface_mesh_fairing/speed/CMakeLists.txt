@@ -18,6 +18,18 @@ if(SMF_SPEED_BENCHMARK_PARALLEL)
   target_compile_definitions(iteration_cost PRIVATE SMF_SPEED_BENCHMARK_PARALLEL=1)
 endif()
 
+# The targets of issue 11, public API only; with SMF_BEFORE_INCLUDE_DIR (the
+# include/ folder of an older checkout, e.g. from `git worktree add`) also
+# engine_cost_before, the same driver on those headers, for engine_ab.sh.
+add_executable(engine_cost engine_cost.cpp)
+target_link_libraries(engine_cost PRIVATE smf_bench)
+set(SMF_BEFORE_INCLUDE_DIR "" CACHE PATH "include/ of the checkout engine_cost_before is built against")
+if(SMF_BEFORE_INCLUDE_DIR)
+  add_executable(engine_cost_before engine_cost.cpp)
+  target_include_directories(engine_cost_before BEFORE PRIVATE ${SMF_BEFORE_INCLUDE_DIR})
+  target_link_libraries(engine_cost_before PRIVATE smf_bench)
+endif()
+
 add_executable(safety_cost safety_cost.cpp)
 target_link_libraries(safety_cost PRIVATE smf_bench)
 
