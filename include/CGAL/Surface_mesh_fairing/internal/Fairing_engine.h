@@ -83,7 +83,7 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
+      S_(rc.number_of_vertices()), H_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
@@ -200,6 +200,7 @@ private:
   void estimate_surface_curvature(Index v)
   {
     S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
+    H_[v] = S_[v].flow().norm();  // once, not once per neighbour reading it
   }
 
   // Calls `surface(v, tally)` for every moving surface vertex v and
@@ -241,7 +242,7 @@ private:
     const Ring ring = rc_.ring_of(v, rc_.x);
     const Vector_3d normal = ring_normal(v);
     const Vector_3d& Hv = S_[v].flow();
-    const double H = Hv.norm();
+    const double H = H_[v];
     const double side = sign(Hv.dot(normal));
     double sum = 0.;
     std::size_t count = 0;
@@ -250,8 +251,7 @@ private:
       const Index u = ring.index(i);
       if(!rc_.on_surface[u] || S_[u].is_degenerate())
         continue;
-      const Vector_3d& Hu = S_[u].flow();
-      sum += side * sign(Hu.dot(normal)) * Hu.norm();
+      sum += side * sign(S_[u].flow().dot(normal)) * H_[u];
       ++count;
     }
     const double H_bar = count == 0 ? H : sum / double(count);
@@ -308,7 +308,7 @@ private:
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
         [&](Index v, Sweep_tally& s) {
-          s.H += S_[v].flow().norm();
+          s.H += H_[v];
           record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
@@ -533,7 +533,7 @@ private:
 
   double H_average()
   {
-    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += S_[v].flow().norm(); },
+    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += H_[v]; },
                              [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
                     .H);
   }
@@ -545,6 +545,7 @@ private:
   Visitor& visitor_;
   Engine_settings settings_;
   std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
+  std::vector<double> H_;             // |flow| of S_
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
   std::vector<Vector_3d> y_;          // x^{k+1}

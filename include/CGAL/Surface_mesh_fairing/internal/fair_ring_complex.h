@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_fairing/internal/Fairing_engine.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
+#include <CGAL/Surface_mesh_fairing/internal/cache_order.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <cmath>
@@ -134,6 +135,7 @@ template <typename ConcurrencyTag, typename NamedParameters>
 Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
   check_positions(rc);  // before anything else: the mesh stays untouched
+  renumber(rc, morton_order(rc.x));
   return with_engine<ConcurrencyTag>(rc, np, [](auto& engine) { return engine.run(); });
 }
 
