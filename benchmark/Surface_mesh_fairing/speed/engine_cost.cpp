@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The targets of issue 11 on one mesh, in one process, in ns per vertex
-// (CPU time sequentially, wall time with threads): the floor, one
+// (CPU time sequentially, wall time with threads; the fastest of the
+// repetitions, see iteration_ms): the floor, one
 // iteration of fair_mesh() (default visitor) for the schedules {1,1}, {1,0}
 // and {0,1} with and without the safety, sequential and with 2 threads, the
 // one-time cost of a call and the heap it adds. It uses only the public API,
@@ -10,6 +11,9 @@
 // builds it twice and alternates the two binaries (before / after).
 //
 // usage: engine_cost --mesh SPEC --out FILE.json [--reps N] [--threads N] [--data DIR] [--label TEXT]
+//        engine_cost --mesh SPEC --profile C,I [--iterations K]: only one call of K iterations (default 5)
+//          of schedule {C,I}, sequential, for valgrind --tool=callgrind --toggle-collect='*Fairing_engine*run*'
+
 #include <smf_bench/args.h>
 #include <smf_bench/heap.h>
 #include <smf_bench/iteration_timers.h>
@@ -21,6 +25,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <type_traits>
 
 using namespace smf_bench;
@@ -47,24 +52,25 @@ double call_ms(const Mesh& original, SMF::Fairing_schedule schedule, bool safety
   return std::is_same<Tag, CGAL::Sequential_tag>::value ? t1.cpu - t0.cpu : t1.wall - t0.wall;
 }
 
-// (T(1 + K) - T(1)) / K, median over reps alternating pairs, and T(1) - that: the one-time cost.
+// (min T(1 + K) - min T(1)) / K over reps alternating pairs, and min T(1)
+// minus that, the one-time cost: the minima, as the least disturbed runs on
+// a shared machine.
 template <typename Tag>
 std::pair<double, double> iteration_ms(const Mesh& mesh, SMF::Fairing_schedule schedule, bool safety, unsigned reps)
 {
   const unsigned K = 8;
   call_ms<Tag>(mesh, schedule, safety, 1 + K);  // warm-up
-  std::vector<double> d, one;
+  double t1 = std::numeric_limits<double>::max(), tk = t1;
   for(unsigned i = 0; i < reps; ++i)
   {
     const bool long_first = i % 2 == 1;
     const double a = call_ms<Tag>(mesh, schedule, safety, long_first ? 1 + K : 1);
     const double b = call_ms<Tag>(mesh, schedule, safety, long_first ? 1 : 1 + K);
-    const double t1 = long_first ? b : a, tk = long_first ? a : b;
-    d.push_back((tk - t1) / K);
-    one.push_back(t1);
+    t1 = std::min(t1, long_first ? b : a);
+    tk = std::min(tk, long_first ? a : b);
   }
-  const double it = median(d);
-  return {it, median(one) - it};
+  const double it = (tk - t1) / K;
+  return {it, t1 - it};
 }
 
 double heap_bytes_per_vertex(const Mesh& mesh)
@@ -81,7 +87,7 @@ void rows(const Mesh& mesh, unsigned reps, unsigned threads, Json& j)
   const double nv = double(num_vertices(mesh));
   const std::string tag = threads > 1 ? "_par" : "_seq";
   const Timed_row floor = time_floor<Tag>(mesh, reps, threads);
-  j.set("floor" + tag, (threads > 1 ? floor.ms : floor.cpu_ms) * 1e6 / nv);
+  j.set("floor" + tag, floor.best_ms * 1e6 / nv);
   const struct { const char* name; SMF::Fairing_schedule s; } cases[] = {
       {"default", {1, 1}}, {"curvature", {1, 0}}, {"irregularity", {0, 1}}};
   for(const auto& c : cases)
@@ -99,9 +105,13 @@ void rows(const Mesh& mesh, unsigned reps, unsigned threads, Json& j)
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "engine_cost --mesh SPEC --out FILE.json [--reps N] [--threads N] [--data DIR] [--label TEXT]",
+  Args args(argc, argv,
+            "engine_cost --mesh SPEC (--out FILE.json [--reps N] [--threads N] [--label TEXT] | --profile C,I "
+            "[--iterations K]) [--data DIR]",
             {});
-  const std::string spec = args.get("--mesh"), out = args.get("--out");
+  const std::string spec = args.get("--mesh"), profile = args.get("--profile", "");
+  const std::string out = profile.empty() ? args.get("--out") : "";
+  const unsigned iterations = unsigned(args.get_unsigned("--iterations", 5));
   const unsigned reps = unsigned(args.get_unsigned("--reps", 5));
   const unsigned threads = unsigned(args.get_unsigned("--threads", 2));
   const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
@@ -112,6 +122,12 @@ int main(int argc, char* argv[])
   {
     std::cerr << spec << " not found" << std::endl;
     return EXIT_FAILURE;
+  }
+  if(!profile.empty())
+  {
+    const SMF::Fairing_schedule schedule{std::stoul(profile), std::stoul(profile.substr(profile.find(',') + 1))};
+    call_ms<CGAL::Sequential_tag>(mesh, schedule, true, iterations);
+    return EXIT_SUCCESS;
   }
   Json j;
   j.set("label", label).set("mesh", spec).set("vertices", num_vertices(mesh));
