@@ -41,15 +41,19 @@ public:
     if(largest > 0.)
       std::frexp(largest, &exponent_);
     exponent_ = std::min(exponent_, std::numeric_limits<double>::max_exponent - 1);  // 2^1024 is inf
+    scale_ = std::ldexp(1., exponent_);
+    // A product by a power of two is ldexp, correctly rounded, unless the
+    // power itself overflows (a mesh of subnormal coordinates).
+    const double inverse = std::ldexp(1., -exponent_);
     for(Vector_3d& p : x)
       for(int c = 0; c < 3; ++c)
-        p[c] = std::ldexp(p[c], -exponent_);
+        p[c] = std::isfinite(inverse) ? p[c] * inverse : std::ldexp(p[c], -exponent_);
     moved_.assign(x.size(), 0);
     engine_of_.clear();
   }
 
   /// Mesh units = scale() * engine units.
-  double scale() const { return std::ldexp(1., exponent_); }
+  double scale() const { return scale_; }
   double length_to_mesh(double l) const { return l * scale(); }
   double length_to_engine(double l) const { return l / scale(); }
   double curvature_to_mesh(double H) const { return H / scale(); }
@@ -92,6 +96,7 @@ public:
 
 private:
   int exponent_ = 0;
+  double scale_ = 1.;  // 2^exponent_
   std::vector<std::uint8_t> moved_;  // by engine index
   std::vector<Index> engine_of_;     // by input index; empty: the same numbering
 };

@@ -83,7 +83,7 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), H_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
+      S_(rc.number_of_vertices()), flow_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
@@ -128,12 +128,11 @@ public:
       if(settings_.preserve_curve_area)
         keep_curve_areas();
       if(settings_.prevent_flips)
-      {
-        const Sweep_tally safety = shorten_folding_moves();
-        t.reverted = safety.reverted;
-        t.shortened = safety.shortened;
-      }
-      const double average_move = mean(moved_distance());
+        shorten_folding_moves();
+      const Sweep_tally moves = tally_moves();
+      t.reverted = moves.reverted;
+      t.shortened = moves.shortened;
+      const double average_move = mean(moves.move);
       rc_.x.swap(y_);
       report.average_move = units.length_to_mesh(average_move);
       report.H_avg = units.curvature_to_mesh(report.H_avg);
@@ -200,7 +199,7 @@ private:
   void estimate_surface_curvature(Index v)
   {
     S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    H_[v] = S_[v].flow().norm();  // once, not once per neighbour reading it
+    flow_[v] = {S_[v].flow(), S_[v].flow().norm(), rc_.on_surface[v] && !S_[v].is_degenerate()};
   }
 
   // Calls `surface(v, tally)` for every moving surface vertex v and
@@ -241,17 +240,16 @@ private:
   {
     const Ring ring = rc_.ring_of(v, rc_.x);
     const Vector_3d normal = ring_normal(v);
-    const Vector_3d& Hv = S_[v].flow();
-    const double H = H_[v];
-    const double side = sign(Hv.dot(normal));
+    const double H = flow_[v].H;
+    const double side = sign(flow_[v].flow.dot(normal));
     double sum = 0.;
     std::size_t count = 0;
     for(std::size_t i = 0; i < ring.size(); ++i)
     {
-      const Index u = ring.index(i);
-      if(!rc_.on_surface[u] || S_[u].is_degenerate())
+      const Flow& u = flow_[ring.index(i)];
+      if(!u.in_H_bar)
         continue;
-      sum += side * sign(S_[u].flow().dot(normal)) * H_[u];
+      sum += side * sign(u.flow.dot(normal)) * u.H;
       ++count;
     }
     const double H_bar = count == 0 ? H : sum / double(count);
@@ -308,7 +306,7 @@ private:
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
         [&](Index v, Sweep_tally& s) {
-          s.H += H_[v];
+          s.H += flow_[v].H;
           record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
@@ -439,7 +437,7 @@ private:
   // region moving: undone moves left them where the noise had put them
   // (benchmark/.../quality/results/diagnosis.md). After the first round only
   // the faces of the vertices the last round changed can have changed.
-  Sweep_tally shorten_folding_moves()
+  void shorten_folding_moves()
   {
     std::fill(halvings_.begin(), halvings_.end(), std::uint8_t(0));
     std::fill(changed_.begin(), changed_.end(), std::uint8_t(1));
@@ -455,7 +453,7 @@ private:
         y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
       }).shortened;
       if(halved == 0)
-        return count_shortened_moves();
+        return;
       if(settings_.preserve_curve_area)
         executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), true); });
     }
@@ -476,11 +474,14 @@ private:
         marked_[v[i]].store(1, std::memory_order_relaxed);
   }
 
-  // Of the moves the safety touched, those it undid and those it shortened.
-  Sweep_tally count_shortened_moves()
+  // The distance moved in this iteration and, of the moves the safety
+  // touched, those it undid and those it shortened, in one sweep over the
+  // vertices (those that do not move add 0).
+  Sweep_tally tally_moves()
   {
     return executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-      if(halvings_[v] == 0)
+      s.move += (y_[v] - rc_.x[v]).norm();
+      if(!settings_.prevent_flips || halvings_[v] == 0)
         return;
       if(halvings_[v] > max_move_halvings)
         ++s.reverted;
@@ -521,19 +522,9 @@ private:
     return around;
   }
 
-  double moved_distance()
-  {
-    return sweep_moving([&](Index v, Sweep_tally& s) { s.move += (y_[v] - rc_.x[v]).norm(); },
-                        [&](Index j, Sweep_tally& s) {
-                          const Index v = rc_.slot_vertex[j];
-                          s.move += (y_[v] - rc_.x[v]).norm();
-                        })
-        .move;
-  }
-
   double H_average()
   {
-    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += H_[v]; },
+    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += flow_[v].H; },
                              [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
                     .H);
   }
@@ -545,7 +536,16 @@ private:
   Visitor& visitor_;
   Engine_settings settings_;
   std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
-  std::vector<double> H_;             // |flow| of S_
+  // What H_bar reads of a neighbour's S_, packed (the flow, its magnitude
+  // computed once, whether it counts), so that a ring's gather touches one
+  // small record per neighbour.
+  struct Flow
+  {
+    Vector_3d flow;
+    double H;
+    bool in_H_bar;  // a surface (not curve) vertex, not degenerate
+  };
+  std::vector<Flow> flow_;            // by vertex, with S_
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
   std::vector<Vector_3d> y_;          // x^{k+1}

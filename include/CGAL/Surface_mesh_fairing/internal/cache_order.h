@@ -14,8 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <numeric>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -35,13 +33,16 @@ inline std::uint64_t spread_bits(std::uint64_t a)
 }
 
 /// The new index of each vertex: sorted by the Morton code of its position
-/// in the bounding box (2^21 cells a side), ties by the old index.
+/// in the bounding box (2^10 cells a side, enough to keep neighbours close in
+/// memory), ties by the old index. A stable radix sort of the 30-bit codes,
+/// 3 passes of 10 bits: linear, no comparison sort.
 /// \pre finite positions
 inline std::vector<Ring_complex::Index> morton_order(const std::vector<Vector_3d>& x)
 {
   typedef Ring_complex::Index Index;
-  Vector_3d lo = Vector_3d::Constant(0.), hi = Vector_3d::Constant(0.);
-  if(!x.empty())
+  const std::size_t nv = x.size();
+  Vector_3d lo = Vector_3d::Zero(), hi = Vector_3d::Zero();
+  if(nv > 0)
     lo = hi = x[0];
   for(const Vector_3d& p : x)
   {
@@ -49,19 +50,31 @@ inline std::vector<Ring_complex::Index> morton_order(const std::vector<Vector_3d
     hi = hi.cwiseMax(p);
   }
   const double extent = (hi - lo).maxCoeff();
-  const double cells = extent > 0. ? double(0x1fffff) / extent : 0.;
-  std::vector<std::pair<std::uint64_t, Index> > key(x.size());
-  for(std::size_t v = 0; v < x.size(); ++v)
+  const double cells = extent > 0. ? 1023. / extent : 0.;
+  std::vector<std::uint32_t> code(nv);
+  for(std::size_t v = 0; v < nv; ++v)
   {
     const Vector_3d q = (x[v] - lo) * cells;
-    key[v] = {spread_bits(std::uint64_t(q[0])) | spread_bits(std::uint64_t(q[1])) << 1 |
-                  spread_bits(std::uint64_t(q[2])) << 2,
-              Index(v)};
+    code[v] = std::uint32_t(spread_bits(std::uint64_t(q[0])) | spread_bits(std::uint64_t(q[1])) << 1 |
+                            spread_bits(std::uint64_t(q[2])) << 2);
   }
-  std::sort(key.begin(), key.end());
-  std::vector<Index> new_of_old(x.size());
-  for(std::size_t n = 0; n < key.size(); ++n)
-    new_of_old[key[n].second] = Index(n);
+  std::vector<Index> order(nv), next(nv);
+  for(std::size_t v = 0; v < nv; ++v)
+    order[v] = Index(v);
+  for(int shift = 0; shift < 30; shift += 10)
+  {
+    std::vector<Index> start(1025, 0);
+    for(Index v : order)
+      ++start[((code[v] >> shift) & 1023) + 1];
+    for(std::size_t b = 1; b < start.size(); ++b)
+      start[b] += start[b - 1];
+    for(Index v : order)
+      next[start[(code[v] >> shift) & 1023]++] = v;
+    order.swap(next);
+  }
+  std::vector<Index> new_of_old(nv);
+  for(std::size_t n = 0; n < nv; ++n)
+    new_of_old[order[n]] = Index(n);
   return new_of_old;
 }
 
@@ -72,6 +85,38 @@ void permute(std::vector<T>& a, const std::vector<Ring_complex::Index>& new_of_o
   for(std::size_t v = 0; v < a.size(); ++v)
     b[new_of_old[v]] = a[v];
   a.swap(b);
+}
+
+// The vertices of `list` (no repeats) renumbered, in increasing order: linear, no sort.
+inline void in_new_order(std::vector<Ring_complex::Index>& list, const std::vector<Ring_complex::Index>& new_of_old)
+{
+  std::vector<std::uint8_t> in(new_of_old.size(), 0);
+  for(Ring_complex::Index v : list)
+    in[new_of_old[v]] = 1;
+  list.clear();
+  for(std::size_t n = 0; n < in.size(); ++n)
+    if(in[n])
+      list.push_back(Ring_complex::Index(n));
+}
+
+// The triangles renumbered, by their smallest new vertex (a counting sort).
+inline void sort_by_first_vertex(std::vector<std::array<Ring_complex::Index, 3> >& triangles,
+                                 const std::vector<Ring_complex::Index>& new_of_old)
+{
+  typedef Ring_complex::Index Index;
+  std::vector<Index> start(new_of_old.size() + 1, 0);
+  for(std::array<Index, 3>& t : triangles)
+  {
+    for(Index& v : t)
+      v = new_of_old[v];
+    ++start[*std::min_element(t.begin(), t.end()) + 1];
+  }
+  for(std::size_t n = 1; n < start.size(); ++n)
+    start[n] += start[n - 1];
+  std::vector<std::array<Index, 3> > sorted(triangles.size());
+  for(const std::array<Index, 3>& t : triangles)
+    sorted[start[*std::min_element(t.begin(), t.end())]++] = t;
+  triangles.swap(sorted);
 }
 
 /// Vertex v of `rc` becomes vertex `new_of_old[v]`. Each ring keeps its
@@ -99,15 +144,11 @@ inline void renumber(Ring_complex& rc, const std::vector<Ring_complex::Index>& n
   permute(rc.x, new_of_old);
   permute(rc.has_ring, new_of_old);
   permute(rc.on_surface, new_of_old);
-  for(std::vector<Index>* list : {&rc.surface_moving, &rc.surface_estimated, &rc.slot_vertex})
-    for(Index& v : *list)
-      v = new_of_old[v];
-  std::sort(rc.surface_moving.begin(), rc.surface_moving.end());
-  std::sort(rc.surface_estimated.begin(), rc.surface_estimated.end());
-  for(std::array<Index, 3>& t : rc.triangles)
-    for(Index& v : t)
-      v = new_of_old[v];
-  std::sort(rc.triangles.begin(), rc.triangles.end());
+  for(Index& v : rc.slot_vertex)
+    v = new_of_old[v];
+  in_new_order(rc.surface_moving, new_of_old);
+  in_new_order(rc.surface_estimated, new_of_old);
+  sort_by_first_vertex(rc.triangles, new_of_old);
   rc.units.renumber(new_of_old);
 }
 
