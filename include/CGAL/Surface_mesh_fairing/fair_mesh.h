@@ -56,7 +56,9 @@ listed in the user manual, \ref SMF_decisions.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
-are written.
+are written. The arrays number the vertices along a Morton curve of their
+positions, for cache locality: the result depends on the numbering of the
+mesh only to rounding (the order in which sums over a ring add up).
 
 \tparam ConcurrencyTag enables sequential versus parallel sweeps: `CGAL::Sequential_tag` (default),
   `CGAL::Parallel_tag` (needs TBB; a static assertion fails without it) or
