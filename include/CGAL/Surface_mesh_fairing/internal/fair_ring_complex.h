@@ -102,6 +102,10 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
 
+  check_positions(rc);  // before anything else: the mesh stays untouched
+  // The same order for fairing and measuring, so that fairing_criteria() and
+  // the first report add the same values in the same order.
+  renumber(rc, morton_order(rc.x));
   const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.units);
   if(settings.preserve_curve_area)
     hold_small_closed_curves(rc);
@@ -134,8 +138,6 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
 template <typename ConcurrencyTag, typename NamedParameters>
 Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
-  check_positions(rc);  // before anything else: the mesh stays untouched
-  renumber(rc, morton_order(rc.x));
   return with_engine<ConcurrencyTag>(rc, np, [](auto& engine) { return engine.run(); });
 }
 
@@ -143,7 +145,6 @@ Fairing_statistics fair_ring_complex(Ring_complex& rc, const NamedParameters& np
 template <typename NamedParameters>
 Fairing_criteria measure_ring_complex(Ring_complex& rc, const NamedParameters& np)
 {
-  check_positions(rc);
   return with_engine<CGAL::Sequential_tag>(rc, np, [](auto& engine) { return engine.criteria(); });
 }
 
