@@ -56,7 +56,9 @@ listed in the user manual, \ref SMF_decisions.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
-are written.
+are written. The arrays number the vertices along a Morton curve of their
+positions, for cache locality: the result depends on the numbering of the
+mesh only to rounding (the order in which sums over a ring add up).
 
 \tparam ConcurrencyTag enables sequential versus parallel sweeps: `CGAL::Sequential_tag` (default),
   `CGAL::Parallel_tag` (needs TBB; a static assertion fails without it) or
@@ -127,6 +129,12 @@ are written.
       16 to 22 % on a raw range scan (`benchmark/Surface_mesh_fairing/speed/results/safety_cost.md`). Pass `false` for the paper's algorithm as printed.}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{move_filter}
+    \cgalParamDescription{with `use_safety_constraints`, the face test that decides which moves are shortened:
+      the moves of the corners of a face it refuses are halved, as described there}
+    \cgalParamType{a model of `FairingMoveFilter`}
+    \cgalParamDefault{`Fold_move_filter`: the moves must not fold the surface}
   \cgalParamNEnd
   \cgalParamNBegin{preserve_curve_area}
     \cgalParamDescription{if `true`, every closed curve (boundary loop, closed feature curve) keeps its size:
