@@ -4,12 +4,16 @@
 // A user's FairingMoveFilter replaces the fold safety: it is called, what it
 // accepts is applied as without a safety, what it refuses is undone; the
 // default filter passed explicitly is the default; without
-// use_safety_constraints no filter is asked.
+// use_safety_constraints no filter is asked; the default filter refuses
+// slivers, and a noisy open patch keeps every smallest angle above 1 degree.
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 using namespace smf_test;
 namespace SMF = CGAL::Surface_mesh_fairing;
@@ -77,10 +81,80 @@ void no_safety_asks_no_filter()
   SMF_CHECK(positions(m) != positions(input));
 }
 
+// Fold_move_filter on one face, corner 2 moving from `from` to `to`.
+bool fold_filter_accepts(const SMF::Vector_3d& from, const SMF::Vector_3d& to, double minimal_angle)
+{
+  const SMF::Vector_3d old_points[3] = {{0., 0., 0.}, {1., 0., 0.}, from};
+  const SMF::Vector_3d new_points[3] = {{0., 0., 0.}, {1., 0., 0.}, to};
+  const SMF::Face_move::Surface_normal_function no_ring = [](const void*, const SMF::Face_move::Face&) {
+    return std::optional<SMF::Vector_3d>();
+  };
+  SMF::Fold_move_filter filter;
+  filter.minimal_angle = minimal_angle;
+  return filter.accept(SMF::Face_move(old_points, new_points, {0, 1, 2}, nullptr, no_ring));
+}
+
+void default_filter_refuses_slivers()
+{
+  const SMF::Vector_3d apex(0.5, 0.8, 0.), sliver(0.5, 0.005, 0.), thinner(0.5, 0.002, 0.), wider(0.5, 0.01, 0.);
+  SMF_CHECK(fold_filter_accepts(apex, SMF::Vector_3d(0.3, 0.6, 0.), 1.));
+  SMF_CHECK(!fold_filter_accepts(apex, sliver, 1.));       // about 0.6 degrees
+  SMF_CHECK(fold_filter_accepts(apex, sliver, 0.));        // folds only
+  SMF_CHECK(!fold_filter_accepts(sliver, thinner, 1.));    // a sliver may not get thinner
+  SMF_CHECK(fold_filter_accepts(sliver, wider, 1.));       // but may widen
+  SMF_CHECK(!fold_filter_accepts(apex, SMF::Vector_3d(0.5, -0.3, 0.), 0.));  // a fold
+}
+
+// Whether each face's smallest angle is below one degree.
+std::vector<bool> slivers(const Mesh& m)
+{
+  std::vector<bool> thin;
+  for(auto f : faces(m))
+  {
+    std::vector<Point> p;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      p.push_back(m.point(v));
+    double smallest = CGAL_PI;
+    for(int i = 0; i < 3; ++i)
+    {
+      const auto a = p[(i + 1) % 3] - p[i], b = p[(i + 2) % 3] - p[i];
+      smallest = std::min(smallest, std::acos(std::clamp(a * b / std::sqrt(a.squared_length() * b.squared_length()), -1., 1.)));
+    }
+    thin.push_back(smallest < CGAL_PI / 180.);
+  }
+  return thin;
+}
+
+// The faces thin in `faired` but not in `input`.
+std::size_t new_slivers(const Mesh& input, const Mesh& faired)
+{
+  const std::vector<bool> before = slivers(input), after = slivers(faired);
+  std::size_t n = 0;
+  for(std::size_t f = 0; f < before.size(); ++f)
+    n += after[f] && !before[f];
+  return n;
+}
+
+void noisy_patch_gets_no_sliver()
+{
+  Mesh input = make_patch(24, [](double x, double y) { return 0.3 * std::sin(3. * x) * std::cos(2. * y); });
+  add_noise(input, 0.4 * mean_edge_length(input), 11);
+  Mesh guarded = input, folds_only = input;
+  SMF::fair_mesh(guarded, P::number_of_iterations(20));
+  SMF::Fold_move_filter fold_only;
+  fold_only.minimal_angle = 0.;
+  SMF::fair_mesh(folds_only, P::number_of_iterations(20).move_filter(fold_only));
+  std::cout << "  faces made thinner than 1 degree: " << new_slivers(input, guarded) << ", testing folds only "
+            << new_slivers(input, folds_only) << "\n";
+  SMF_CHECK(new_slivers(input, guarded) == 0);
+}
+
 int main()
 {
   return run_tests({{"a filter that accepts everything = no safety", accepting_filter_is_no_safety},
                     {"a filter that refuses everything undoes every move", refusing_filter_undoes_every_move},
                     {"Fold_move_filter passed explicitly = the default", default_filter_is_the_default},
-                    {"use_safety_constraints(false) asks no filter", no_safety_asks_no_filter}});
+                    {"use_safety_constraints(false) asks no filter", no_safety_asks_no_filter},
+                    {"Fold_move_filter refuses slivers", default_filter_refuses_slivers},
+                    {"a noisy open patch gets no sliver", noisy_patch_gets_no_sliver}});
 }

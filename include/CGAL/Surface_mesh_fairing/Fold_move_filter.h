@@ -9,7 +9,9 @@
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -60,22 +62,51 @@ private:
 /// \cgalModels `FairingMoveFilter`
 ///
 /// The default filter of `use_safety_constraints`: a move must not fold the
-/// surface. It refuses the moves of a face whose normal at \f$ x^{k+1} \f$
-/// points against (or loses) its normal at \f$ x^k \f$ while that normal
-/// agreed with `Face_move::surface_normal()` (or no corner has a ring):
-/// faces folded by noise may flip back, faces of zero area at \f$ x^k \f$
-/// have no orientation to keep.
+/// surface, nor make a face degenerate. It refuses the moves of a face
+/// - whose normal at \f$ x^{k+1} \f$ points against (or loses) its normal at
+///   \f$ x^k \f$ while that normal agreed with `Face_move::surface_normal()`
+///   (or no corner has a ring): faces folded by noise may flip back, faces of
+///   zero area at \f$ x^k \f$ have no orientation to keep;
+/// - or whose smallest angle would fall below `minimal_angle` degrees, and
+///   below its smallest angle at \f$ x^k \f$: a face may not become a sliver,
+///   and a sliver may only widen. Straightening a jagged boundary next to a
+///   thin face flattened it otherwise (`benchmark/.../results/loops.md`).
 struct Fold_move_filter
 {
+  /// The smallest angle, in degrees, that a move may give a face; 0 tests folds only.
+  double minimal_angle = 1.;
+
   /// Whether the moves of the corners of `f` may be applied together.
   bool accept(const Face_move& f) const
   {
     const Vector_3d n_old = (f.old_point(1) - f.old_point(0)).cross(f.old_point(2) - f.old_point(0));
     const Vector_3d n_new = (f.new_point(1) - f.new_point(0)).cross(f.new_point(2) - f.new_point(0));
     if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0.)
-      return true;
+      return !becomes_sliver(f, n_old, n_new);
     const std::optional<Vector_3d> around = f.surface_normal();
     return around && !(n_old.dot(*around) > 0.);
+  }
+
+private:
+  // The squared sine of the smallest angle, |n|² / (l1² l2²) with l1, l2 the
+  // two longest edges, falls below that of minimal_angle and its old value.
+  bool becomes_sliver(const Face_move& f, const Vector_3d& n_old, const Vector_3d& n_new) const
+  {
+    if(!(minimal_angle > 0.))
+      return false;
+    const double s = std::sin(minimal_angle * 3.14159265358979323846 / 180.);
+    const double new_sine2 = n_new.squaredNorm() / longest_edges_product2(f.new_point(0), f.new_point(1), f.new_point(2));
+    if(!(new_sine2 < s * s))
+      return false;
+    const double old_sine2 = n_old.squaredNorm() / longest_edges_product2(f.old_point(0), f.old_point(1), f.old_point(2));
+    return new_sine2 < old_sine2;
+  }
+
+  static double longest_edges_product2(const Vector_3d& a, const Vector_3d& b, const Vector_3d& c)
+  {
+    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+    const double longest = std::max({ab, bc, ca});
+    return longest * (ab + bc + ca - longest - std::min({ab, bc, ca}));
   }
 };
 
