@@ -3,11 +3,10 @@
 //
 // The curvature and irregularity of the default traits against the values the
 // paper states for regular shapes (Sec. 2.1, 2.2, 3.1) and ../shared/paper/NOTES.md checks.
-#include <smf_test/meshes.h>
+#include <smf_test/rings.h>
 
 #include <CGAL/Surface_mesh_fairing/Kostliva_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/Kostliva_irregularity_traits.h>
-#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
 
 #include <CGAL/Aff_transformation_3.h>
 
@@ -17,15 +16,6 @@ typedef SMF::Vector_3d V3;
 
 const SMF::Kostliva_curvature_traits ct;
 const SMF::Kostliva_irregularity_traits it;
-
-SMF::internal::Ring_complex rings_of(const Mesh& m)
-{
-  std::vector<Mesh::Vertex_index> vertex_of;
-  auto rc = SMF::internal::read_face_graph(faces(m), m, SMF::parameters::default_values(), vertex_of);
-  for(SMF::Vector_3d& p : rc.x)
-    p = rc.units.position_to_mesh(p);  // back from engine units to the mesh's
-  return rc;
-}
 
 // A rigid motion: rotation about a random axis, then a translation.
 K::Aff_transformation_3 motion(double angle, const Vector& axis, const Vector& shift)

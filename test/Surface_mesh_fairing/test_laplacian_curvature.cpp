@@ -4,11 +4,10 @@
 // Laplacian_curvature_traits (the second FairingCurvatureTraits model) has
 // the properties its documentation states, and presets::accurate(), which
 // uses it, fairs a noisy sphere without shrinking it.
-#include <smf_test/meshes.h>
+#include <smf_test/rings.h>
 
 #include <CGAL/Surface_mesh_fairing/Laplacian_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
-#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -22,14 +21,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 typedef SMF::Vector_3d V3;
 
 const SMF::Laplacian_weights both[] = {SMF::Laplacian_weights::COTANGENT, SMF::Laplacian_weights::UNIFORM};
-
-SMF::internal::Ring_complex rings_of(const Mesh& m)
-{
-  std::vector<Mesh::Vertex_index> vertex_of;
-  auto rc = SMF::internal::read_face_graph(faces(m), m, SMF::parameters::default_values(), vertex_of);
-  SMF::internal::restore_positions(rc);
-  return rc;
-}
 
 // Property (2): H = 1/r on a fine sphere (valence-6 vertices), pointing outwards;
 // the LENGTH flow is the umbrella vector, the sagitta e^2 / (2r) of the ring.
