@@ -82,16 +82,18 @@ void no_safety_asks_no_filter()
 }
 
 // Fold_move_filter on one face, corner 2 moving from `from` to `to`.
-bool fold_filter_accepts(const SMF::Vector_3d& from, const SMF::Vector_3d& to, double minimal_angle)
+// The surface around the face points along +z, or along -z (the face, counter-clockwise in z = 0, is folded).
+bool fold_filter_accepts(const SMF::Vector_3d& from, const SMF::Vector_3d& to, double minimal_angle,
+                         bool folded = false)
 {
   const SMF::Vector_3d old_points[3] = {{0., 0., 0.}, {1., 0., 0.}, from};
   const SMF::Vector_3d new_points[3] = {{0., 0., 0.}, {1., 0., 0.}, to};
-  const SMF::Face_move::Surface_normal_function no_ring = [](const void*, const SMF::Face_move::Face&) {
-    return std::optional<SMF::Vector_3d>();
+  const SMF::Face_move::Surface_normal_function around = [](const void* folded, const SMF::Face_move::Face&) {
+    return std::optional<SMF::Vector_3d>(SMF::Vector_3d(0., 0., *static_cast<const bool*>(folded) ? -1. : 1.));
   };
   SMF::Fold_move_filter filter;
   filter.minimal_angle = minimal_angle;
-  return filter.accept(SMF::Face_move(old_points, new_points, {0, 1, 2}, nullptr, no_ring));
+  return filter.accept(SMF::Face_move(old_points, new_points, {0, 1, 2}, &folded, around));
 }
 
 void default_filter_refuses_slivers()
@@ -103,6 +105,8 @@ void default_filter_refuses_slivers()
   SMF_CHECK(!fold_filter_accepts(sliver, thinner, 1.));    // a sliver may not get thinner
   SMF_CHECK(fold_filter_accepts(sliver, wider, 1.));       // but may widen
   SMF_CHECK(!fold_filter_accepts(apex, SMF::Vector_3d(0.5, -0.3, 0.), 0.));  // a fold
+  SMF_CHECK(fold_filter_accepts(apex, sliver, 1., true));  // a folded face may thin out on its way back
+  SMF_CHECK(fold_filter_accepts(apex, SMF::Vector_3d(0.5, -0.3, 0.), 1., true));  // and flip back
 }
 
 // Whether each face's smallest angle is below one degree.

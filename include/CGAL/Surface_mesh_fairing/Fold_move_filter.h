@@ -68,8 +68,9 @@ private:
 ///   (or no corner has a ring): faces folded by noise may flip back, faces of
 ///   zero area at \f$ x^k \f$ have no orientation to keep;
 /// - or whose smallest angle would fall below `minimal_angle` degrees, and
-///   below its smallest angle at \f$ x^k \f$: a face may not become a sliver,
-///   and a sliver may only widen. Straightening a jagged boundary next to a
+///   below its smallest angle at \f$ x^k \f$, under the same condition: a face
+///   may not become a sliver, and a sliver may only widen, but a folded face
+///   may thin out on its way back. Straightening a jagged boundary next to a
 ///   thin face flattened it otherwise (`benchmark/.../results/loops.md`).
 struct Fold_move_filter
 {
@@ -81,8 +82,11 @@ struct Fold_move_filter
   {
     const Vector_3d n_old = (f.old_point(1) - f.old_point(0)).cross(f.old_point(2) - f.old_point(0));
     const Vector_3d n_new = (f.new_point(1) - f.new_point(0)).cross(f.new_point(2) - f.new_point(0));
-    if(!(n_old.squaredNorm() > 0.) || n_old.dot(n_new) > 0.)
-      return !becomes_sliver(f, n_old, n_new);
+    if(!(n_old.squaredNorm() > 0.))
+      return true;
+    if(n_old.dot(n_new) > 0. && !becomes_sliver(f, n_old, n_new))
+      return true;
+    // It folds or becomes a sliver: only a face folded at x^k may, on its way back.
     const std::optional<Vector_3d> around = f.surface_normal();
     return around && !(n_old.dot(*around) > 0.);
   }
