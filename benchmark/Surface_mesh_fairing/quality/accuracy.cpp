@@ -129,19 +129,13 @@ struct Study
 
   void peer(const Peer& p, const Mesh& noisy)
   {
-    Mesh m = noisy;
-    unsigned int done = 0;
-    double elapsed = 0., best = HUGE_VAL;
-    for(unsigned int n : peer_grid)
-    {
-      const Clock::time_point t0 = Clock::now();
-      p.apply(m, n - done);
-      elapsed += seconds_since(t0);
-      done = n;
-      Record& rec = add("peer", p.name, n, elapsed, m);
+    double best = HUGE_VAL;
+    run_peer_grid(p, noisy, peer_grid, [&](unsigned int n, double seconds, const Mesh& m) {
+      Record& rec = add("peer", p.name, n, seconds, m);
       rec.setting = p.setting;
       best = std::min(best, rec.metrics.mean_distance);
-    }
+      return rec.metrics.mean_distance;
+    });
     std::cout << "  " << p.name << ": best d/E " << best << std::endl;
   }
 

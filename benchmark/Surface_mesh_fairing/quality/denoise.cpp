@@ -65,21 +65,13 @@ struct Denoising
   Mesh peer(const Peer& p, const Mesh& noisy, double& best_distance)
   {
     const std::vector<unsigned int>& grid = p.restart && num_vertices(noisy) > big_mesh ? short_peer_grid : peer_grid;
-    Mesh m = noisy, best;
-    unsigned int done = 0;
-    double elapsed = 0.;
     best_distance = HUGE_VAL;
-    for(unsigned int n : grid)
-    {
-      if(p.restart) m = noisy, done = 0, elapsed = 0.;
-      const Clock::time_point t0 = Clock::now();
-      p.apply(m, n - done);
-      elapsed += seconds_since(t0);
-      done = n;
-      Record& rec = add("peer", p.name, n, elapsed, m);
+    Mesh best = run_peer_grid(p, noisy, grid, [&](unsigned int n, double seconds, const Mesh& m) {
+      Record& rec = add("peer", p.name, n, seconds, m);
       rec.setting = p.setting;
-      if(rec.metrics.mean_distance < best_distance) best_distance = rec.metrics.mean_distance, best = m;
-    }
+      best_distance = std::min(best_distance, rec.metrics.mean_distance);
+      return rec.metrics.mean_distance;
+    });
     std::cout << "  " << p.name << ": best d/E " << best_distance << std::endl;
     return best;
   }
