@@ -8,13 +8,12 @@ against Taubin and bilateral normal filtering, and the targets of item 6).
 
 usage: loops_features_tables.py RESULTS_DIR [--core TEXT]
   TEXT: the core commit the numbers are for, written under the titles."""
-import datetime
 import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-from smf_tables import fixed, load, md_table, write  # noqa: E402
+from smf_tables import fixed, md_table, tables_main  # noqa: E402
 
 BUCKETS = [("3", 3, 3), ("4–7", 4, 7), ("8–19", 8, 19), ("≥ 20", 20, 10 ** 9)]
 MESHES = {"rangescan": "raw range scan bun000 (reference: the input)",
@@ -170,13 +169,4 @@ def features_md(d, provenance):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 4) or (len(sys.argv) == 4 and sys.argv[2] != "--core"):
-        sys.exit(__doc__)
-    directory = sys.argv[1]
-    core = sys.argv[3] if len(sys.argv) == 4 else "unknown"
-    run = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    provenance = f"Core {core}, run {run}.\n\n"
-    for name, make in (("loops", loops_md), ("features", features_md)):
-        path = os.path.join(directory, name + ".json")
-        if os.path.exists(path):
-            write(os.path.join(directory, name + ".md"), make(load(path), provenance))
+    tables_main(__doc__, (("loops", loops_md), ("features", features_md)))

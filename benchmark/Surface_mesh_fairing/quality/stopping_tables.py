@@ -7,13 +7,12 @@ to the clean surface over those 400 iterations, and where the raw scans stop.
 
 usage: stopping_tables.py RESULTS_DIR [--core TEXT]
   TEXT: the core commit the numbers are for, written under the title."""
-import datetime
 import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-from smf_tables import fixed, load, md_table, write  # noqa: E402
+from smf_tables import fixed, md_table, tables_main  # noqa: E402
 
 
 def denoising_rows(records):
@@ -54,11 +53,4 @@ def stopping_md(d, provenance):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 4) or (len(sys.argv) == 4 and sys.argv[2] != "--core"):
-        sys.exit(__doc__)
-    directory = sys.argv[1]
-    core = sys.argv[3] if len(sys.argv) == 4 else "unknown"
-    run = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    path = os.path.join(directory, "stopping.json")
-    if os.path.exists(path):
-        write(os.path.join(directory, "stopping.md"), stopping_md(load(path), f"Core {core}, run {run}.\n\n"))
+    tables_main(__doc__, (("stopping", stopping_md),))

@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """What the table scripts share: reading the drivers' JSON, the number
 formats of the tables, Markdown and CSV writing."""
+import datetime
 import json
 import math
 import os
+import sys
 
 
 def load(path):
@@ -63,3 +65,19 @@ def write(path, text):
 def write_csv(path, header, rows):
     """Comma-separated, for gnuplot: cells are written as given."""
     write(path, ",".join(header) + "\n" + "".join(",".join(str(c) for c in r) + "\n" for r in rows))
+
+
+def tables_main(usage, makers):
+    """The command line RESULTS_DIR [--core TEXT] of a table script: each
+    (name, make) of `makers` turns RESULTS_DIR/name.json, if there, into
+    name.md, make(json, provenance) naming the core commit and the run."""
+    if len(sys.argv) not in (2, 4) or (len(sys.argv) == 4 and sys.argv[2] != "--core"):
+        sys.exit(usage)
+    directory = sys.argv[1]
+    core = sys.argv[3] if len(sys.argv) == 4 else "unknown"
+    run = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    provenance = f"Core {core}, run {run}.\n\n"
+    for name, make in makers:
+        path = os.path.join(directory, name + ".json")
+        if os.path.exists(path):
+            write(os.path.join(directory, name + ".md"), make(load(path), provenance))
