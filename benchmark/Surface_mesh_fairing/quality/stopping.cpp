@@ -92,6 +92,43 @@ Json study(const Input_set& set, const std::string& label, double sigma, const s
   return j.set("distances", v.distances);
 }
 
+/// Whether the mesh of `set` is there (else `missing` notes why).
+bool found(const Input_set& set, std::vector<Json>& missing)
+{
+  if(!set.missing.empty()) missing.push_back(Json().set("set", set.name).set("missing", set.missing));
+  return set.missing.empty();
+}
+
+std::vector<Json> denoising_records(const std::string& data, std::vector<Json>& missing)
+{
+  const std::vector<std::pair<std::string, std::string>> sets = {
+      {"bunny", "bunny00"}, {"horse", "horse"}, {"open_scan", "julius"}};
+  std::vector<Json> records;
+  for(const auto& [name, label] : sets)
+  {
+    const Input_set set = make_set(name, data);
+    if(!found(set, missing)) continue;
+    records.push_back(study(set, label, set.sigma, "defaults", paper_parameters()));
+    records.push_back(study(set, label, set.sigma, "presets::noise()", SMF::presets::noise()));
+    if(name == "bunny") records.push_back(study(set, label, 0.5, "defaults", paper_parameters()));
+  }
+  return records;
+}
+
+std::vector<Json> raw_scan_records(const std::string& data, std::vector<Json>& missing)
+{
+  std::vector<Json> records;
+  for(const std::string& name : set_names())
+  {
+    const Input_set set = make_set(name, data);
+    if(!set.raw() || !found(set, missing)) continue;
+    records.push_back(
+        stop_of(paper_parameters(), set.mesh, nullptr).set("set", name).set("vertices", num_vertices(set.mesh)));
+    std::cout << "  raw " << name << ": " << records.back().str() << std::endl;
+  }
+  return records;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -99,36 +136,14 @@ int main(int argc, char* argv[])
   Args args(argc, argv, "stopping --out FILE.json [--data DIR]");
   const std::string out = args.get("--out"), data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   args.done();
-  Json json;
-  json.set("driver", "stopping").set("allowed_iterations", allowed);
-  std::vector<Json> records, raw, missing;
-
-  const std::vector<std::pair<std::string, std::string>> denoising = {
-      {"bunny", "bunny00"}, {"horse", "horse"}, {"open_scan", "julius"}};
-  for(const auto& [name, label] : denoising)
-  {
-    const Input_set set = make_set(name, data);
-    if(!set.missing.empty())
-    {
-      missing.push_back(Json().set("set", name).set("missing", set.missing));
-      continue;
-    }
-    records.push_back(study(set, label, set.sigma, "defaults", paper_parameters()));
-    records.push_back(study(set, label, set.sigma, "presets::noise()", SMF::presets::noise()));
-    if(name == "bunny") records.push_back(study(set, label, 0.5, "defaults", paper_parameters()));
-  }
-  for(const std::string& name : set_names())
-  {
-    const Input_set set = make_set(name, data);
-    if(!set.raw()) continue;
-    if(!set.missing.empty())
-    {
-      missing.push_back(Json().set("set", name).set("missing", set.missing));
-      continue;
-    }
-    raw.push_back(stop_of(paper_parameters(), set.mesh, nullptr).set("set", name).set("vertices", num_vertices(set.mesh)));
-    std::cout << "  raw " << name << ": " << raw.back().str() << std::endl;
-  }
-  json.set("records", records).set("raw_scans", raw).set("missing", missing).write(out);
+  std::vector<Json> missing;
+  const std::vector<Json> records = denoising_records(data, missing), raw = raw_scan_records(data, missing);
+  Json()
+      .set("driver", "stopping")
+      .set("allowed_iterations", allowed)
+      .set("records", records)
+      .set("raw_scans", raw)
+      .set("missing", missing)
+      .write(out);
   return EXIT_SUCCESS;
 }
