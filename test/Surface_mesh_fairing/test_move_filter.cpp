@@ -91,8 +91,7 @@ bool fold_filter_accepts(const SMF::Vector_3d& from, const SMF::Vector_3d& to, d
   const SMF::Face_move::Surface_normal_function around = [](const void* folded, const SMF::Face_move::Face&) {
     return std::optional<SMF::Vector_3d>(SMF::Vector_3d(0., 0., *static_cast<const bool*>(folded) ? -1. : 1.));
   };
-  SMF::Fold_move_filter filter;
-  filter.minimal_angle = minimal_angle;
+  const SMF::Fold_move_filter filter(minimal_angle);
   return filter.accept(SMF::Face_move(old_points, new_points, {0, 1, 2}, &folded, around));
 }
 
@@ -145,8 +144,7 @@ void noisy_patch_gets_no_sliver()
   add_noise(input, 0.4 * mean_edge_length(input), 11);
   Mesh guarded = input, folds_only = input;
   SMF::fair_mesh(guarded, P::number_of_iterations(20));
-  SMF::Fold_move_filter fold_only;
-  fold_only.minimal_angle = 0.;
+  const SMF::Fold_move_filter fold_only(0.);
   SMF::fair_mesh(folds_only, P::number_of_iterations(20).move_filter(fold_only));
   std::cout << "  faces made thinner than 1 degree: " << new_slivers(input, guarded) << ", testing folds only "
             << new_slivers(input, folds_only) << "\n";

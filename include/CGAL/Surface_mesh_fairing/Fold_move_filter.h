@@ -67,15 +67,22 @@ private:
 ///   \f$ x^k \f$ while that normal agreed with `Face_move::surface_normal()`
 ///   (or no corner has a ring): faces folded by noise may flip back, faces of
 ///   zero area at \f$ x^k \f$ have no orientation to keep;
-/// - or whose smallest angle would fall below `minimal_angle` degrees, and
+/// - or whose smallest angle would fall below `minimal_angle()` degrees, and
 ///   below its smallest angle at \f$ x^k \f$, under the same condition: a face
 ///   may not become a sliver, and a sliver may only widen, but a folded face
 ///   may thin out on its way back. Straightening a jagged boundary next to a
 ///   thin face flattened it otherwise (`benchmark/.../results/loops.md`).
 struct Fold_move_filter
 {
-  /// The smallest angle, in degrees, that a move may give a face; 0 tests folds only.
-  double minimal_angle = 1.;
+  /// A filter that keeps faces from a smallest angle below `minimal_angle`
+  /// degrees; 0 tests folds only.
+  explicit Fold_move_filter(double minimal_angle = 1.)
+    : minimal_angle_(minimal_angle),
+      sine2_(std::pow(std::sin(minimal_angle * 3.14159265358979323846 / 180.), 2))
+  {}
+
+  /// The smallest angle, in degrees, that a move may give a face.
+  double minimal_angle() const { return minimal_angle_; }
 
   /// Whether the moves of the corners of `f` may be applied together.
   bool accept(const Face_move& f) const
@@ -93,14 +100,14 @@ struct Fold_move_filter
 
 private:
   // The squared sine of the smallest angle, |n|² / (l1² l2²) with l1, l2 the
-  // two longest edges, falls below that of minimal_angle and its old value.
+  // two longest edges, falls below that of minimal_angle (sine2_, computed
+  // once: this runs for every face with a moving corner) and its old value.
   bool becomes_sliver(const Face_move& f, const Vector_3d& n_old, const Vector_3d& n_new) const
   {
-    if(!(minimal_angle > 0.))
+    if(!(minimal_angle_ > 0.))
       return false;
-    const double s = std::sin(minimal_angle * 3.14159265358979323846 / 180.);
     const double new_sine2 = n_new.squaredNorm() / longest_edges_product2(f.new_point(0), f.new_point(1), f.new_point(2));
-    if(!(new_sine2 < s * s))
+    if(!(new_sine2 < sine2_))
       return false;
     const double old_sine2 = n_old.squaredNorm() / longest_edges_product2(f.old_point(0), f.old_point(1), f.old_point(2));
     return new_sine2 < old_sine2;
@@ -112,6 +119,9 @@ private:
     const double longest = std::max({ab, bc, ca});
     return longest * (ab + bc + ca - longest - std::min({ab, bc, ca}));
   }
+
+  double minimal_angle_;
+  double sine2_;
 };
 
 } // namespace Surface_mesh_fairing
