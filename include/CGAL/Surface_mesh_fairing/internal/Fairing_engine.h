@@ -83,7 +83,8 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), flow_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
+      S_(rc.surface_moving.size()), normal_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
+      C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
@@ -183,10 +184,12 @@ private:
   // the sine of the angle between the two edges).
   void estimate_curvature()
   {
-    const std::size_t ns = rc_.surface_estimated.size();
+    const std::size_t nm = rc_.surface_moving.size(), ns = nm + rc_.surface_neighbours.size();
     executor_.for_each(ns + rc_.slot_estimated.size(), [&](std::size_t i) {
+      if(i < nm)
+        return estimate_moving_surface_vertex(i);
       if(i < ns)
-        return estimate_surface_curvature(rc_.surface_estimated[i]);
+        return void(estimate_surface_curvature(rc_.surface_neighbours[i - nm]));
       const Index j = rc_.slot_estimated[i - ns];
       const Vector_3d &p = slot_x(rc_.slot_prev[j]), &x = slot_x(j), &n = slot_x(rc_.slot_next[j]);
       C_[j] = ct_.curve_curvature(p, x, n);
@@ -196,14 +199,25 @@ private:
     });
   }
 
-  void estimate_surface_curvature(Index v)
+  // One gather of the ring of the i-th moving surface vertex gives all that
+  // step 3 reads of it besides its neighbours' flows, and step 4's estimate.
+  void estimate_moving_surface_vertex(std::size_t i)
   {
-    S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    flow_[v] = {S_[v].flow(), S_[v].flow().norm(), rc_.on_surface[v] && !S_[v].is_degenerate()};
+    const Index v = rc_.surface_moving[i];
+    S_[i] = estimate_surface_curvature(v);
+    normal_[i] = ring_normal(rc_.x[v], rc_.ring_of(v, rc_.x));
   }
 
-  // Calls `surface(v, tally)` for every moving surface vertex v and
-  // `curve(j, tally)` for every moving curve slot j, in one sweep, and
+  // Step 2 at surface vertex v, and the flow step 3 reads of it.
+  Surface_curvature estimate_surface_curvature(Index v)
+  {
+    const Surface_curvature S = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
+    flow_[v] = {S.flow(), S.flow().norm(), rc_.on_surface[v] && !S.is_degenerate()};
+    return S;
+  }
+
+  // Calls `surface(v, i, tally)` for every moving surface vertex v, the i-th,
+  // and `curve(j, tally)` for every moving curve slot j, in one sweep, and
   // returns the sum of the tallies: Alg. 2 and Alg. 1 side by side.
   template <typename SurfaceF, typename CurveF>
   Sweep_tally sweep_moving(const SurfaceF& surface, const CurveF& curve)
@@ -211,7 +225,7 @@ private:
     const std::size_t ns = rc_.surface_moving.size();
     return executor_.sum(ns + rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
       if(i < ns)
-        surface(rc_.surface_moving[i], s);
+        surface(rc_.surface_moving[i], i, s);
       else
         curve(rc_.slot_moving[i - ns], s);
     });
@@ -219,11 +233,9 @@ private:
 
   static double sign(double a) { return a < 0. ? -1. : 1.; }
 
-  // Twice the area vector of the fan of v, oriented by its ring.
-  Vector_3d ring_normal(Index v) const
+  // Twice the area vector of the fan of x, oriented by its ring.
+  static Vector_3d ring_normal(const Vector_3d& x, const Ring& ring)
   {
-    const Ring ring = rc_.ring_of(v, rc_.x);
-    const Vector_3d& x = rc_.x[v];
     Vector_3d normal = Vector_3d::Zero();
     for(std::size_t i = 0, n = ring.size(); i < n; ++i)
       normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
@@ -235,18 +247,20 @@ private:
   // neighbour's flow is transferred to x by comparing both flows with the
   // normal of x's own ring (a local orientation, valid on non-orientable
   // surfaces). Without such a neighbour H_bar = H, i.e. the target is the
-  // current curvature.
-  double surface_target(Index v) const
+  // current curvature. Reads v's records (the i-th moving one) and its
+  // neighbours' flows, no position.
+  double surface_target(Index v, std::size_t i) const
   {
-    const Ring ring = rc_.ring_of(v, rc_.x);
-    const Vector_3d normal = ring_normal(v);
+    const Vector_3d& normal = normal_[i];
+    const Index* ring = rc_.ring.data() + rc_.ring_begin[v];
+    const std::size_t n = rc_.ring_begin[v + 1] - rc_.ring_begin[v];
     const double H = flow_[v].H;
     const double side = sign(flow_[v].flow.dot(normal));
     double sum = 0.;
     std::size_t count = 0;
-    for(std::size_t i = 0; i < ring.size(); ++i)
+    for(std::size_t k = 0; k < n; ++k)
     {
-      const Flow& u = flow_[ring.index(i)];
+      const Flow& u = flow_[ring[k]];
       if(!u.in_H_bar)
         continue;
       sum += side * sign(u.flow.dot(normal)) * u.H;
@@ -305,9 +319,9 @@ private:
   {
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
-        [&](Index v, Sweep_tally& s) {
+        [&](Index v, std::size_t i, Sweep_tally& s) {
           s.H += flow_[v].H;
-          record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
+          record(v, ct_.surface_move(rc_.x[v], S_[i], surface_target(v, i)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
           s.H += C_[j].flow().norm();
@@ -335,7 +349,7 @@ private:
   Sweep_tally irregularity_sweep(bool move)
   {
     return sweep_moving(
-        [&](Index v, Sweep_tally& s) {
+        [&](Index v, std::size_t, Sweep_tally& s) {
           const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
           s.U += u.flow().norm();
           if(move)
@@ -514,7 +528,7 @@ private:
           side = -1.;
       }
       if(side != 0.)
-        around += side * e.ring_normal(u);
+        around += side * ring_normal(e.rc_.x[u], ring);
       any = any || side != 0.;
     }
     if(!any)
@@ -524,7 +538,7 @@ private:
 
   double H_average()
   {
-    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += flow_[v].H; },
+    return mean(sweep_moving([&](Index v, std::size_t, Sweep_tally& s) { s.H += flow_[v].H; },
                              [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
                     .H);
   }
@@ -535,7 +549,8 @@ private:
   const MoveFilter& filter_;
   Visitor& visitor_;
   Engine_settings settings_;
-  std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
+  std::vector<Surface_curvature> S_;  // step 2 at the moving surface vertices, in their order
+  std::vector<Vector_3d> normal_;     // ring_normal() of the moving surface vertices, in their order
   // What H_bar reads of a neighbour's S_, packed (the flow, its magnitude
   // computed once, whether it counts), so that a ring's gather touches one
   // small record per neighbour.

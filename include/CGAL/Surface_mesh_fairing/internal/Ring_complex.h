@@ -40,7 +40,7 @@ struct Ring_complex
   std::vector<std::uint8_t> has_ring;    // closed fan: the ring is stored
   std::vector<std::uint8_t> on_surface;  // has_ring and on no curve: enters H_bar (Sec. 4)
   std::vector<Index> surface_moving;     // surface vertices Alg. 2 moves
-  std::vector<Index> surface_estimated;  // surface vertices whose curvature a moving one reads
+  std::vector<Index> surface_neighbours; // surface vertices not moving whose curvature a moving one reads
 
   std::vector<Index> curve_begin;  // size curves+1; curve c = slots [curve_begin[c], curve_begin[c+1])
   std::vector<Index> slot_vertex;  // the vertex of each slot

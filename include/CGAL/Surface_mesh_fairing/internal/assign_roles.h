@@ -168,7 +168,8 @@ inline void build_curves(Ring_complex& rc, const std::vector<std::vector<Ring_co
 }
 
 /// Surface vertices: a closed fan and no curve edge. Those that may move are
-/// faired by Alg. 2; the curvature of those they read is estimated.
+/// faired by Alg. 2; the curvature of those they read is estimated too (the
+/// neighbours: those of them that do not move).
 inline void assign_surface(Ring_complex& rc, const Curve_graph& g, const std::vector<std::uint8_t>& movable)
 {
   typedef Ring_complex::Index Index;
@@ -183,14 +184,15 @@ inline void assign_surface(Ring_complex& rc, const Curve_graph& g, const std::ve
     if(!rc.on_surface[v] || !movable[v])
       continue;
     rc.surface_moving.push_back(v);
-    estimated[v] = 1;
     for(Index k = rc.ring_begin[v]; k < rc.ring_begin[v + 1]; ++k)
       estimated[rc.ring[k]] |= rc.on_surface[rc.ring[k]];
   }
-  rc.surface_estimated.clear();
+  for(Index v : rc.surface_moving)
+    estimated[v] = 0;
+  rc.surface_neighbours.clear();
   for(Index v = 0; v < nv; ++v)
     if(estimated[v])
-      rc.surface_estimated.push_back(v);
+      rc.surface_neighbours.push_back(v);
 }
 
 /// Closed curves of fewer vertices are held by `preserve_curve_area`: a

@@ -147,7 +147,7 @@ inline void renumber(Ring_complex& rc, const std::vector<Ring_complex::Index>& n
   for(Index& v : rc.slot_vertex)
     v = new_of_old[v];
   in_new_order(rc.surface_moving, new_of_old);
-  in_new_order(rc.surface_estimated, new_of_old);
+  in_new_order(rc.surface_neighbours, new_of_old);
   sort_by_first_vertex(rc.triangles, new_of_old);
   rc.units.renumber(new_of_old);
 }
