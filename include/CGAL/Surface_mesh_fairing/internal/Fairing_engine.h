@@ -94,6 +94,9 @@ public:
   {
     for(Index j : rc.slot_moving)
       curve_moving_[j] = 1;
+    for(Index c = 0; c < rc.number_of_curves(); ++c)
+      if(rc.curve_begin[c + 1] - rc.curve_begin[c] >= 3 && !rc.slot_is_end[rc.curve_begin[c]])
+        closed_curves_.push_back(c);
   }
 
   /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
@@ -126,11 +129,7 @@ public:
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
       Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
                                                                        : irregularity_iteration(report);
-      if(settings_.preserve_curve_area)
-        keep_curve_areas();
-      if(settings_.prevent_flips)
-        shorten_folding_moves();
-      const Sweep_tally moves = tally_moves();
+      const Sweep_tally moves = settle_moves(t.count);
       t.reverted = moves.reverted;
       t.shortened = moves.shortened;
       const double average_move = mean(moves.move);
@@ -308,6 +307,7 @@ private:
       case Move_status::MOVED:
         y_[v] = r.position;
         rc_.units.mark_moved(v);
+        ++t.count;  // here: the moves
         return;
       case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
       case Move_status::DEGENERATE: ++t.degenerate; break;
@@ -372,26 +372,30 @@ private:
   // all go to its centre) stays at x^k for this iteration. Curves that
   // enclose almost nothing for their length (area below 1 % of the circle of
   // the same perimeter) are left alone.
-  void keep_curve_areas()
+  // Returns how many curves it changed.
+  std::size_t keep_curve_areas(bool after_safety)
   {
-    executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), false); });
+    if(closed_curves_.empty())
+      return 0;
+    return executor_.sum(closed_curves_.size(), [&](std::size_t i, Sweep_tally& s) {
+      s.count += keep_curve_area(closed_curves_[i], after_safety);
+    }).count;
   }
 
-  // Scales the closed curve c back to its area; with `after_safety`, only if
-  // the safety's last round changed one of its slots, and then the slots the
-  // safety shortened stay where it put them (and are marked changed, so that
-  // the safety's next round tests their faces).
-  void keep_curve_area(Index c, bool after_safety)
+  // Scales the closed curve c (of 3 slots or more) back to its area; with
+  // `after_safety`, only if the safety's last round changed one of its slots,
+  // and then the slots the safety shortened stay where it put them (and are
+  // marked changed, so that the safety's next round tests their faces).
+  // Returns whether it changed a position.
+  bool keep_curve_area(Index c, bool after_safety)
   {
     const Index b = rc_.curve_begin[c], e = rc_.curve_begin[c + 1];
-    if(e - b < 3 || rc_.slot_is_end[b])
-      return;  // open, or no shape
     auto held = [&](Index j) {
       return !curve_moving_[j] || (after_safety && halvings_[rc_.slot_vertex[j]] > 0);
     };
     if(after_safety && std::none_of(rc_.slot_vertex.begin() + b, rc_.slot_vertex.begin() + e,
                                     [&](Index v) { return changed_[v] != 0; }))
-      return;
+      return false;
     double perimeter = 0.;
     for(Index j = b; j < e; ++j)
       perimeter += (slot_x(rc_.slot_next[j]) - slot_x(j)).norm();
@@ -399,7 +403,7 @@ private:
     const double a_old = enclosed_area(b, e, rc_.x, centroid(b, e, rc_.x)), a_new = enclosed_area(b, e, y_, c_new);
     const double pi = 3.14159265358979323846;
     if(!(a_old >= 0.01 * perimeter * perimeter / (4. * pi)))
-      return;
+      return false;
     const bool collapse = !(a_new > 0.25 * a_old);
     const double f = collapse ? 1. : std::sqrt(a_old / a_new);
     // About the held slots if there are any, which then stay (exactly so for one).
@@ -422,6 +426,7 @@ private:
       if(after_safety)
         changed_[v] = 1;
     }
+    return n_held < std::size_t(e - b);
   }
 
   Vector_3d centroid(Index b, Index e, const std::vector<Vector_3d>& p) const
@@ -441,6 +446,17 @@ private:
     return 0.5 * a.norm();
   }
 
+  // What follows the moves of an iteration, in as few sweeps as give the
+  // same result: the curves' areas, the safety, the tally of the moves
+  // (nothing to keep from folding if nothing moved).
+  Sweep_tally settle_moves(std::size_t moved)
+  {
+    const std::size_t rescaled = settings_.preserve_curve_area ? keep_curve_areas(false) : 0;
+    if(!settings_.prevent_flips || (moved == 0 && rescaled == 0))
+      return tally_moves(false);
+    return shorten_folding_moves();
+  }
+
   // Safety (use_safety_constraints): the move filter refuses the moves of
   // some faces (by default those that fold, Fold_move_filter). A refused
   // face sends its moved inner vertices half-way back to x^k (its boundary
@@ -451,57 +467,78 @@ private:
   // region moving: undone moves left them where the noise had put them
   // (benchmark/.../quality/results/diagnosis.md). After the first round only
   // the faces of the vertices the last round changed can have changed.
-  void shorten_folding_moves()
+  // Returns the tally of the moves: that of the last round's vertex sweep,
+  // unless no round refused a face or a curve changed after it.
+  Sweep_tally shorten_folding_moves()
   {
-    std::fill(halvings_.begin(), halvings_.end(), std::uint8_t(0));
-    std::fill(changed_.begin(), changed_.end(), std::uint8_t(1));
+    bool first = true, tallied = false;
+    Sweep_tally moves;
     for(;;)
     {
-      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_refused(rc_.triangles[f]); });
-      const std::size_t halved = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-        changed_[v] = marked_[v].load(std::memory_order_relaxed);
-        if(!changed_[v])
-          return;
-        marked_[v].store(0, std::memory_order_relaxed);
-        ++s.shortened;  // here: the moves halved in this round
-        y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
-      }).shortened;
-      if(halved == 0)
-        return;
-      if(settings_.preserve_curve_area)
-        executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), true); });
+      const std::size_t refused = executor_.sum(rc_.triangles.size(), [&](std::size_t f, Sweep_tally& s) {
+        s.count += mark_if_refused(rc_.triangles[f], first);
+      }).count;
+      if(refused == 0)
+        return tallied ? moves : tally_moves(!first);
+      moves = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
+        s.count += shorten_if_marked(Index(v), first) && !rc_.on_surface[v];  // here: the curve vertices
+        tally_move(Index(v), true, s);
+      });
+      first = false;
+      tallied = !settings_.preserve_curve_area || moves.count == 0 || keep_curve_areas(true) == 0;
     }
   }
 
-  void mark_if_refused(const std::array<Index, 3>& v)
+  // Halves the move of v if one of its faces marked it, and returns whether
+  // it did; the first round also starts v's count of halvings.
+  bool shorten_if_marked(Index v, bool first)
   {
-    if(!changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
-      return;
+    if(first)
+      halvings_[v] = 0;
+    changed_[v] = marked_[v].load(std::memory_order_relaxed);
+    if(!changed_[v])
+      return false;
+    marked_[v].store(0, std::memory_order_relaxed);
+    y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
+    return true;
+  }
+
+  // Whether the filter refuses the face's moves; then marks the vertices to
+  // shorten. Before the first round every vertex counts as changed.
+  bool mark_if_refused(const std::array<Index, 3>& v, bool first)
+  {
+    if(!first && !changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
+      return false;
     const Face_move f(rc_.x.data(), y_.data(), v, this, &surface_normal_of);
     const bool moved[3] = {f.moves(0), f.moves(1), f.moves(2)};
     if((!moved[0] && !moved[1] && !moved[2]) || filter_.accept(f))
-      return;
+      return false;
     const bool inner_moved = (moved[0] && rc_.on_surface[v[0]]) || (moved[1] && rc_.on_surface[v[1]]) ||
                              (moved[2] && rc_.on_surface[v[2]]);
     for(int i = 0; i < 3; ++i)
       if(moved[i] && (rc_.on_surface[v[i]] || !inner_moved))
         marked_[v[i]].store(1, std::memory_order_relaxed);
+    return true;
   }
 
-  // The distance moved in this iteration and, of the moves the safety
-  // touched, those it undid and those it shortened, in one sweep over the
-  // vertices (those that do not move add 0).
-  Sweep_tally tally_moves()
+  // The distance moved in this iteration and, if the safety's counts of
+  // halvings are this iteration's, the moves it undid and those it
+  // shortened, in one sweep over the vertices (those that do not move add 0).
+  Sweep_tally tally_moves(bool halved)
   {
-    return executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-      s.move += (y_[v] - rc_.x[v]).norm();
-      if(!settings_.prevent_flips || halvings_[v] == 0)
-        return;
-      if(halvings_[v] > max_move_halvings)
-        ++s.reverted;
-      else
-        ++s.shortened;
-    });
+    return executor_.sum(rc_.number_of_vertices(),
+                         [&](std::size_t v, Sweep_tally& s) { tally_move(Index(v), halved, s); });
+  }
+
+  void tally_move(Index v, bool halved, Sweep_tally& s) const
+  {
+    s.move += (y_[v] - rc_.x[v]).norm();
+    if(!halved || halvings_[v] == 0)
+      return;
+    if(halvings_[v] > max_move_halvings)
+      ++s.reverted;
+    else
+      ++s.shortened;
   }
 
   // Face_move::surface_normal(): the ring normals of the face's corners,
@@ -568,9 +605,10 @@ private:
   static constexpr double straight_ = 1e-12;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces
   std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration
-  std::vector<std::uint8_t> changed_;                // by the safety's last round (all, before the first)
+  std::vector<std::uint8_t> changed_;                // by the safety's last round
   double largest_coordinate_;  // in engine units, so that scale times it is finite
   std::vector<std::uint8_t> curve_moving_;  // by slot
+  std::vector<Index> closed_curves_;        // those of 3 slots or more, whose areas are kept
   Sweep_executor<ConcurrencyTag> executor_;
 };
 

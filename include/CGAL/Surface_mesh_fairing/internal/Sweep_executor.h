@@ -34,11 +34,12 @@ struct Sweep_tally
   std::size_t degenerate = 0;   // vertices kept: degenerate neighbourhood
   std::size_t reverted = 0;     // moves undone: they would have folded a face
   std::size_t shortened = 0;    // moves shortened so as not to fold a face
+  std::size_t count = 0;        // what else a sweep counts (moves made, faces refused, curves changed)
 
   Sweep_tally& operator+=(const Sweep_tally& o)
   {
     move += o.move; H += o.H; U += o.U; no_root += o.no_root; degenerate += o.degenerate;
-    reverted += o.reverted; shortened += o.shortened;
+    reverted += o.reverted; shortened += o.shortened; count += o.count;
     return *this;
   }
 };
