@@ -30,6 +30,10 @@ if(SMF_BEFORE_INCLUDE_DIR)
   target_link_libraries(engine_cost_before PRIVATE smf_bench)
 endif()
 
+# Where the extra heap goes, array by array and phase by phase (internal API).
+add_executable(engine_memory engine_memory.cpp)
+target_link_libraries(engine_memory PRIVATE smf_bench)
+
 add_executable(safety_cost safety_cost.cpp)
 target_link_libraries(safety_cost PRIVATE smf_bench)
 

@@ -83,7 +83,7 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.surface_moving.size()), normal_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
+      S_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
       C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
@@ -198,20 +198,21 @@ private:
     });
   }
 
-  // One gather of the ring of the i-th moving surface vertex gives all that
+  // One gather of the ring of the i-th moving surface vertex v gives all that
   // step 3 reads of it besides its neighbours' flows, and step 4's estimate.
+  // Its ring normal waits in y_[v], which step 4 overwrites with x^{k+1}_v.
   void estimate_moving_surface_vertex(std::size_t i)
   {
     const Index v = rc_.surface_moving[i];
     S_[i] = estimate_surface_curvature(v);
-    normal_[i] = ring_normal(rc_.x[v], rc_.ring_of(v, rc_.x));
+    y_[v] = ring_normal(rc_.x[v], rc_.ring_of(v, rc_.x));
   }
 
   // Step 2 at surface vertex v, and the flow step 3 reads of it.
   Surface_curvature estimate_surface_curvature(Index v)
   {
     const Surface_curvature S = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    flow_[v] = {S.flow(), S.flow().norm(), rc_.on_surface[v] && !S.is_degenerate()};
+    flow_[v] = Flow(S.flow(), S.flow().norm(), rc_.on_surface[v] && !S.is_degenerate());
     return S;
   }
 
@@ -246,23 +247,23 @@ private:
   // neighbour's flow is transferred to x by comparing both flows with the
   // normal of x's own ring (a local orientation, valid on non-orientable
   // surfaces). Without such a neighbour H_bar = H, i.e. the target is the
-  // current curvature. Reads v's records (the i-th moving one) and its
-  // neighbours' flows, no position.
-  double surface_target(Index v, std::size_t i) const
+  // current curvature. Reads v's records (its flow, its ring normal in y_[v])
+  // and its neighbours' flows, no position.
+  double surface_target(Index v) const
   {
-    const Vector_3d& normal = normal_[i];
+    const Vector_3d& normal = y_[v];
     const Index* ring = rc_.ring.data() + rc_.ring_begin[v];
     const std::size_t n = rc_.ring_begin[v + 1] - rc_.ring_begin[v];
-    const double H = flow_[v].H;
+    const double H = flow_[v].H();
     const double side = sign(flow_[v].flow.dot(normal));
     double sum = 0.;
     std::size_t count = 0;
     for(std::size_t k = 0; k < n; ++k)
     {
       const Flow& u = flow_[ring[k]];
-      if(!u.in_H_bar)
+      if(!u.in_H_bar())
         continue;
-      sum += side * sign(u.flow.dot(normal)) * u.H;
+      sum += side * sign(u.flow.dot(normal)) * u.H();
       ++count;
     }
     const double H_bar = count == 0 ? H : sum / double(count);
@@ -320,8 +321,8 @@ private:
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
         [&](Index v, std::size_t i, Sweep_tally& s) {
-          s.H += flow_[v].H;
-          record(v, ct_.surface_move(rc_.x[v], S_[i], surface_target(v, i)), s);  // step 4
+          s.H += flow_[v].H();
+          record(v, ct_.surface_move(rc_.x[v], S_[i], surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
           s.H += C_[j].flow().norm();
@@ -575,7 +576,7 @@ private:
 
   double H_average()
   {
-    return mean(sweep_moving([&](Index v, std::size_t, Sweep_tally& s) { s.H += flow_[v].H; },
+    return mean(sweep_moving([&](Index v, std::size_t, Sweep_tally& s) { s.H += flow_[v].H(); },
                              [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
                     .H);
   }
@@ -587,20 +588,27 @@ private:
   Visitor& visitor_;
   Engine_settings settings_;
   std::vector<Surface_curvature> S_;  // step 2 at the moving surface vertices, in their order
-  std::vector<Vector_3d> normal_;     // ring_normal() of the moving surface vertices, in their order
-  // What H_bar reads of a neighbour's S_, packed (the flow, its magnitude
-  // computed once, whether it counts), so that a ring's gather touches one
-  // small record per neighbour.
-  struct Flow
+  // What H_bar reads of a neighbour's estimate, packed in 32 bytes: the
+  // flow, its magnitude computed once, and in the magnitude's sign bit
+  // whether it counts (a surface, not curve, vertex, not degenerate), so
+  // that a ring's gather touches one small record per neighbour.
+  class Flow
   {
-    Vector_3d flow;
-    double H;
-    bool in_H_bar;  // a surface (not curve) vertex, not degenerate
+  public:
+    Flow() = default;
+    Flow(const Vector_3d& f, double H, bool in_H_bar) : flow(f), H_(std::copysign(H, in_H_bar ? 1. : -1.)) {}
+    double H() const { return std::fabs(H_); }  // exact: |H| >= 0 or NaN
+    bool in_H_bar() const { return !std::signbit(H_); }
+    Vector_3d flow = Vector_3d::Zero();
+
+  private:
+    double H_ = -0.;  // a vertex never estimated (on a curve, fixed) does not count
   };
+  static_assert(sizeof(Flow) == 32, "a Flow record is 4 doubles");
   std::vector<Flow> flow_;            // by vertex, with S_
   std::vector<Curve_curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
-  std::vector<Vector_3d> y_;          // x^{k+1}
+  std::vector<Vector_3d> y_;          // x^{k+1}; before step 4, the ring normals of moving surface vertices
   // sin^2 of the angle at a curve vertex under which its curve counts as straight
   static constexpr double straight_ = 1e-12;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces

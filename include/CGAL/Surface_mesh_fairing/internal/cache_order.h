@@ -93,10 +93,12 @@ inline void in_new_order(std::vector<Ring_complex::Index>& list, const std::vect
   std::vector<std::uint8_t> in(new_of_old.size(), 0);
   for(Ring_complex::Index v : list)
     in[new_of_old[v]] = 1;
-  list.clear();
+  std::vector<Ring_complex::Index> sorted;
+  sorted.reserve(list.size());  // exactly: the list lives as long as the engine
   for(std::size_t n = 0; n < in.size(); ++n)
     if(in[n])
-      list.push_back(Ring_complex::Index(n));
+      sorted.push_back(Ring_complex::Index(n));
+  list.swap(sorted);
 }
 
 // The triangles renumbered, by their smallest new vertex (a counting sort).

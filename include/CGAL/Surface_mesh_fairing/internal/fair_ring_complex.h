@@ -109,6 +109,8 @@ auto with_engine(Ring_complex& rc, const NamedParameters& np, const F& f)
   const Engine_settings settings = read_settings(np, rc.mean_edge_length, rc.units);
   if(settings.preserve_curve_area)
     hold_small_closed_curves(rc);
+  if(!settings.prevent_flips)
+    std::vector<std::array<Ring_complex::Index, 3> >().swap(rc.triangles);  // only the safety reads them
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<
       fairing_np::curvature_traits_t, NamedParameters, Kostliva_curvature_traits>::type Curvature_traits;
