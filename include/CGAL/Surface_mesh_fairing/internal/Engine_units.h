@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -65,17 +66,17 @@ public:
   Index engine_index(std::size_t input) const { return engine_of_.empty() ? Index(input) : engine_of_[input]; }
   std::size_t number_of_vertices() const { return moved_.size(); }
   /// The engine renumbers vertex `v` to `new_of_old[v]`.
-  void renumber(const std::vector<Index>& new_of_old)
+  void renumber(std::vector<Index> new_of_old)
   {
-    if(engine_of_.empty())
-      engine_of_ = new_of_old;
-    else
-      for(Index& e : engine_of_)
-        e = new_of_old[e];
     std::vector<std::uint8_t> moved(moved_.size());
     for(std::size_t v = 0; v < moved_.size(); ++v)
       moved[new_of_old[v]] = moved_[v];
     moved_.swap(moved);
+    if(engine_of_.empty())
+      engine_of_ = std::move(new_of_old);
+    else
+      for(Index& e : engine_of_)
+        e = new_of_old[e];
   }
 
   void mark_moved(Index v) { moved_[v] = 1; }

@@ -215,10 +215,11 @@ inline void hold_small_closed_curves(Ring_complex& rc)
 /// Assigns the roles of every vertex of `rc`, whose positions and rings are
 /// in, from the curves Alg. 1 fairs (closed `loops` given as vertex cycles,
 /// and `curve_edges` to be cut into curves) and the vertices allowed to move;
-/// keeps the faces of `faces` that have a moving vertex for the flip test.
+/// keeps the faces of `faces` that have a moving vertex for the flip test
+/// (in `faces`' memory: a fresh array costs its page faults).
 inline void assign_roles(Ring_complex& rc, const std::vector<std::vector<Ring_complex::Index> >& loops,
                          std::vector<Curve_edge> curve_edges, const std::vector<std::uint8_t>& movable,
-                         const std::vector<std::array<Ring_complex::Index, 3> >& faces)
+                         std::vector<std::array<Ring_complex::Index, 3> > faces)
 {
   const Curve_graph g(std::move(curve_edges), rc.number_of_vertices());
   build_curves(rc, loops, g, movable);
@@ -228,10 +229,12 @@ inline void assign_roles(Ring_complex& rc, const std::vector<std::vector<Ring_co
     moving[v] = 1;
   for(Ring_complex::Index j : rc.slot_moving)
     moving[rc.slot_vertex[j]] = 1;
-  rc.triangles.clear();
-  for(const auto& f : faces)
-    if(moving[f[0]] || moving[f[1]] || moving[f[2]])
-      rc.triangles.push_back(f);
+  faces.erase(std::remove_if(faces.begin(), faces.end(),
+                             [&](const std::array<Ring_complex::Index, 3>& f) {
+                               return !moving[f[0]] && !moving[f[1]] && !moving[f[2]];
+                             }),
+              faces.end());
+  rc.triangles = std::move(faces);
 }
 
 } // namespace internal

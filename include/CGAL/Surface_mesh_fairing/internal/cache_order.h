@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -124,7 +125,7 @@ inline void sort_by_first_vertex(std::vector<std::array<Ring_complex::Index, 3> 
 /// Vertex v of `rc` becomes vertex `new_of_old[v]`. Each ring keeps its
 /// rotation, so every per-vertex quantity is computed as before, bit for bit;
 /// the lists of vertices are sorted, so that sweeps walk the memory in order.
-inline void renumber(Ring_complex& rc, const std::vector<Ring_complex::Index>& new_of_old)
+inline void renumber(Ring_complex& rc, std::vector<Ring_complex::Index> new_of_old)
 {
   typedef Ring_complex::Index Index;
   const std::size_t nv = rc.number_of_vertices();
@@ -151,7 +152,7 @@ inline void renumber(Ring_complex& rc, const std::vector<Ring_complex::Index>& n
   in_new_order(rc.surface_moving, new_of_old);
   in_new_order(rc.surface_neighbours, new_of_old);
   sort_by_first_vertex(rc.triangles, new_of_old);
-  rc.units.renumber(new_of_old);
+  rc.units.renumber(std::move(new_of_old));
 }
 
 } // namespace internal

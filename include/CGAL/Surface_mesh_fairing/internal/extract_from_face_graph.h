@@ -102,6 +102,7 @@ Ring_complex extract_ring_complex(
   // Rings of closed fans; a region vertex may move unless constrained or, with
   // a held border, next to a face out of the region.
   rc.ring_begin.assign(nv + 1, 0);
+  rc.ring.reserve(num_halfedges(tm));  // at most: no reallocation
   rc.has_ring.assign(nv, 0);
   std::vector<std::uint8_t> movable(nv, 0);
   std::vector<Index> fan;
@@ -192,7 +193,7 @@ Ring_complex extract_ring_complex(
       t[k++] = get(vid, v);
     triangles.push_back(t);
   }
-  assign_roles(rc, loops, std::move(curve_edges), movable, triangles);
+  assign_roles(rc, loops, std::move(curve_edges), movable, std::move(triangles));
   return rc;
 }
 

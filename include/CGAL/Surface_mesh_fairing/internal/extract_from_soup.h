@@ -147,6 +147,7 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
       incident[fill[v]++] = t;
 
   rc.ring_begin.assign(nv + 1, 0);
+  rc.ring.reserve(3 * triangles.size());  // at most: no reallocation
   rc.has_ring.assign(nv, 0);
   std::vector<std::uint8_t> movable(nv, 0);
   std::vector<Index> ring, around;
