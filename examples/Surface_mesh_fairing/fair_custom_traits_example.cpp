@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Plugs curvature traits of one's own into fair_mesh(): the default traits,
-// with each move of an inner vertex limited to a fraction of its distance to
-// the point of the move line where its curvature is 0.
+// with each move limited to a fraction of the vertex's distance to the point
+// of its move line where its curvature is 0.
 // Usage: fair_custom_traits_example [INPUT]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -23,13 +23,13 @@ struct Clamped_curvature_traits : SMF::Kostliva_curvature_traits
 {
   double max_ratio = 0.5;
 
-  // Hides the base's surface_move(): the engine calls the traits through
-  // their static type. k.w is the move direction scaled to the distance from
-  // the zero-curvature point, so the limit is relative: scale-equivariant.
-  SMF::Move_result surface_move(const SMF::Vector_3d& x, const Surface_curvature& k,
-                                double H_target) const
+  // Hides the base's move() (inner and curve vertices alike): the engine
+  // calls the traits through their static type. k.w is the move direction
+  // scaled to the distance from the zero-curvature point, so the limit is
+  // relative: scale-equivariant.
+  SMF::Move_result move(const SMF::Vector_3d& x, const Curvature& k, double H_target) const
   {
-    SMF::Move_result r = SMF::Kostliva_curvature_traits::surface_move(x, k, H_target);
+    SMF::Move_result r = SMF::Kostliva_curvature_traits::move(x, k, H_target);
     const double max_move = max_ratio * k.w.norm();
     if(r.status == SMF::Move_status::MOVED && (r.position - x).norm() > max_move)
       r.position = x + max_move * (r.position - x).normalized();

@@ -135,7 +135,7 @@ void curve_irregularity_step()
     for(double lambda_u : {0.01, 0.3})
     {
       const auto U0 = it.curve_irregularity(prev, x, next);
-      const auto r = it.curve_irregularity_move(x, U0, lambda_u);
+      const auto r = it.move(x, U0, lambda_u);
       SMF_CHECK(r.status == SMF::Move_status::MOVED);
       const auto U1 = it.curve_irregularity(prev, r.position, next);
       SMF_CHECK((U1.flow() - (1. - lambda_u) * U0.flow()).norm() <= 1e-12 * (1. + U0.flow().norm()));
@@ -164,7 +164,7 @@ void surface_irregularity()
   const V3 x(0.2, 0.1, 0.);
   const auto U = it.surface_irregularity(x, R);
   SMF_CHECK(U.flow().dot(-x) > 0.);
-  const auto moved = it.surface_irregularity_move(x, U, 0.01);
+  const auto moved = it.move(x, U, 0.01);
   SMF_CHECK(moved.status == SMF::Move_status::MOVED);
   SMF_CHECK_NEAR((moved.position - x).norm(), 0.02 * U.flow().norm(), 1e-15);
   SMF_CHECK(it.surface_irregularity(moved.position, R).flow().norm() < U.flow().norm());
@@ -181,10 +181,10 @@ void degenerate_neighbourhoods()
   std::vector<std::uint32_t> idx5 = {0, 1, 2, 3, 4};
   const auto z = ct.surface_curvature(V3(1, 2, 3), SMF::Ring(same.data(), idx5.data(), 5));
   SMF_CHECK(z.is_degenerate() && z.flow().allFinite());
-  SMF_CHECK(ct.surface_move(V3(1, 2, 3), z, 1.).status == SMF::Move_status::DEGENERATE);
+  SMF_CHECK(ct.move(V3(1, 2, 3), z, 1.).status == SMF::Move_status::DEGENERATE);
   const auto c = ct.curve_curvature(V3(1, 0, 0), V3(0, 1, 0), V3(1, 0, 0));
   SMF_CHECK(c.is_degenerate() && c.flow().allFinite());
-  SMF_CHECK(ct.curve_move(V3(0, 1, 0), c, 1.).status == SMF::Move_status::DEGENERATE);
+  SMF_CHECK(ct.move(V3(0, 1, 0), c, 1.).status == SMF::Move_status::DEGENERATE);
   SMF_CHECK(it.curve_irregularity(V3(1, 0, 0), V3(0, 1, 0), V3(1, 0, 0)).is_degenerate());
   SMF_CHECK(it.surface_irregularity(V3(0, 0, 0), SMF::Ring(same.data(), idx5.data(), 5)).is_degenerate());
 }

@@ -101,7 +101,7 @@ void equivariance()
           const double f = h == SMF::Laplacian_magnitude::LENGTH ? s : 1. / s;  // a length or a curvature
           SMF_CHECK((l.flow() - R * k.flow() * f).norm() <= 1e-9 * k.flow().norm() * f);
           const double target = 0.6 * k.flow().norm();
-          const auto a = ct.surface_move(p[6], k, target), b = ct.surface_move(q[6], l, target * f);
+          const auto a = ct.move(p[6], k, target), b = ct.move(q[6], l, target * f);
           SMF_CHECK(a.status == b.status);
           if(a.status == SMF::Move_status::MOVED)
             SMF_CHECK((b.position - (s * (R * a.position) + shift)).norm() <= 1e-9 * s);
@@ -132,13 +132,13 @@ void moves()
       const double H = k.flow().norm();
       for(double f : {0.5, 0.9, -0.3})
       {
-        const auto r = ct.surface_move(rc.x[v], k, f * H);
+        const auto r = ct.move(rc.x[v], k, f * H);
         SMF_CHECK(r.status == SMF::Move_status::MOVED);
         const auto after = ct.surface_curvature(r.position, ring);
         SMF_CHECK_NEAR(after.flow().dot(k.flow()) / H, f * H, 0.02 * H);
         if(normal_moves) SMF_CHECK((r.position - rc.x[v]).cross(normal).norm() <= 1e-12);
       }
-      SMF_CHECK(ct.surface_move(rc.x[v], k, 1e6 * H).status == SMF::Move_status::NO_ADMISSIBLE_ROOT);
+      SMF_CHECK(ct.move(rc.x[v], k, 1e6 * H).status == SMF::Move_status::NO_ADMISSIBLE_ROOT);
     }
   const std::vector<V3> line = {V3(0, 0, 0), V3(1, 0, 0), V3(2, 0, 0), V3(3, 0, 0)};
   const std::uint32_t idx[3] = {1, 2, 3};
@@ -147,7 +147,7 @@ void moves()
     const SMF::Laplacian_curvature_traits ct(w);
     const auto k = ct.surface_curvature(line[0], SMF::Ring(line.data(), idx, 3));
     SMF_CHECK(k.is_degenerate() && k.flow().allFinite());
-    SMF_CHECK(ct.surface_move(line[0], k, 1.).status == SMF::Move_status::DEGENERATE);
+    SMF_CHECK(ct.move(line[0], k, 1.).status == SMF::Move_status::DEGENERATE);
   }
 }
 

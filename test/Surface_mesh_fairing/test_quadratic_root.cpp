@@ -178,7 +178,7 @@ void check_surface(const V3& x, const std::vector<V3>& ring, double target, Tall
   if(d > 1e-6 * c)  // the printed d cancels otherwise
     SMF_CHECK_NEAR(half_width, std::sqrt(d / q), 1e-6 * std::sqrt(d / q));
   const Line line{[&](const V3& p) { return surface_flow(p, ring); }, x, v, H0};
-  const SMF::Move_result r = ct.surface_move(x, k, target);
+  const SMF::Move_result r = ct.move(x, k, target);
   // The centre B^-1 b of the ring is known to cond(B) eps |v|.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(B);
   const double cond = eigen.eigenvalues().maxCoeff() / eigen.eigenvalues().minCoeff();
@@ -206,7 +206,7 @@ void check_curve(const V3& prev, const V3& x, const V3& next, double target, Tal
   if(Q + 2. * cos_phi > 1e-3)
     SMF_CHECK_NEAR(half_width, printed_half_width, 1e-9 * printed_half_width);
   const Line line{[&](const V3& p) { return curve_flow(prev, p, next); }, x, s, H0};
-  const SMF::Move_result r = ct.curve_move(x, k, target);
+  const SMF::Move_result r = ct.move(x, k, target);
   check_case(line, H0.norm(), target, -0.5, half_width, 1e-15 * (x.norm() + s.norm()), r, tally);
   if(r.status == SMF::Move_status::MOVED && Q + 2. * cos_phi > 1e-3)
   {
@@ -300,12 +300,12 @@ void crafted_cases()
     const SMF::Ring R(hexagon.data(), idx.data(), 6);
     const V3 x(0, 0, 0.3);
     const auto k = ct.surface_curvature(x, R);
-    const auto r = ct.surface_move(x, k, k.flow().norm());
+    const auto r = ct.move(x, k, k.flow().norm());
     SMF_CHECK(r.status == SMF::Move_status::MOVED && (r.position - x).norm() <= 1e-15);
     // Beyond the peak, the same target comes back to the ascending branch.
     const V3 y(0, 0, 3.);
     const auto ky = ct.surface_curvature(y, R);
-    const auto ry = ct.surface_move(y, ky, ky.flow().norm());
+    const auto ry = ct.move(y, ky, ky.flow().norm());
     SMF_CHECK(ry.status == SMF::Move_status::MOVED);
     SMF_CHECK_NEAR(ry.position[2], a * a / 3., 1e-12);  // h' with h h' = a^2
   }

@@ -15,18 +15,17 @@ namespace P = SMF::parameters;
 typedef SMF::Vector_3d V3;
 
 // A different curvature estimate: the umbrella vector x - centroid(ring) as
-// the flow, and the move along it that scales the flow to the target.
+// the flow, and the move along it that scales the flow to the target. The
+// whole model: one estimate type, the two estimates, one move.
 struct Umbrella_curvature_traits
 {
   struct Estimate
   {
     V3 flow_ = V3::Zero(), centroid = V3::Zero();
-    bool degenerate = false;
     const V3& flow() const { return flow_; }
-    bool is_degenerate() const { return degenerate; }
+    bool is_degenerate() const { return flow_ == V3::Zero(); }
   };
-  typedef Estimate Surface_curvature;
-  typedef Estimate Curve_curvature;
+  typedef Estimate Curvature;
 
   std::shared_ptr<std::size_t> surface_calls = std::make_shared<std::size_t>(0);
 
@@ -47,16 +46,12 @@ struct Umbrella_curvature_traits
     e.flow_ = x - e.centroid;
     return e;
   }
-  SMF::Move_result surface_move(const V3&, const Estimate& e, double H_target) const
+  std::shared_ptr<std::size_t> degenerate_moves = std::make_shared<std::size_t>(0);
+  SMF::Move_result move(const V3&, const Estimate& e, double H_target) const
   {
-    const double H = e.flow_.norm();
-    if(H == 0.)
-      return SMF::Move_result::kept(SMF::Move_status::DEGENERATE);
-    return SMF::Move_result::moved(e.centroid + (H_target / H) * e.flow_);
-  }
-  SMF::Move_result curve_move(const V3& x, const Estimate& e, double H_target) const
-  {
-    return surface_move(x, e, H_target);
+    if(e.is_degenerate())
+      ++*degenerate_moves;  // the engine should have kept the vertex
+    return SMF::Move_result::moved(e.centroid + (H_target / e.flow_.norm()) * e.flow_);
   }
 };
 
@@ -66,7 +61,7 @@ struct Through_curvature_traits : Umbrella_curvature_traits
 {
   double factor;
   explicit Through_curvature_traits(double f) : factor(f) {}
-  SMF::Move_result surface_move(const V3&, const Estimate& e, double) const
+  SMF::Move_result move(const V3&, const Estimate& e, double) const
   {
     return SMF::Move_result::moved(e.centroid + factor * e.flow_);
   }
@@ -90,13 +85,9 @@ struct Lift_irregularity_traits
     return u;
   }
   Irregularity curve_irregularity(const V3&, const V3&, const V3&) const { return Irregularity(); }
-  SMF::Move_result surface_irregularity_move(const V3& x, const Irregularity& u, double lambda_u) const
+  SMF::Move_result move(const V3& x, const Irregularity& u, double lambda_u) const
   {
     return SMF::Move_result::moved(x + lambda_u * u.U);
-  }
-  SMF::Move_result curve_irregularity_move(const V3& x, const Irregularity& u, double lambda_u) const
-  {
-    return surface_irregularity_move(x, u, lambda_u);
   }
 };
 
@@ -135,6 +126,23 @@ void user_curvature_traits_are_used()
   d.point(apex) = Point(0., 0., 1.5);
   SMF::fair_mesh(d, P::number_of_iterations(1).vertex_is_constrained_map(all_constrained_but(d, apex)));
   SMF_CHECK(std::abs(d.point(apex).z() - m.point(apex).z()) > 1e-3);  // the default differs
+}
+
+// A vertex whose estimate is degenerate is kept by the engine, which does not
+// call the traits' move for it: the apex of an octahedron with its four
+// ring neighbours in a square has the umbrella flow zero.
+void degenerate_estimates_keep_their_vertex()
+{
+  Mesh m = make_octahedron(1.);
+  const Mesh::Vertex_index apex(4);  // (0, 0, 1)
+  m.point(apex) = Point(0., 0., 0.);
+  Umbrella_curvature_traits traits;
+  const auto s = SMF::fair_mesh(
+      m, P::curvature_traits(traits).number_of_iterations(1).vertex_is_constrained_map(all_constrained_but(m, apex)));
+  SMF_CHECK(*traits.surface_calls == 5);
+  SMF_CHECK(*traits.degenerate_moves == 0);
+  SMF_CHECK(s.number_of_degenerate_moves == 1);
+  SMF_CHECK(m.point(apex) == Point(0., 0., 0.));
 }
 
 // An irregularity iteration with the lifting traits lifts every vertex by
@@ -199,5 +207,6 @@ int main()
 {
   return run_tests({{"user curvature traits are used", user_curvature_traits_are_used},
                     {"the safety shortens, then undoes, folding moves", safety_shortens_then_undoes_folding_moves},
-                    {"user irregularity traits are used", user_irregularity_traits_are_used}});
+                    {"user irregularity traits are used", user_irregularity_traits_are_used},
+                    {"degenerate estimates keep their vertex", degenerate_estimates_keep_their_vertex}});
 }

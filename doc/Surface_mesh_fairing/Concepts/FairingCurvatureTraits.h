@@ -17,8 +17,8 @@ by value in the parameter pack and copied once more by `fair_mesh()`, so it
 must be copy constructible. All its functions are called on a `const` object.
 
 <b>Units.</b> The engine works on the mesh's positions divided by a power of
-two (`Iteration_report::scale`), which is exact and keeps every product of
-lengths away from overflow and underflow. A model therefore sees positions in
+two, which is exact and keeps every product of lengths away from overflow and
+underflow. A model therefore sees positions in
 these engine units and must be equivariant under uniform scaling: any length
 it uses must be relative to the neighbourhood, not an absolute number.
 
@@ -34,18 +34,19 @@ positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep):
   `is_degenerate()` are left out of the neighbours' mean \f$ \bar{H} \f$, and
   the sign \f$ s_i \f$ of a neighbour compares its `flow()` with the normal of
   the ring of the vertex (surface) or with the vertex's own `flow()` (curve);
-- `surface_move()` (resp. `curve_move()`) is called once for each moving inner
-  (resp. boundary) vertex with its own estimate and the signed target
+- `move()` is called once for each moving vertex, inner or on a curve, whose
+  estimate is not degenerate, with that estimate and the signed target
   \f$ H^{k+1} = (1 - \lambda) H^k + \lambda \bar{H}^k \f$; a positive target
   keeps the vertex on the side of its current flow, a negative one asks it to
-  cross its neighbours.
+  cross its neighbours. A moving vertex whose estimate is degenerate stays in
+  place and counts as `Move_status::DEGENERATE`.
 
 The position of a `Move_status::MOVED` result becomes \f$ x^{k+1} \f$ unless
 it is not finite (it is then counted as `Move_status::DEGENERATE`); any other
 status keeps the vertex where it is for this iteration and is counted in
-`CGAL::Surface_mesh_fairing::Fairing_statistics`. When the visitor is not
-`CGAL::Surface_mesh_fairing::Fairing_visitor_base`, the estimates are also
-computed in irregularity iterations, for \f$ H_{avg} \f$ of the
+`CGAL::Surface_mesh_fairing::Fairing_statistics`. When the visitor overrides
+`CGAL::Surface_mesh_fairing::Fairing_visitor_base::after_iteration()`, the
+estimates are also computed in irregularity iterations, for \f$ H_{avg} \f$ of the
 `CGAL::Surface_mesh_fairing::Iteration_report`. The functions are called in
 no particular order and should depend on their arguments only.
 
@@ -61,45 +62,25 @@ public:
   /// @{
 
   /*!
-  The curvature estimate at an inner vertex (Alg. 2 step 2), with whatever
-  the move of step 4 needs. Default constructible and copy assignable (the
-  engine keeps one per vertex in a `std::vector`).
+  The curvature estimate at a vertex, inner (Alg. 2 step 2) or on a curve
+  (Alg. 1 step 2), with whatever the move of step 4 needs. One type for both,
+  so that `move()` serves both; a model whose moves differ between the two
+  records which one it is in the estimate. Default constructible and copy
+  assignable (the engine keeps one per vertex in a `std::vector`).
   */
-  class Surface_curvature
+  class Curvature
   {
   public:
     /*!
-    The curvature flow \f$ \mathbf{H} \f$ (eq. (10) for the default model);
-    its norm is the curvature \f$ H \f$. Returning a
+    The curvature flow \f$ \mathbf{H} \f$ (eq. (10) and (4) for the default
+    model); its norm is the curvature \f$ H \f$. Returning a
     `CGAL::Surface_mesh_fairing::Vector_3d` by value is fine as well.
     */
     const CGAL::Surface_mesh_fairing::Vector_3d& flow() const;
 
     /*!
-    Whether the neighbourhood is degenerate; a degenerate neighbour is left
-    out of \f$ \bar{H} \f$.
-    */
-    bool is_degenerate() const;
-  };
-
-  /*!
-  The curvature estimate at a vertex of a boundary loop (Alg. 1 step 2), with
-  whatever the move of step 4 needs. Default constructible and copy
-  assignable.
-  */
-  class Curve_curvature
-  {
-  public:
-    /*!
-    The curvature flow \f$ \mathbf{H}_i \f$ (eq. (4) for the default model);
-    its norm is the curvature \f$ H_i \f$. Returning a
-    `CGAL::Surface_mesh_fairing::Vector_3d` by value is fine as well.
-    */
-    const CGAL::Surface_mesh_fairing::Vector_3d& flow() const;
-
-    /*!
-    Whether the neighbourhood is degenerate; a degenerate neighbour is left
-    out of \f$ \bar{H}_i \f$.
+    Whether the neighbourhood is degenerate: the vertex is then kept, and it
+    is left out of its neighbours' \f$ \bar{H} \f$.
     */
     bool is_degenerate() const;
   };
@@ -115,35 +96,24 @@ public:
   `ring.size()` may be any number; the result must be marked degenerate
   when the estimate is not defined.
   */
-  Surface_curvature surface_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& x,
-                                      const CGAL::Surface_mesh_fairing::Ring& ring) const;
+  Curvature surface_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& x,
+                              const CGAL::Surface_mesh_fairing::Ring& ring) const;
 
   /*!
-  Alg. 1 step 2: the curvature at the vertex `x` of a boundary loop between
-  its loop neighbours `prev` and `next`. Any two of the three points may
-  coincide.
+  Alg. 1 step 2: the curvature at the vertex `x` of a curve between its curve
+  neighbours `prev` and `next`. Any two of the three points may coincide.
   */
-  Curve_curvature curve_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& prev,
-                                  const CGAL::Surface_mesh_fairing::Vector_3d& x,
-                                  const CGAL::Surface_mesh_fairing::Vector_3d& next) const;
+  Curvature curve_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& prev,
+                            const CGAL::Surface_mesh_fairing::Vector_3d& x,
+                            const CGAL::Surface_mesh_fairing::Vector_3d& next) const;
 
   /*!
-  Alg. 2 step 4: the position of the inner vertex `x`, whose estimate is `k`,
-  at which its curvature is the signed target `H_target`, or the reason why
-  the vertex stays in place.
-  */
-  CGAL::Surface_mesh_fairing::Move_result
-  surface_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
-               const Surface_curvature& k, double H_target) const;
-
-  /*!
-  Alg. 1 step 4: the position of the boundary vertex `x`, whose estimate is
-  `k`, at which its curvature is the signed target `H_target`, or the reason
-  why the vertex stays in place.
+  Step 4 of Alg. 2 and Alg. 1: the position of the vertex `x`, whose
+  estimate `k` is not degenerate, at which its curvature is the signed
+  target `H_target`, or the reason why the vertex stays in place.
   */
   CGAL::Surface_mesh_fairing::Move_result
-  curve_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
-             const Curve_curvature& k, double H_target) const;
+  move(const CGAL::Surface_mesh_fairing::Vector_3d& x, const Curvature& k, double H_target) const;
 
   /// @}
 };

@@ -17,17 +17,19 @@ object.
 <b>How the engine uses a model.</b> In an irregularity iteration, from the
 positions \f$ x^k \f$ of the start of the iteration (Jacobi sweep), in the
 engine units described in `FairingCurvatureTraits` (a model must be
-equivariant under uniform scaling), for each
-moving inner vertex the engine calls `surface_irregularity()` and passes its
-result to `surface_irregularity_move()`; for each moving vertex of a boundary
-loop, `curve_irregularity()` and `curve_irregularity_move()`. The norm of
-`flow()` is the irregularity \f$ U \f$ averaged into \f$ U_{avg} \f$ of the
+equivariant under uniform scaling), for each moving inner vertex the engine
+calls `surface_irregularity()`, for each moving vertex of a curve
+`curve_irregularity()`, and passes the result to `move()` unless it is
+degenerate (the vertex then stays in place and counts as
+`Move_status::DEGENERATE`). The norm of `flow()` is the irregularity
+\f$ U \f$ averaged into \f$ U_{avg} \f$ of the
 `CGAL::Surface_mesh_fairing::Iteration_report`. Vertices that never move
 (constrained ones, vertices where boundary loops touch, loops of fewer than 3
-vertices) are not evaluated. When the visitor is not
-`CGAL::Surface_mesh_fairing::Fairing_visitor_base`, the two estimates are also
-computed in curvature iterations, for \f$ U_{avg} \f$ only. The functions are
-called in no particular order and should depend on their arguments only.
+vertices) are not evaluated. When the visitor overrides
+`CGAL::Surface_mesh_fairing::Fairing_visitor_base::after_iteration()`, the
+estimates are also computed in curvature iterations, for \f$ U_{avg} \f$
+only. The functions are called in no particular order and should depend on
+their arguments only.
 
 The position of a `Move_status::MOVED` result becomes \f$ x^{k+1} \f$ unless
 it is not finite (it is then counted as `Move_status::DEGENERATE`); any other
@@ -45,11 +47,11 @@ public:
   /// @{
 
   /*!
-  The irregularity estimate at a vertex, returned by `surface_irregularity()`
-  and `curve_irregularity()` and read by the two move functions. The engine
-  only uses it through `auto` and calls nothing on it but `flow()`
-  (`Kostliva_irregularity_traits::Irregularity` also has an
-  `is_degenerate()`, which the engine does not call).
+  The irregularity estimate at a vertex, inner (Alg. 2 step 6) or on a curve
+  (Alg. 1 step 6), with whatever the move of step 8 needs. One type for both,
+  so that `move()` serves both; a model whose moves differ between the two
+  (the default one moves inner vertices by \f$ 2\lambda_u \mathbf{U} \f$ and
+  curve vertices by \f$ \lambda_u \mathbf{U} \f$) records it in the estimate.
   */
   class Irregularity
   {
@@ -60,6 +62,11 @@ public:
     `CGAL::Surface_mesh_fairing::Vector_3d` by value is fine as well.
     */
     const CGAL::Surface_mesh_fairing::Vector_3d& flow() const;
+
+    /*!
+    Whether the estimate is not defined: the vertex is then kept.
+    */
+    bool is_degenerate() const;
   };
 
   /// @}
@@ -76,30 +83,21 @@ public:
                                     const CGAL::Surface_mesh_fairing::Ring& ring) const;
 
   /*!
-  Alg. 1 step 6: the irregularity at the vertex `x` of a boundary loop between
-  its loop neighbours `prev` and `next`.
+  Alg. 1 step 6: the irregularity at the vertex `x` of a curve between its
+  curve neighbours `prev` and `next`.
   */
   Irregularity curve_irregularity(const CGAL::Surface_mesh_fairing::Vector_3d& prev,
                                   const CGAL::Surface_mesh_fairing::Vector_3d& x,
                                   const CGAL::Surface_mesh_fairing::Vector_3d& next) const;
 
   /*!
-  Alg. 2 steps 7 and 8: the new position of the inner vertex `x`, whose
-  estimate is `u`, for the diffusion rate \f$ \lambda_u \f$ `lambda_u`
-  (eq. (13)), or the reason why the vertex stays in place.
+  Steps 7 and 8 of Alg. 2 and Alg. 1: the new position of the vertex `x`,
+  whose estimate `u` is not degenerate, for the diffusion rate
+  \f$ \lambda_u \f$ `lambda_u` (eq. (13) and (7)), or the reason why the
+  vertex stays in place.
   */
   CGAL::Surface_mesh_fairing::Move_result
-  surface_irregularity_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
-                            const Irregularity& u, double lambda_u) const;
-
-  /*!
-  Alg. 1 steps 7 and 8: the new position of the boundary vertex `x`, whose
-  estimate is `u`, for the diffusion rate \f$ \lambda_u \f$ `lambda_u`
-  (eq. (7)), or the reason why the vertex stays in place.
-  */
-  CGAL::Surface_mesh_fairing::Move_result
-  curve_irregularity_move(const CGAL::Surface_mesh_fairing::Vector_3d& x,
-                          const Irregularity& u, double lambda_u) const;
+  move(const CGAL::Surface_mesh_fairing::Vector_3d& x, const Irregularity& u, double lambda_u) const;
 
   /// @}
 };

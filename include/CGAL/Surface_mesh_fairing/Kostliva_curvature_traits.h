@@ -95,13 +95,11 @@ public:
     bool is_degenerate() const { return degenerate; }
   };
 
-  /// What Alg. 2 step 2 computes at an inner vertex and step 4 needs.
-  typedef Move_line Surface_curvature;
-  /// What Alg. 1 step 2 computes at a curve vertex and step 4 needs.
-  typedef Move_line Curve_curvature;
+  /// What step 2 computes and step 4 needs, at inner and curve vertices alike.
+  typedef Move_line Curvature;
 
   /// Alg. 2 step 2 at `x` with ordered one-ring `ring`.
-  Surface_curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
+  Curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
   {
     Move_line k;
     const std::size_t n = ring.size();
@@ -153,7 +151,7 @@ public:
   }
 
   /// Alg. 1 step 2 at `x` between curve neighbours `prev` and `next`.
-  Curve_curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x,
+  Curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x,
                                   const Vector_3d& next) const
   {
     Move_line k;
@@ -171,22 +169,10 @@ public:
     return k;
   }
 
-  /// Alg. 2 step 4: the position of `x` whose curvature is `H_target`.
-  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k, double H_target) const
-  {
-    return move_to(x, k, H_target);
-  }
-
-  /// Alg. 1 step 4: the position of curve vertex `x` whose curvature is `H_target`.
-  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
-  {
-    return move_to(x, k, H_target);
-  }
-
-private:
-  // Step 4 on the line x(t) = c + t w, c = x - w: the root of
-  // H' rho t^2 - H t + H' (1 - rho) = 0 with |t| < sqrt((1 - rho) / rho).
-  static Move_result move_to(const Vector_3d& x, const Move_line& k, double H_target)
+  /// Step 4 of Alg. 2 and Alg. 1: the position of `x`, whose estimate is `k`,
+  /// at which its curvature is `H_target`: \f$ c + t\,w \f$ with \f$ t \f$ the root of
+  /// \f$ H'\rho\,t^2 - H\,t + H'(1 - \rho) = 0 \f$, \f$ |t| < \sqrt{(1-\rho)/\rho} \f$.
+  Move_result move(const Vector_3d& x, const Curvature& k, double H_target) const
   {
     if(k.degenerate)
       return Move_result::kept(Move_status::DEGENERATE);

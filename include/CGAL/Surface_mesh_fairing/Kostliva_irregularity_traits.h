@@ -38,10 +38,13 @@ namespace Surface_mesh_fairing {
 class Kostliva_irregularity_traits
 {
 public:
-  /// The irregularity flow at one vertex.
+  /// The irregularity at one vertex, inner or on a curve, and the move of step 8.
   struct Irregularity
   {
-    Vector_3d U = Vector_3d::Zero();  ///< irregularity flow \f$ \mathbf{U} \f$
+    Vector_3d U = Vector_3d::Zero();     ///< irregularity flow \f$ \mathbf{U} \f$
+    /// The move of step 8 for \f$ \lambda_u = 1 \f$: \f$ 2\mathbf{U} \f$ at an inner vertex
+    /// (eq. (13)), \f$ \mathbf{U} \f$ on a curve (eq. (7)).
+    Vector_3d step = Vector_3d::Zero();
     /// Whether no term had a direction (the vertex is then kept).
     bool degenerate = true;
 
@@ -73,6 +76,7 @@ public:
       y = y_next;
     }
     u.U /= 2. * double(n);
+    u.step = 2. * u.U;
     return u;
   }
 
@@ -87,26 +91,17 @@ public:
       return u;
     // -1/2 P_i (d_1 + d_2) with d_1 + d_2 = (x - prev) + (x - next)
     u.U = (-0.5 * b.dot((x - prev) + (x - next)) / bb) * b;
+    u.step = u.U;
     u.degenerate = false;
     return u;
   }
 
-  /// Alg. 2 step 8.
-  Move_result surface_irregularity_move(const Vector_3d& x, const Irregularity& u,
-                                        double lambda_u) const
+  /// Steps 7 and 8 of Alg. 2 and Alg. 1: \f$ x + \lambda_u \f$ `u.step`.
+  Move_result move(const Vector_3d& x, const Irregularity& u, double lambda_u) const
   {
     if(u.degenerate)
       return Move_result::kept(Move_status::DEGENERATE);
-    return Move_result::moved(x + 2. * lambda_u * u.U);
-  }
-
-  /// Alg. 1 step 8.
-  Move_result curve_irregularity_move(const Vector_3d& x, const Irregularity& u,
-                                      double lambda_u) const
-  {
-    if(u.degenerate)
-      return Move_result::kept(Move_status::DEGENERATE);
-    return Move_result::moved(x + lambda_u * u.U);
+    return Move_result::moved(x + lambda_u * u.step);
   }
 };
 

@@ -93,21 +93,15 @@ enum class Laplacian_magnitude
 class Laplacian_curvature_traits
 {
 public:
-  /// What Alg. 2 step 2 computes at an inner vertex and step 4 needs.
-  struct Surface_curvature
+  /// What step 2 computes and step 4 needs. On a curve, the paper's estimate
+  /// (eq. (4), `Kostliva_curvature_traits::Move_line`) with `reach` 0. At an
+  /// inner vertex, the flow `H`, the line of step 4 as `w` \f$ = x - c \f$ (its
+  /// normal part for normal moves) and `reach` \f$ = \bar{a} \f$; `rho` and
+  /// `one_minus_rho` are not used.
+  struct Curvature : Kostliva_curvature_traits::Move_line
   {
-    Vector_3d H = Vector_3d::Zero();       ///< the flow \f$ \mathbf{H} \f$
-    Vector_3d offset = Vector_3d::Zero();  ///< \f$ x - c \f$, the line of step 4 (normal part for normal moves)
-    double reach = 0.;                     ///< \f$ \bar{a} \f$
-    bool degenerate = true;                ///< whether the ring is degenerate
-
-    /// The curvature flow.
-    const Vector_3d& flow() const { return H; }
-    /// Returns `degenerate`.
-    bool is_degenerate() const { return degenerate; }
+    double reach = 0.;  ///< \f$ \bar{a} \f$ at an inner vertex, 0 on a curve
   };
-  /// The paper's curve estimate, eq. (4).
-  typedef Kostliva_curvature_traits::Curve_curvature Curve_curvature;
 
   /// The weights, whether step 4 moves along the ring normal only, and what is diffused.
   explicit Laplacian_curvature_traits(Laplacian_weights weights = Laplacian_weights::COTANGENT,
@@ -117,9 +111,9 @@ public:
   {}
 
   /// The mean-curvature normal at `x` with ordered one-ring `ring`.
-  Surface_curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
+  Curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
   {
-    Surface_curvature k;
+    Curvature k;
     const std::size_t n = ring.size();
     if(n < 3)
       return k;
@@ -142,10 +136,10 @@ public:
     }
     if(!(W > 0.) || !(area2 > 0.) || !(normal.norm() > 0.) || !std::isfinite(W))
       return k;
-    k.offset = -weighted / W;  // x - c, without the cancellation of x - (x + ...)
-    const Vector_3d c = x - k.offset;
+    k.w = -weighted / W;  // x - c, without the cancellation of x - (x + ...)
+    const Vector_3d c = x - k.w;
     if(magnitude_ == Laplacian_magnitude::LENGTH)
-      k.H = k.offset;
+      k.H = k.w;
     else
       k.H = weights_ == Laplacian_weights::UNIFORM ? Vector_3d((-2. * double(n) / (W * e2)) * weighted)
                                                    : Vector_3d((-3. / area2) * weighted);  // 2A = area2
@@ -153,7 +147,7 @@ public:
     {
       const Vector_3d u = normal.normalized();
       k.H = k.H.dot(u) * u;
-      k.offset = k.offset.dot(u) * u;
+      k.w = k.w.dot(u) * u;
     }
     for(std::size_t i = 0; i < n; ++i)
       k.reach += (ring[i] - c).norm();
@@ -163,29 +157,28 @@ public:
   }
 
   /// Alg. 1 step 2, as in `Kostliva_curvature_traits`.
-  Curve_curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x, const Vector_3d& next) const
+  Curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x, const Vector_3d& next) const
   {
-    return kostliva_.curve_curvature(prev, x, next);
+    Curvature k;
+    static_cast<Kostliva_curvature_traits::Move_line&>(k) = kostliva_.curve_curvature(prev, x, next);
+    return k;
   }
 
-  /// Step 4 on the line \f$ x(t) = x + (t - 1)\,\f$`k.offset` at \f$ t = H'/H \f$.
-  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k, double H_target) const
+  /// Step 4: at an inner vertex on the line \f$ x(t) = x + (t - 1)\,\f$`k.w` at
+  /// \f$ t = H'/H \f$, on a curve as in `Kostliva_curvature_traits`.
+  Move_result move(const Vector_3d& x, const Curvature& k, double H_target) const
   {
+    if(k.reach == 0.)
+      return kostliva_.move(x, k, H_target);
     if(k.degenerate)
       return Move_result::kept(Move_status::DEGENERATE);
     const double H = k.H.norm();
     if(!(H > 0.))
       return H_target == 0. ? Move_result::moved(x) : Move_result::kept(Move_status::DEGENERATE);
     const double t = H_target / H;
-    if(!(std::abs(t) * k.offset.norm() <= k.reach))
+    if(!(std::abs(t) * k.w.norm() <= k.reach))
       return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
-    return Move_result::moved(x + (t - 1.) * k.offset);
-  }
-
-  /// Alg. 1 step 4, as in `Kostliva_curvature_traits`.
-  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
-  {
-    return kostliva_.curve_move(x, k, H_target);
+    return Move_result::moved(x + (t - 1.) * k.w);
   }
 
 private:

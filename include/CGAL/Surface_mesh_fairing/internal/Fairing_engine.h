@@ -74,8 +74,7 @@ template <typename CurvatureTraits, typename IrregularityTraits, typename MoveFi
 class Fairing_engine
 {
   typedef Ring_complex::Index Index;
-  typedef typename CurvatureTraits::Surface_curvature Surface_curvature;
-  typedef typename CurvatureTraits::Curve_curvature Curve_curvature;
+  typedef typename CurvatureTraits::Curvature Curvature;
 
   static constexpr bool report_both = !skips_report<Visitor>::value;
 
@@ -280,6 +279,14 @@ private:
     return (1. - settings_.lambda) * H + settings_.lambda * H_bar;  // eq. (1)
   }
 
+  // Step 4 (with the target H') or step 8 (with lambda_u) of either
+  // algorithm: a degenerate estimate keeps its vertex, the traits move the others.
+  template <typename Traits, typename Estimate>
+  static Move_result move(const Traits& traits, const Vector_3d& x, const Estimate& e, double a)
+  {
+    return e.is_degenerate() ? Move_result::kept(Move_status::DEGENERATE) : traits.move(x, e, a);
+  }
+
   // Writes x^{k+1}_v. A kept vertex keeps x^k_v, and so does a move to a
   // position that is not finite or would not be once back in mesh units
   // (possible with a user's traits, or coordinates near the largest double):
@@ -307,11 +314,11 @@ private:
     const Sweep_tally t = sweep_moving(
         [&](Index v, Sweep_tally& s) {
           s.H += flow_[v].H;
-          record(v, ct_.surface_move(rc_.x[v], S_[v], surface_target(v)), s);  // step 4
+          record(v, move(ct_, rc_.x[v], S_[v], surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
           s.H += C_[j].flow().norm();
-          record(rc_.slot_vertex[j], ct_.curve_move(slot_x(j), C_[j], curve_target(j)), s);
+          record(rc_.slot_vertex[j], move(ct_, slot_x(j), C_[j], curve_target(j)), s);
         });
     report.H_avg = mean(t.H);
     if(report_both)
@@ -331,21 +338,21 @@ private:
     return t;
   }
 
-  // Steps 6-8; with `move` false only U is summed (for the report).
-  Sweep_tally irregularity_sweep(bool move)
+  // Steps 6-8; with `moving` false only U is summed (for the report).
+  Sweep_tally irregularity_sweep(bool moving)
   {
     return sweep_moving(
         [&](Index v, Sweep_tally& s) {
           const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
           s.U += u.flow().norm();
-          if(move)
-            record(v, it_.surface_irregularity_move(rc_.x[v], u, settings_.lambda_u), s);  // steps 7-8
+          if(moving)
+            record(v, move(it_, rc_.x[v], u, settings_.lambda_u), s);  // steps 7-8
         },
         [&](Index j, Sweep_tally& s) {
           const auto u = it_.curve_irregularity(slot_x(rc_.slot_prev[j]), slot_x(j), slot_x(rc_.slot_next[j]));
           s.U += u.flow().norm();
-          if(move)
-            record(rc_.slot_vertex[j], it_.curve_irregularity_move(slot_x(j), u, settings_.lambda_u), s);
+          if(moving)
+            record(rc_.slot_vertex[j], move(it_, slot_x(j), u, settings_.lambda_u), s);
         });
   }
 
@@ -535,7 +542,7 @@ private:
   const MoveFilter& filter_;
   Visitor& visitor_;
   Engine_settings settings_;
-  std::vector<Surface_curvature> S_;  // step 2 at inner vertices, by vertex
+  std::vector<Curvature> S_;  // step 2 at inner vertices, by vertex
   // What H_bar reads of a neighbour's S_, packed (the flow, its magnitude
   // computed once, whether it counts), so that a ring's gather touches one
   // small record per neighbour.
@@ -546,7 +553,7 @@ private:
     bool in_H_bar;  // a surface (not curve) vertex, not degenerate
   };
   std::vector<Flow> flow_;            // by vertex, with S_
-  std::vector<Curve_curvature> C_;    // step 2 at loop slots
+  std::vector<Curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
   std::vector<Vector_3d> y_;          // x^{k+1}
   // sin^2 of the angle at a curve vertex under which its curve counts as straight

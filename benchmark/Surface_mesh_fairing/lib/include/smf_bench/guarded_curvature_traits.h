@@ -52,23 +52,20 @@ class Guarded_curvature_traits
   typedef CGAL::Surface_mesh_fairing::Move_status Move_status;
 
 public:
-  struct Surface_curvature : Base::Move_line
+  struct Curvature : Base::Move_line
   {
-    Vector_3d normal = Vector_3d::Zero();  // unit ring normal
+    Vector_3d normal = Vector_3d::Zero();  // unit ring normal (inner vertices)
     double t_lo = -std::numeric_limits<double>::infinity();
     double t_hi = std::numeric_limits<double>::infinity();
     double radius = 0.;  // mean |x_i - x|
-  };
-  struct Curve_curvature : Base::Move_line
-  {
-    double radius = 0.;
+    bool on_curve = false;  // only the cap guards curve moves
   };
 
   Guarded_curvature_traits(Guard g = Guard::NONE, double fraction = 0.5) : guard_(g), fraction_(fraction) {}
 
-  Surface_curvature surface_curvature(const Vector_3d& x, const CGAL::Surface_mesh_fairing::Ring& ring) const
+  Curvature surface_curvature(const Vector_3d& x, const CGAL::Surface_mesh_fairing::Ring& ring) const
   {
-    Surface_curvature k;
+    Curvature k;
     static_cast<Base::Move_line&>(k) = base_.surface_curvature(x, ring);
     const std::size_t n = ring.size();
     if(k.degenerate || n < 3) return k;
@@ -94,18 +91,20 @@ public:
     return k;
   }
 
-  Curve_curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x, const Vector_3d& next) const
+  Curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x, const Vector_3d& next) const
   {
-    Curve_curvature k;
+    Curvature k;
     static_cast<Base::Move_line&>(k) = base_.curve_curvature(prev, x, next);
     k.radius = 0.5 * ((x - prev).norm() + (x - next).norm());
+    k.on_curve = true;
     return k;
   }
 
-  Move_result surface_move(const Vector_3d& x, const Surface_curvature& k, double H_target) const
+  Move_result move(const Vector_3d& x, const Curvature& k, double H_target) const
   {
-    Move_result r = base_.surface_move(x, k, H_target);
+    Move_result r = base_.move(x, k, H_target);
     if(r.status != Move_status::MOVED || guard_ == Guard::NONE) return r;
+    if(k.on_curve) return guard_ == Guard::CAP ? Move_result::moved(cap(x, r.position, k.radius)) : r;
     const double ww = k.w.squaredNorm();
     switch(guard_)
     {
@@ -126,13 +125,6 @@ public:
       case Guard::CAP: return Move_result::moved(cap(x, r.position, k.radius));
       default: return r;
     }
-  }
-
-  Move_result curve_move(const Vector_3d& x, const Curve_curvature& k, double H_target) const
-  {
-    Move_result r = base_.curve_move(x, k, H_target);
-    if(r.status != Move_status::MOVED || guard_ != Guard::CAP) return r;
-    return Move_result::moved(cap(x, r.position, k.radius));
   }
 
 private:
