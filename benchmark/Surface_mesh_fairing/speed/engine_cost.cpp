@@ -11,6 +11,7 @@
 // builds it twice and alternates the two binaries (before / after).
 //
 // usage: engine_cost --mesh SPEC --out FILE.json [--reps N] [--threads N] [--data DIR] [--label TEXT]
+//          [--sequential]: without the 2-thread rows
 //        engine_cost --mesh SPEC --profile C,I [--iterations K]: only one call of K iterations (default 5)
 //          of schedule {C,I}, sequential, for valgrind --tool=callgrind --toggle-collect='*Fairing_engine*run*'
 
@@ -106,9 +107,9 @@ void rows(const Mesh& mesh, unsigned reps, unsigned threads, Json& j)
 int main(int argc, char* argv[])
 {
   Args args(argc, argv,
-            "engine_cost --mesh SPEC (--out FILE.json [--reps N] [--threads N] [--label TEXT] | --profile C,I "
-            "[--iterations K]) [--data DIR]",
-            {});
+            "engine_cost --mesh SPEC (--out FILE.json [--reps N] [--threads N] [--label TEXT] [--sequential] | "
+            "--profile C,I [--iterations K]) [--data DIR]",
+            {"--sequential"});
   const std::string spec = args.get("--mesh"), profile = args.get("--profile", "");
   const std::string out = profile.empty() ? args.get("--out") : "";
   const unsigned iterations = unsigned(args.get_unsigned("--iterations", 5));
@@ -116,6 +117,7 @@ int main(int argc, char* argv[])
   const unsigned threads = unsigned(args.get_unsigned("--threads", 2));
   const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   const std::string label = args.get("--label", "");
+  [[maybe_unused]] const bool sequential = args.flag("--sequential");
   args.done();
   Mesh mesh;
   if(mesh_from_spec(spec, data, mesh).empty())
@@ -134,6 +136,7 @@ int main(int argc, char* argv[])
   j.set("heap_B_per_V", heap_bytes_per_vertex(mesh));
   rows<CGAL::Sequential_tag>(mesh, reps, 1, j);
 #ifdef CGAL_LINKED_WITH_TBB
+  if(!sequential)
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     rows<CGAL::Parallel_tag>(mesh, reps, threads, j);

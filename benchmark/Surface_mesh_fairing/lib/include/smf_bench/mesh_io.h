@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/config.h>
+#include <CGAL/subdivision_method_3.h>
 
 #include <cmath>
 #include <fstream>
@@ -63,10 +64,21 @@ inline Mesh make_noisy_patch(std::size_t n)
 }
 
 /// The mesh a command line names: patch:N (make_noisy_patch(N)), cgal:NAME
-/// (CGAL's meshes/NAME.off), data:NAME (dir/NAME.off) or a file. Returns its
-/// description, or "" if it is not there.
+/// (CGAL's meshes/NAME.off), data:NAME (dir/NAME.off) or a file, each
+/// optionally followed by +loopK: Loop-subdivided K times by CGAL (new
+/// vertices numbered after the old ones, an order without locality).
+/// Returns its description, or "" if it is not there.
 inline std::string mesh_from_spec(const std::string& spec, const std::string& dir, Mesh& m)
 {
+  const std::size_t plus = spec.find("+loop");
+  if(plus != std::string::npos)
+  {
+    const std::string base = mesh_from_spec(spec.substr(0, plus), dir, m);
+    const unsigned k = unsigned(std::stoul(spec.substr(plus + 5)));
+    if(base.empty()) return "";
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(k));
+    return base + ", Loop-subdivided " + std::to_string(k) + " times";
+  }
   const std::size_t colon = spec.find(':');
   const std::string kind = colon == std::string::npos ? "" : spec.substr(0, colon), what = spec.substr(colon + 1);
   if(kind == "patch")
