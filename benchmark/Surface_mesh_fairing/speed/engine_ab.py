@@ -20,7 +20,9 @@ def best(js, key):
 
 
 print("# Engine before/after (issue 11)\n")
-print("engine_cost, before (main's headers) and after (this branch) in turns in one session; per mesh the best "
+before = os.environ.get("SMF_BEFORE", "an older checkout's headers")
+after = os.environ.get("SMF_AFTER", "this checkout")
+print(f"engine_cost, before ({before}) and after ({after}) in turns in one session; per mesh the best "
       "of the rounds of each binary. ns/V: sequential CPU time, 2 threads wall time; × floor: over the floor "
       "of the same binary's run. One-time: a call's cost besides its iterations, in curvature iterations.\n")
 print("| mesh | V | quantity | before | after | after / before |")

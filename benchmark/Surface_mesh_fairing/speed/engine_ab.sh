@@ -6,7 +6,8 @@
 # ROUNDS times per mesh, and writes results/engine_ab.md (engine_ab.py).
 #
 #   BIN_DIR=<build>/benchmark/Surface_mesh_fairing/speed engine_ab.sh [mesh spec ...]
-#   default meshes: cgal:bunny00 data:igea_cyberware; ROUNDS (default 2), REPS (default 5)
+#   default meshes: cgal:bunny00 data:igea_cyberware; ROUNDS (default 2), REPS (default 5);
+#   SMF_BEFORE, SMF_AFTER: what the two binaries are, for the table's header
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 bin="${BIN_DIR:?set BIN_DIR to the folder of engine_cost and engine_cost_before}"
