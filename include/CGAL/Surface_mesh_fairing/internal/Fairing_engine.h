@@ -82,7 +82,8 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.number_of_vertices()), flow_(rc.number_of_vertices()), C_(rc.slot_vertex.size()),
+      S_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
+      C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), y_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
@@ -92,6 +93,9 @@ public:
   {
     for(Index j : rc.slot_moving)
       curve_moving_[j] = 1;
+    for(Index c = 0; c < rc.number_of_curves(); ++c)
+      if(rc.curve_begin[c + 1] - rc.curve_begin[c] >= 3 && !rc.slot_is_end[rc.curve_begin[c]])
+        closed_curves_.push_back(c);
   }
 
   /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
@@ -124,11 +128,7 @@ public:
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
       Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
                                                                        : irregularity_iteration(report);
-      if(settings_.preserve_curve_area)
-        keep_curve_areas();
-      if(settings_.prevent_flips)
-        shorten_folding_moves();
-      const Sweep_tally moves = tally_moves();
+      const Sweep_tally moves = settle_moves(t.count);
       t.reverted = moves.reverted;
       t.shortened = moves.shortened;
       const double average_move = mean(moves.move);
@@ -182,10 +182,12 @@ private:
   // the sine of the angle between the two edges).
   void estimate_curvature()
   {
-    const std::size_t ns = rc_.surface_estimated.size();
+    const std::size_t nm = rc_.surface_moving.size(), ns = nm + rc_.surface_neighbours.size();
     executor_.for_each(ns + rc_.slot_estimated.size(), [&](std::size_t i) {
+      if(i < nm)
+        return estimate_moving_surface_vertex(i);
       if(i < ns)
-        return estimate_surface_curvature(rc_.surface_estimated[i]);
+        return void(estimate_surface_curvature(rc_.surface_neighbours[i - nm]));
       const Index j = rc_.slot_estimated[i - ns];
       const Vector_3d &p = slot_x(rc_.slot_prev[j]), &x = slot_x(j), &n = slot_x(rc_.slot_next[j]);
       C_[j] = ct_.curve_curvature(p, x, n);
@@ -195,14 +197,26 @@ private:
     });
   }
 
-  void estimate_surface_curvature(Index v)
+  // One gather of the ring of the i-th moving surface vertex v gives all that
+  // step 3 reads of it besides its neighbours' flows, and step 4's estimate.
+  // Its ring normal waits in y_[v], which step 4 overwrites with x^{k+1}_v.
+  void estimate_moving_surface_vertex(std::size_t i)
   {
-    S_[v] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    flow_[v] = {S_[v].flow(), S_[v].flow().norm(), rc_.on_surface[v] && !S_[v].is_degenerate()};
+    const Index v = rc_.surface_moving[i];
+    S_[i] = estimate_surface_curvature(v);
+    y_[v] = ring_normal(rc_.x[v], rc_.ring_of(v, rc_.x));
   }
 
-  // Calls `surface(v, tally)` for every moving surface vertex v and
-  // `curve(j, tally)` for every moving curve slot j, in one sweep, and
+  // Step 2 at surface vertex v, and the flow step 3 reads of it.
+  Curvature estimate_surface_curvature(Index v)
+  {
+    const Curvature S = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
+    flow_[v] = Flow(S.flow(), S.flow().norm(), rc_.on_surface[v] && !S.is_degenerate());
+    return S;
+  }
+
+  // Calls `surface(v, i, tally)` for every moving surface vertex v, the i-th,
+  // and `curve(j, tally)` for every moving curve slot j, in one sweep, and
   // returns the sum of the tallies: Alg. 2 and Alg. 1 side by side.
   template <typename SurfaceF, typename CurveF>
   Sweep_tally sweep_moving(const SurfaceF& surface, const CurveF& curve)
@@ -210,7 +224,7 @@ private:
     const std::size_t ns = rc_.surface_moving.size();
     return executor_.sum(ns + rc_.slot_moving.size(), [&](std::size_t i, Sweep_tally& s) {
       if(i < ns)
-        surface(rc_.surface_moving[i], s);
+        surface(rc_.surface_moving[i], i, s);
       else
         curve(rc_.slot_moving[i - ns], s);
     });
@@ -218,11 +232,9 @@ private:
 
   static double sign(double a) { return a < 0. ? -1. : 1.; }
 
-  // Twice the area vector of the fan of v, oriented by its ring.
-  Vector_3d ring_normal(Index v) const
+  // Twice the area vector of the fan of x, oriented by its ring.
+  static Vector_3d ring_normal(const Vector_3d& x, const Ring& ring)
   {
-    const Ring ring = rc_.ring_of(v, rc_.x);
-    const Vector_3d& x = rc_.x[v];
     Vector_3d normal = Vector_3d::Zero();
     for(std::size_t i = 0, n = ring.size(); i < n; ++i)
       normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
@@ -234,21 +246,23 @@ private:
   // neighbour's flow is transferred to x by comparing both flows with the
   // normal of x's own ring (a local orientation, valid on non-orientable
   // surfaces). Without such a neighbour H_bar = H, i.e. the target is the
-  // current curvature.
+  // current curvature. Reads v's records (its flow, its ring normal in y_[v])
+  // and its neighbours' flows, no position.
   double surface_target(Index v) const
   {
-    const Ring ring = rc_.ring_of(v, rc_.x);
-    const Vector_3d normal = ring_normal(v);
-    const double H = flow_[v].H;
+    const Vector_3d& normal = y_[v];
+    const Index* ring = rc_.ring.data() + rc_.ring_begin[v];
+    const std::size_t n = rc_.ring_begin[v + 1] - rc_.ring_begin[v];
+    const double H = flow_[v].H();
     const double side = sign(flow_[v].flow.dot(normal));
     double sum = 0.;
     std::size_t count = 0;
-    for(std::size_t i = 0; i < ring.size(); ++i)
+    for(std::size_t k = 0; k < n; ++k)
     {
-      const Flow& u = flow_[ring.index(i)];
-      if(!u.in_H_bar)
+      const Flow& u = flow_[ring[k]];
+      if(!u.in_H_bar())
         continue;
-      sum += side * sign(u.flow.dot(normal)) * u.H;
+      sum += side * sign(u.flow.dot(normal)) * u.H();
       ++count;
     }
     const double H_bar = count == 0 ? H : sum / double(count);
@@ -301,6 +315,7 @@ private:
       case Move_status::MOVED:
         y_[v] = r.position;
         rc_.units.mark_moved(v);
+        ++t.count;  // here: the moves
         return;
       case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
       case Move_status::DEGENERATE: ++t.degenerate; break;
@@ -312,9 +327,9 @@ private:
   {
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
-        [&](Index v, Sweep_tally& s) {
-          s.H += flow_[v].H;
-          record(v, move(ct_, rc_.x[v], S_[v], surface_target(v)), s);  // step 4
+        [&](Index v, std::size_t i, Sweep_tally& s) {
+          s.H += flow_[v].H();
+          record(v, move(ct_, rc_.x[v], S_[i], surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
           s.H += C_[j].flow().norm();
@@ -342,7 +357,7 @@ private:
   Sweep_tally irregularity_sweep(bool moving)
   {
     return sweep_moving(
-        [&](Index v, Sweep_tally& s) {
+        [&](Index v, std::size_t, Sweep_tally& s) {
           const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
           s.U += u.flow().norm();
           if(moving)
@@ -365,26 +380,30 @@ private:
   // all go to its centre) stays at x^k for this iteration. Curves that
   // enclose almost nothing for their length (area below 1 % of the circle of
   // the same perimeter) are left alone.
-  void keep_curve_areas()
+  // Returns how many curves it changed.
+  std::size_t keep_curve_areas(bool after_safety)
   {
-    executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), false); });
+    if(closed_curves_.empty())
+      return 0;
+    return executor_.sum(closed_curves_.size(), [&](std::size_t i, Sweep_tally& s) {
+      s.count += keep_curve_area(closed_curves_[i], after_safety);
+    }).count;
   }
 
-  // Scales the closed curve c back to its area; with `after_safety`, only if
-  // the safety's last round changed one of its slots, and then the slots the
-  // safety shortened stay where it put them (and are marked changed, so that
-  // the safety's next round tests their faces).
-  void keep_curve_area(Index c, bool after_safety)
+  // Scales the closed curve c (of 3 slots or more) back to its area; with
+  // `after_safety`, only if the safety's last round changed one of its slots,
+  // and then the slots the safety shortened stay where it put them (and are
+  // marked changed, so that the safety's next round tests their faces).
+  // Returns whether it changed a position.
+  bool keep_curve_area(Index c, bool after_safety)
   {
     const Index b = rc_.curve_begin[c], e = rc_.curve_begin[c + 1];
-    if(e - b < 3 || rc_.slot_is_end[b])
-      return;  // open, or no shape
     auto held = [&](Index j) {
       return !curve_moving_[j] || (after_safety && halvings_[rc_.slot_vertex[j]] > 0);
     };
     if(after_safety && std::none_of(rc_.slot_vertex.begin() + b, rc_.slot_vertex.begin() + e,
                                     [&](Index v) { return changed_[v] != 0; }))
-      return;
+      return false;
     double perimeter = 0.;
     for(Index j = b; j < e; ++j)
       perimeter += (slot_x(rc_.slot_next[j]) - slot_x(j)).norm();
@@ -392,7 +411,7 @@ private:
     const double a_old = enclosed_area(b, e, rc_.x, centroid(b, e, rc_.x)), a_new = enclosed_area(b, e, y_, c_new);
     const double pi = 3.14159265358979323846;
     if(!(a_old >= 0.01 * perimeter * perimeter / (4. * pi)))
-      return;
+      return false;
     const bool collapse = !(a_new > 0.25 * a_old);
     const double f = collapse ? 1. : std::sqrt(a_old / a_new);
     // About the held slots if there are any, which then stay (exactly so for one).
@@ -415,6 +434,7 @@ private:
       if(after_safety)
         changed_[v] = 1;
     }
+    return n_held < std::size_t(e - b);
   }
 
   Vector_3d centroid(Index b, Index e, const std::vector<Vector_3d>& p) const
@@ -434,6 +454,17 @@ private:
     return 0.5 * a.norm();
   }
 
+  // What follows the moves of an iteration, in as few sweeps as give the
+  // same result: the curves' areas, the safety, the tally of the moves
+  // (nothing to keep from folding if nothing moved).
+  Sweep_tally settle_moves(std::size_t moved)
+  {
+    const std::size_t rescaled = settings_.preserve_curve_area ? keep_curve_areas(false) : 0;
+    if(!settings_.prevent_flips || (moved == 0 && rescaled == 0))
+      return tally_moves(false);
+    return shorten_folding_moves();
+  }
+
   // Safety (use_safety_constraints): the move filter refuses the moves of
   // some faces (by default those that fold, Fold_move_filter). A refused
   // face sends its moved inner vertices half-way back to x^k (its boundary
@@ -444,57 +475,78 @@ private:
   // region moving: undone moves left them where the noise had put them
   // (benchmark/.../quality/results/diagnosis.md). After the first round only
   // the faces of the vertices the last round changed can have changed.
-  void shorten_folding_moves()
+  // Returns the tally of the moves: that of the last round's vertex sweep,
+  // unless no round refused a face or a curve changed after it.
+  Sweep_tally shorten_folding_moves()
   {
-    std::fill(halvings_.begin(), halvings_.end(), std::uint8_t(0));
-    std::fill(changed_.begin(), changed_.end(), std::uint8_t(1));
+    bool first = true, tallied = false;
+    Sweep_tally moves;
     for(;;)
     {
-      executor_.for_each(rc_.triangles.size(), [&](std::size_t f) { mark_if_refused(rc_.triangles[f]); });
-      const std::size_t halved = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-        changed_[v] = marked_[v].load(std::memory_order_relaxed);
-        if(!changed_[v])
-          return;
-        marked_[v].store(0, std::memory_order_relaxed);
-        ++s.shortened;  // here: the moves halved in this round
-        y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
-      }).shortened;
-      if(halved == 0)
-        return;
-      if(settings_.preserve_curve_area)
-        executor_.for_each(rc_.number_of_curves(), [&](std::size_t c) { keep_curve_area(Index(c), true); });
+      const std::size_t refused = executor_.sum(rc_.triangles.size(), [&](std::size_t f, Sweep_tally& s) {
+        s.count += mark_if_refused(rc_.triangles[f], first);
+      }).count;
+      if(refused == 0)
+        return tallied ? moves : tally_moves(!first);
+      moves = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
+        s.count += shorten_if_marked(Index(v), first) && !rc_.on_surface[v];  // here: the curve vertices
+        tally_move(Index(v), true, s);
+      });
+      first = false;
+      tallied = !settings_.preserve_curve_area || moves.count == 0 || keep_curve_areas(true) == 0;
     }
   }
 
-  void mark_if_refused(const std::array<Index, 3>& v)
+  // Halves the move of v if one of its faces marked it, and returns whether
+  // it did; the first round also starts v's count of halvings.
+  bool shorten_if_marked(Index v, bool first)
   {
-    if(!changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
-      return;
+    if(first)
+      halvings_[v] = 0;
+    changed_[v] = marked_[v].load(std::memory_order_relaxed);
+    if(!changed_[v])
+      return false;
+    marked_[v].store(0, std::memory_order_relaxed);
+    y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
+    return true;
+  }
+
+  // Whether the filter refuses the face's moves; then marks the vertices to
+  // shorten. Before the first round every vertex counts as changed.
+  bool mark_if_refused(const std::array<Index, 3>& v, bool first)
+  {
+    if(!first && !changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
+      return false;
     const Face_move f(rc_.x.data(), y_.data(), v, this, &surface_normal_of);
     const bool moved[3] = {f.moves(0), f.moves(1), f.moves(2)};
     if((!moved[0] && !moved[1] && !moved[2]) || filter_.accept(f))
-      return;
+      return false;
     const bool inner_moved = (moved[0] && rc_.on_surface[v[0]]) || (moved[1] && rc_.on_surface[v[1]]) ||
                              (moved[2] && rc_.on_surface[v[2]]);
     for(int i = 0; i < 3; ++i)
       if(moved[i] && (rc_.on_surface[v[i]] || !inner_moved))
         marked_[v[i]].store(1, std::memory_order_relaxed);
+    return true;
   }
 
-  // The distance moved in this iteration and, of the moves the safety
-  // touched, those it undid and those it shortened, in one sweep over the
-  // vertices (those that do not move add 0).
-  Sweep_tally tally_moves()
+  // The distance moved in this iteration and, if the safety's counts of
+  // halvings are this iteration's, the moves it undid and those it
+  // shortened, in one sweep over the vertices (those that do not move add 0).
+  Sweep_tally tally_moves(bool halved)
   {
-    return executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-      s.move += (y_[v] - rc_.x[v]).norm();
-      if(!settings_.prevent_flips || halvings_[v] == 0)
-        return;
-      if(halvings_[v] > max_move_halvings)
-        ++s.reverted;
-      else
-        ++s.shortened;
-    });
+    return executor_.sum(rc_.number_of_vertices(),
+                         [&](std::size_t v, Sweep_tally& s) { tally_move(Index(v), halved, s); });
+  }
+
+  void tally_move(Index v, bool halved, Sweep_tally& s) const
+  {
+    s.move += (y_[v] - rc_.x[v]).norm();
+    if(!halved || halvings_[v] == 0)
+      return;
+    if(halvings_[v] > max_move_halvings)
+      ++s.reverted;
+    else
+      ++s.shortened;
   }
 
   // Face_move::surface_normal(): the ring normals of the face's corners,
@@ -521,7 +573,7 @@ private:
           side = -1.;
       }
       if(side != 0.)
-        around += side * e.ring_normal(u);
+        around += side * ring_normal(e.rc_.x[u], ring);
       any = any || side != 0.;
     }
     if(!any)
@@ -531,7 +583,7 @@ private:
 
   double H_average()
   {
-    return mean(sweep_moving([&](Index v, Sweep_tally& s) { s.H += flow_[v].H; },
+    return mean(sweep_moving([&](Index v, std::size_t, Sweep_tally& s) { s.H += flow_[v].H(); },
                              [&](Index j, Sweep_tally& s) { s.H += C_[j].flow().norm(); })
                     .H);
   }
@@ -542,27 +594,36 @@ private:
   const MoveFilter& filter_;
   Visitor& visitor_;
   Engine_settings settings_;
-  std::vector<Curvature> S_;  // step 2 at inner vertices, by vertex
-  // What H_bar reads of a neighbour's S_, packed (the flow, its magnitude
-  // computed once, whether it counts), so that a ring's gather touches one
-  // small record per neighbour.
-  struct Flow
+  std::vector<Curvature> S_;  // step 2 at the moving surface vertices, in their order
+  // What H_bar reads of a neighbour's estimate, packed in 32 bytes: the
+  // flow, its magnitude computed once, and in the magnitude's sign bit
+  // whether it counts (a surface, not curve, vertex, not degenerate), so
+  // that a ring's gather touches one small record per neighbour.
+  class Flow
   {
-    Vector_3d flow;
-    double H;
-    bool in_H_bar;  // a surface (not curve) vertex, not degenerate
+  public:
+    Flow() = default;
+    Flow(const Vector_3d& f, double H, bool in_H_bar) : flow(f), H_(std::copysign(H, in_H_bar ? 1. : -1.)) {}
+    double H() const { return std::fabs(H_); }  // exact: |H| >= 0 or NaN
+    bool in_H_bar() const { return !std::signbit(H_); }
+    Vector_3d flow = Vector_3d::Zero();
+
+  private:
+    double H_ = -0.;  // a vertex never estimated (on a curve, fixed) does not count
   };
+  static_assert(sizeof(Flow) == 32, "a Flow record is 4 doubles");
   std::vector<Flow> flow_;            // by vertex, with S_
   std::vector<Curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
-  std::vector<Vector_3d> y_;          // x^{k+1}
+  std::vector<Vector_3d> y_;          // x^{k+1}; before step 4, the ring normals of moving surface vertices
   // sin^2 of the angle at a curve vertex under which its curve counts as straight
   static constexpr double straight_ = 1e-12;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces
   std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration
-  std::vector<std::uint8_t> changed_;                // by the safety's last round (all, before the first)
+  std::vector<std::uint8_t> changed_;                // by the safety's last round
   double largest_coordinate_;  // in engine units, so that scale times it is finite
   std::vector<std::uint8_t> curve_moving_;  // by slot
+  std::vector<Index> closed_curves_;        // those of 3 slots or more, whose areas are kept
   Sweep_executor<ConcurrencyTag> executor_;
 };
 
