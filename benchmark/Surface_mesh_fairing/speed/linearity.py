@@ -7,18 +7,22 @@ import os
 import statistics
 import sys
 
-runs = [json.load(open(f)) for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.json")))]
 keys = [("default {1,1}", "default_seq"), ("curvature {1,0}", "curvature_seq"), ("irregularity {0,1}", "irregularity_seq")]
-
-
-def series(mesh):
-    return mesh.split("+")[0].split(":")[0] if mesh.startswith("patch:") else mesh.split("+")[0]
+# Per mesh, in the order of the files, the best of the rounds (the least disturbed on a shared machine).
+by_mesh = {}
+for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.json"))):
+    j = json.load(open(f))
+    best = by_mesh.setdefault(j["mesh"], dict(j))
+    for k in ["floor_seq"] + [k for _, k in keys]:
+        best[k] = min(best[k], j[k])
+runs = list(by_mesh.values())
 
 
 print("# Engine linearity (issue 11)\n")
-print("engine_cost --sequential, one process per mesh: sequential CPU time per iteration in ns per vertex "
-      "(best of the repetitions). Δ: the mesh's ns/V over the median of all meshes, minus 1; the target is "
-      "±10 % from 10k to 2.5M triangles, subdivided meshes included.\n")
+print("engine_cost --sequential, one process per mesh and round: sequential CPU time per iteration in ns per "
+      "vertex (best of the repetitions and rounds). Δ: the mesh's ns/V over the median of all meshes, minus 1; the target is "
+      "±10 % from 10k to 2.5M triangles, subdivided meshes included. The floor runs in the mesh's own vertex "
+      "order, fair_mesh() in its Morton order.\n")
 medians = {k: statistics.median(r[k] for r in runs) for _, k in keys}
 print("| mesh | V | floor ns/V | " + " | ".join(f"{label} ns/V (Δ)" for label, _ in keys) + " |")
 print("|---|--:|--:|" + "--:|" * len(keys))
