@@ -119,12 +119,7 @@ int main(int argc, char* argv[])
   const std::string label = args.get("--label", "");
   [[maybe_unused]] const bool sequential = args.flag("--sequential");
   args.done();
-  Mesh mesh;
-  if(mesh_from_spec(spec, data, mesh).empty())
-  {
-    std::cerr << spec << " not found" << std::endl;
-    return EXIT_FAILURE;
-  }
+  Mesh mesh = mesh_from_spec_or_exit(spec, data);
   if(!profile.empty())
   {
     const SMF::Fairing_schedule schedule{std::stoul(profile), std::stoul(profile.substr(profile.find(',') + 1))};

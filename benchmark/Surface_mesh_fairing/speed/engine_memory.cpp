@@ -52,12 +52,7 @@ int main(int argc, char* argv[])
   const std::string spec = args.get("--mesh"), out = args.get("--out", "");
   const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   args.done();
-  Mesh mesh;
-  if(mesh_from_spec(spec, data, mesh).empty())
-  {
-    std::cerr << spec << " not found" << std::endl;
-    return EXIT_FAILURE;
-  }
+  Mesh mesh = mesh_from_spec_or_exit(spec, data);
   const double nv = double(num_vertices(mesh));
   const auto np = SMF::parameters::number_of_iterations(2).minimal_average_move(0.);
 

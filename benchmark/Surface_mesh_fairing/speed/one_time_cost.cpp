@@ -95,12 +95,7 @@ int main(int argc, char* argv[])
   const unsigned reps = unsigned(args.get_unsigned("--reps", 5));
   const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   args.done();
-  Mesh mesh;
-  if(mesh_from_spec(spec, data, mesh).empty())
-  {
-    std::cerr << spec << " not found" << std::endl;
-    return EXIT_FAILURE;
-  }
+  Mesh mesh = mesh_from_spec_or_exit(spec, data);
   const double ns_per_v = 1e6 / double(num_vertices(mesh));
   call(mesh, 1);  // warm-up
   const unsigned K = 8;

@@ -16,7 +16,9 @@
 #include <CGAL/subdivision_method_3.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -90,6 +92,19 @@ inline std::string mesh_from_spec(const std::string& spec, const std::string& di
       kind == "cgal" ? cgal_mesh(what + ".off") : kind == "data" ? data_mesh(dir, what + ".off") : spec;
   if(!read_triangle_mesh(file, m)) return "";
   return kind == "cgal" ? "CGAL data meshes/" + what + ".off" : kind == "data" ? "scan " + what + ".off" : file;
+}
+
+/// The mesh `spec` names (mesh_from_spec()); if it is not there, says so and
+/// exits with status 1, as a driver that measures that mesh only must.
+inline Mesh mesh_from_spec_or_exit(const std::string& spec, const std::string& dir)
+{
+  Mesh m;
+  if(mesh_from_spec(spec, dir, m).empty())
+  {
+    std::cerr << spec << " not found" << std::endl;
+    std::exit(EXIT_FAILURE);
+  }
+  return m;
 }
 
 /// Writes `m` as `dir/name.ply` and lists it in `dir/renders.txt` with the f3d
