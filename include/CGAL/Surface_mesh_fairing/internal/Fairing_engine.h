@@ -612,7 +612,7 @@ private:
     double H_ = -0.;  // a vertex never estimated (on a curve, fixed) does not count
   };
   static_assert(sizeof(Flow) == 32, "a Flow record is 4 doubles");
-  std::vector<Flow> flow_;            // by vertex, with S_
+  std::vector<Flow> flow_;            // by vertex: the moving surface vertices and their surface neighbours
   std::vector<Curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
   std::vector<Vector_3d> y_;          // x^{k+1}; before step 4, the ring normals of moving surface vertices
