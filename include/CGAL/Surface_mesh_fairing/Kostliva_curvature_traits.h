@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_FAIRING_KOSTLIVA_CURVATURE_TRAITS_H
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/Ring_batch.h>
 #include <CGAL/Surface_mesh_fairing/internal/quadratic_root.h>
 
 #include <cmath>
@@ -98,58 +99,35 @@ public:
   /// What step 2 computes and step 4 needs, at inner and curve vertices alike.
   typedef Move_line Curvature;
 
+  /// The number of lanes of `surface_curvatures()` that the engine uses.
+  static constexpr std::size_t surface_batch_size = 4;
+
   /// Alg. 2 step 2 at `x` with ordered one-ring `ring`.
   Curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
   {
-    Move_line k;
-    const std::size_t n = ring.size();
-    if(n < 3)
-      return k;
-    // B is symmetric: accumulate its six entries; x_hat = -sum B_i y_i, y_i = x_i - x.
-    double B00 = 0., B01 = 0., B02 = 0., B11 = 0., B12 = 0., B22 = 0., L2 = 0.;
-    Vector_3d x_hat = Vector_3d::Zero();
-    Vector_3d y_next = ring[0] - x;
-    for(std::size_t i = n; i-- > 0;)
-    {
-      const Vector_3d y = ring[i] - x;
-      const Vector_3d b = y - y_next;  // b_i = x_i - x_{i+1}
-      const double bb = b.squaredNorm();
-      B00 += bb - b[0] * b[0]; B01 -= b[0] * b[1]; B02 -= b[0] * b[2];
-      B11 += bb - b[1] * b[1]; B12 -= b[1] * b[2]; B22 += bb - b[2] * b[2];
-      x_hat -= bb * y - b.dot(y) * b;
-      L2 += bb;
-      y_next = y;
-    }
-    // w = B^{-1} x_hat by cofactors.
-    const double C00 = B11 * B22 - B12 * B12, C01 = B02 * B12 - B01 * B22,
-                 C02 = B01 * B12 - B02 * B11, C11 = B00 * B22 - B02 * B02,
-                 C12 = B01 * B02 - B00 * B12, C22 = B00 * B11 - B01 * B01;
-    const double det = B00 * C00 + B01 * C01 + B02 * C02;
-    const double mean_eigenvalue = (B00 + B11 + B22) / 3.;
-    if(!(det > singular_B_tolerance * mean_eigenvalue * mean_eigenvalue * mean_eigenvalue))
-      return k;
-    k.w = Vector_3d(C00 * x_hat[0] + C01 * x_hat[1] + C02 * x_hat[2],
-                    C01 * x_hat[0] + C11 * x_hat[1] + C12 * x_hat[2],
-                    C02 * x_hat[0] + C12 * x_hat[1] + C22 * x_hat[2]) / det;
-    const double q = x_hat.dot(k.w);
-    // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
-    double d = 0.;
-    y_next = ring[0] - x;
-    for(std::size_t i = n; i-- > 0;)
-    {
-      const Vector_3d y = ring[i] - x;
-      d += (y - y_next).cross(y + k.w).squaredNorm();
-      y_next = y;
-    }
-    if(!(d > zero_d_tolerance * L2 * L2) || !std::isfinite(q))
-      return k;
-    k.H = 1.5 * x_hat / (q + d);
-    k.rho = q / (q + d);
-    k.one_minus_rho = d / (q + d);
-    k.degenerate = false;
+    Ring_batch<1> batch;
+    batch.add(x, ring);
+    batch.close();
+    Curvature k;
+    surface_curvatures(batch, &k);
     return k;
   }
 
+  /// Alg. 2 step 2 at the vertices of `batch`, in lanes: `out[l]`, for
+  /// `l < batch.number_of_rings()`, is `surface_curvature()` of lane `l`,
+  /// bit for bit (every lane does the operations of the scalar estimate in its
+  /// order; a build that contracts them into fused multiply-adds may round
+  /// lanes and scalar differently).
+  template <std::size_t L>
+  void surface_curvatures(const Ring_batch<L>& batch, Curvature* out) const
+  {
+    Surface_sums<L> s;
+    sum_B_and_x_hat(batch, s);
+    solve_w(s);
+    sum_d(batch, s);
+    for(std::size_t l = 0; l < batch.number_of_rings(); ++l)
+      out[l] = surface_result(batch.ring_size(l), s, l);
+  }
   /// Alg. 1 step 2 at `x` between curve neighbours `prev` and `next`.
   Curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x,
                                   const Vector_3d& next) const
@@ -183,6 +161,94 @@ public:
                                   std::sqrt(k.one_minus_rho / k.rho), t))
       return Move_result::kept(Move_status::NO_ADMISSIBLE_ROOT);
     return Move_result::moved((x - k.w) + t * k.w);
+  }
+
+private:
+  // The sums of eq. (10) in L lanes: B (symmetric, six entries), x_hat, the
+  // sum L2 of the b_i^2, then w = B^{-1} x_hat, det B, q and d.
+  template <std::size_t L>
+  struct Surface_sums
+  {
+    double B00[L] = {}, B01[L] = {}, B02[L] = {}, B11[L] = {}, B12[L] = {}, B22[L] = {}, L2[L] = {};
+    double x_hat[3][L] = {}, w[3][L], det[L], q[L], d[L] = {};
+  };
+
+  // B = sum B_i and x_hat = -sum B_i y_i over the ring, from its last point down.
+  template <std::size_t L>
+  static void sum_B_and_x_hat(const Ring_batch<L>& batch, Surface_sums<L>& s)
+  {
+    for(std::size_t m = batch.size(), i = m; i-- > 0;)
+    {
+      const double *y = batch.y(i), *y_next = batch.y(i + 1 == m ? 0 : i + 1);
+      for(std::size_t l = 0; l < L; ++l)
+      {
+        const double y0 = y[l], y1 = y[L + l], y2 = y[2 * L + l];
+        const double b0 = y0 - y_next[l], b1 = y1 - y_next[L + l], b2 = y2 - y_next[2 * L + l];  // b_i
+        const double bb = b0 * b0 + b1 * b1 + b2 * b2, by = b0 * y0 + b1 * y1 + b2 * y2;
+        s.B00[l] += bb - b0 * b0; s.B01[l] -= b0 * b1; s.B02[l] -= b0 * b2;
+        s.B11[l] += bb - b1 * b1; s.B12[l] -= b1 * b2; s.B22[l] += bb - b2 * b2;
+        s.x_hat[0][l] -= bb * y0 - by * b0;
+        s.x_hat[1][l] -= bb * y1 - by * b1;
+        s.x_hat[2][l] -= bb * y2 - by * b2;
+        s.L2[l] += bb;
+      }
+    }
+  }
+
+  // w = B^{-1} x_hat by cofactors, and q = x_hat^T w.
+  template <std::size_t L>
+  static void solve_w(Surface_sums<L>& s)
+  {
+    for(std::size_t l = 0; l < L; ++l)
+    {
+      const double B00 = s.B00[l], B01 = s.B01[l], B02 = s.B02[l], B11 = s.B11[l], B12 = s.B12[l], B22 = s.B22[l];
+      const double C00 = B11 * B22 - B12 * B12, C01 = B02 * B12 - B01 * B22,
+                   C02 = B01 * B12 - B02 * B11, C11 = B00 * B22 - B02 * B02,
+                   C12 = B01 * B02 - B00 * B12, C22 = B00 * B11 - B01 * B01;
+      const double h0 = s.x_hat[0][l], h1 = s.x_hat[1][l], h2 = s.x_hat[2][l];
+      const double det = B00 * C00 + B01 * C01 + B02 * C02;
+      s.det[l] = det;
+      s.w[0][l] = (C00 * h0 + C01 * h1 + C02 * h2) / det;
+      s.w[1][l] = (C01 * h0 + C11 * h1 + C12 * h2) / det;
+      s.w[2][l] = (C02 * h0 + C12 * h1 + C22 * h2) / det;
+      s.q[l] = h0 * s.w[0][l] + h1 * s.w[1][l] + h2 * s.w[2][l];
+    }
+  }
+
+  // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
+  template <std::size_t L>
+  static void sum_d(const Ring_batch<L>& batch, Surface_sums<L>& s)
+  {
+    for(std::size_t m = batch.size(), i = m; i-- > 0;)
+    {
+      const double *y = batch.y(i), *y_next = batch.y(i + 1 == m ? 0 : i + 1);
+      for(std::size_t l = 0; l < L; ++l)
+      {
+        const double b0 = y[l] - y_next[l], b1 = y[L + l] - y_next[L + l], b2 = y[2 * L + l] - y_next[2 * L + l];
+        const double u0 = y[l] + s.w[0][l], u1 = y[L + l] + s.w[1][l], u2 = y[2 * L + l] + s.w[2][l];
+        const double c0 = b1 * u2 - b2 * u1, c1 = b2 * u0 - b0 * u2, c2 = b0 * u1 - b1 * u0;
+        s.d[l] += c0 * c0 + c1 * c1 + c2 * c2;
+      }
+    }
+  }
+
+  // The estimate of lane l, whose ring has n points, or a degenerate one.
+  template <std::size_t L>
+  static Move_line surface_result(std::size_t n, const Surface_sums<L>& s, std::size_t l)
+  {
+    Move_line k;
+    const double mean_eigenvalue = (s.B00[l] + s.B11[l] + s.B22[l]) / 3.;
+    if(n < 3 || !(s.det[l] > singular_B_tolerance * mean_eigenvalue * mean_eigenvalue * mean_eigenvalue))
+      return k;
+    k.w = Vector_3d(s.w[0][l], s.w[1][l], s.w[2][l]);
+    const double q = s.q[l], d = s.d[l];
+    if(!(d > zero_d_tolerance * s.L2[l] * s.L2[l]) || !std::isfinite(q))
+      return k;
+    k.H = 1.5 * Vector_3d(s.x_hat[0][l], s.x_hat[1][l], s.x_hat[2][l]) / (q + d);
+    k.rho = q / (q + d);
+    k.one_minus_rho = d / (q + d);
+    k.degenerate = false;
+    return k;
   }
 };
 

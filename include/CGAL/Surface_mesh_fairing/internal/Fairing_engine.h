@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 #include <CGAL/Surface_mesh_fairing/Fold_move_filter.h>
+#include <CGAL/Surface_mesh_fairing/Ring_batch.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/Stopping_rule.h>
@@ -52,6 +53,14 @@ struct skips_report<Visitor, std::enable_if_t<std::is_same<decltype(&Visitor::af
                                                            decltype(&Fairing_visitor_base::after_iteration)>::value> >
   : std::true_type {};
 
+/// The lanes of the traits' optional batched surface estimate
+/// (`surface_batch_size`), 1 for a traits without one.
+template <typename Traits, typename = void>
+struct surface_lanes : std::integral_constant<std::size_t, 1> {};
+template <typename Traits>
+struct surface_lanes<Traits, std::void_t<decltype(Traits::surface_batch_size)> >
+  : std::integral_constant<std::size_t, Traits::surface_batch_size> {};
+
 /// Fills the positions of a report, which only the engine may set.
 struct Report_access
 {
@@ -75,6 +84,8 @@ class Fairing_engine
 {
   typedef Ring_complex::Index Index;
   typedef typename CurvatureTraits::Curvature Curvature;
+  static constexpr std::size_t lanes = surface_lanes<CurvatureTraits>::value;
+  static_assert(lanes >= 1, "surface_batch_size must be at least 1");
 
   static constexpr bool report_both = !skips_report<Visitor>::value;
 
@@ -177,18 +188,19 @@ private:
 
   const Vector_3d& slot_x(Index j) const { return rc_.x[rc_.slot_vertex[j]]; }
 
-  // Step 2 for every vertex whose curvature a moving vertex reads; for curve
-  // vertices also the turning axis step 3 compares (the binormal, scaled to
-  // the sine of the angle between the two edges).
+  // Step 2 for every vertex whose curvature a moving vertex reads, the
+  // surface vertices in batches of the traits' lanes; for curve vertices also
+  // the turning axis step 3 compares (the binormal, scaled to the sine of the
+  // angle between the two edges).
   void estimate_curvature()
   {
-    const std::size_t nm = rc_.surface_moving.size(), ns = nm + rc_.surface_neighbours.size();
-    executor_.for_each(ns + rc_.slot_estimated.size(), [&](std::size_t i) {
-      if(i < nm)
-        return estimate_moving_surface_vertex(i);
-      if(i < ns)
-        return void(estimate_surface_curvature(rc_.surface_neighbours[i - nm]));
-      const Index j = rc_.slot_estimated[i - ns];
+    const std::size_t bm = batches(rc_.surface_moving.size()), bs = bm + batches(rc_.surface_neighbours.size());
+    executor_.for_each(bs + rc_.slot_estimated.size(), [&](std::size_t i) {
+      if(i < bm)
+        return estimate_surface_batch<true>(rc_.surface_moving, i);
+      if(i < bs)
+        return estimate_surface_batch<false>(rc_.surface_neighbours, i - bm);
+      const Index j = rc_.slot_estimated[i - bs];
       const Vector_3d &p = slot_x(rc_.slot_prev[j]), &x = slot_x(j), &n = slot_x(rc_.slot_next[j]);
       C_[j] = ct_.curve_curvature(p, x, n);
       const Vector_3d d1 = x - p, d2 = x - n;
@@ -197,22 +209,48 @@ private:
     });
   }
 
-  // One gather of the ring of the i-th moving surface vertex v gives all that
-  // step 3 reads of it besides its neighbours' flows, and step 4's estimate.
-  // Its ring normal waits in y_[v], which step 4 overwrites with x^{k+1}_v.
-  void estimate_moving_surface_vertex(std::size_t i)
+  static std::size_t batches(std::size_t n) { return (n + lanes - 1) / lanes; }
+
+  // Step 2 at the b-th batch of `vertices`, and the flows step 3 reads of
+  // them. One gather of each ring serves the estimate and, for moving
+  // vertices, all that step 3 reads of them besides their neighbours' flows
+  // (the estimate, kept for step 4, and the ring normal, which waits in
+  // y_[v] until step 4 overwrites it with x^{k+1}_v).
+  template <bool moving>
+  void estimate_surface_batch(const std::vector<Index>& vertices, std::size_t b)
   {
-    const Index v = rc_.surface_moving[i];
-    S_[i] = estimate_surface_curvature(v);
-    y_[v] = ring_normal(rc_.x[v], rc_.ring_of(v, rc_.x));
+    const std::size_t first = b * lanes, n = std::min(lanes, vertices.size() - first);
+    Ring_batch<lanes> batch;
+    if(lanes > 1 || moving)  // else only the traits' scalar estimate reads the ring
+    {
+      for(std::size_t l = 0; l < n; ++l)
+        batch.add(rc_.x[vertices[first + l]], rc_.ring_of(vertices[first + l], rc_.x));
+      batch.close();
+    }
+    Curvature S[lanes];
+    surface_curvatures(batch, vertices[first], S);
+    Vector_3d normal[lanes];
+    if(moving)
+      ring_normals(batch, normal);
+    for(std::size_t l = 0; l < n; ++l)
+    {
+      const Index v = vertices[first + l];
+      flow_[v] = Flow(S[l].flow(), S[l].flow().norm(), rc_.on_surface[v] && !S[l].is_degenerate());
+      if(moving)
+      {
+        S_[first + l] = S[l];
+        y_[v] = normal[l];
+      }
+    }
   }
 
-  // Step 2 at surface vertex v, and the flow step 3 reads of it.
-  Curvature estimate_surface_curvature(Index v)
+  // The traits' batched estimate, or its estimate of the one vertex v.
+  void surface_curvatures(const Ring_batch<lanes>& batch, Index v, Curvature* S) const
   {
-    const Curvature S = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
-    flow_[v] = Flow(S.flow(), S.flow().norm(), rc_.on_surface[v] && !S.is_degenerate());
-    return S;
+    if constexpr(lanes > 1)
+      ct_.surface_curvatures(batch, S);
+    else
+      S[0] = ct_.surface_curvature(rc_.x[v], rc_.ring_of(v, rc_.x));
   }
 
   // Calls `surface(v, i, tally)` for every moving surface vertex v, the i-th,
@@ -235,10 +273,31 @@ private:
   // Twice the area vector of the fan of x, oriented by its ring.
   static Vector_3d ring_normal(const Vector_3d& x, const Ring& ring)
   {
-    Vector_3d normal = Vector_3d::Zero();
-    for(std::size_t i = 0, n = ring.size(); i < n; ++i)
-      normal += (ring[i] - x).cross(ring[i + 1 == n ? 0 : i + 1] - x);
+    Ring_batch<1> batch;
+    batch.add(x, ring);
+    batch.close();
+    Vector_3d normal;
+    ring_normals(batch, &normal);
     return normal;
+  }
+
+  // ring_normal() in every lane: the sum of y_i x y_{i+1} from the first point up.
+  template <std::size_t L>
+  static void ring_normals(const Ring_batch<L>& batch, Vector_3d* normal)
+  {
+    double n[3][L] = {};
+    for(std::size_t i = 0, m = batch.size(); i < m; ++i)
+    {
+      const double *a = batch.y(i), *b = batch.y(i + 1 == m ? 0 : i + 1);
+      for(std::size_t l = 0; l < L; ++l)
+      {
+        n[0][l] += a[L + l] * b[2 * L + l] - a[2 * L + l] * b[L + l];
+        n[1][l] += a[2 * L + l] * b[l] - a[l] * b[2 * L + l];
+        n[2][l] += a[l] * b[L + l] - a[L + l] * b[l];
+      }
+    }
+    for(std::size_t l = 0; l < L; ++l)
+      normal[l] = Vector_3d(n[0][l], n[1][l], n[2][l]);
   }
 
   // Step 3 of Alg. 2 with the coupling of Sec. 4: H_bar averages the signed
