@@ -10,6 +10,9 @@
 
 #include <CGAL/Aff_transformation_3.h>
 
+#include <cstring>
+#include <random>
+
 using namespace smf_test;
 namespace SMF = CGAL::Surface_mesh_fairing;
 typedef SMF::Vector_3d V3;
@@ -189,6 +192,68 @@ void degenerate_neighbourhoods()
   SMF_CHECK(it.surface_irregularity(V3(0, 0, 0), SMF::Ring(same.data(), idx5.data(), 5)).is_degenerate());
 }
 
+// The batched estimate in lanes equals the scalar one bit for bit, whatever
+// the valences in a batch (padding), a partial batch, rings beyond the 16
+// points held in place, and degenerate rings (too short, collinear, a point).
+void lanes_equal_the_scalar_estimate()
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1., 1.);
+  std::uniform_int_distribution<std::size_t> valence(0, 40), rings_in_batch(1, 4), kind(0, 9);
+  std::vector<V3> points;
+  std::vector<std::uint32_t> idx;
+  std::size_t compared = 0, regular = 0;
+  for(int trial = 0; trial < 400; ++trial)
+  {
+    const std::size_t count = rings_in_batch(rng);
+    std::vector<std::size_t> begin;
+    points.clear();
+    idx.clear();
+    for(std::size_t r = 0; r < count; ++r)
+    {
+      begin.push_back(idx.size());
+      const std::size_t n = kind(rng) == 0 ? valence(rng) : 3 + valence(rng) % 8, shape = kind(rng);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        const double a = 6.283185307179586 * double(i) / double(n);
+        V3 p(std::cos(a) + 0.3 * coordinate(rng), std::sin(a) + 0.3 * coordinate(rng), 0.4 * coordinate(rng));
+        if(shape == 0)
+          p = V3(double(i), 0., 0.);  // collinear
+        else if(shape == 1)
+          p = V3(0.5, 0.5, 0.5);  // all at one point
+        idx.push_back(std::uint32_t(points.size()));
+        points.push_back(p);
+      }
+    }
+    begin.push_back(idx.size());
+    SMF::Ring_batch<4> batch;
+    std::vector<V3> centres;
+    for(std::size_t r = 0; r < count; ++r)
+      centres.push_back(V3(0.1 * coordinate(rng), 0.1 * coordinate(rng), 0.5 + 0.3 * coordinate(rng)));
+    for(std::size_t r = 0; r < count; ++r)
+      batch.add(centres[r], SMF::Ring(points.data(), idx.data() + begin[r], begin[r + 1] - begin[r]));
+    batch.close();
+    SMF_CHECK(batch.number_of_rings() == count);
+    SMF::Kostliva_curvature_traits::Curvature lanes[4];
+    ct.surface_curvatures(batch, lanes);
+    for(std::size_t r = 0; r < count; ++r)
+    {
+      const SMF::Ring ring(points.data(), idx.data() + begin[r], begin[r + 1] - begin[r]);
+      SMF_CHECK(batch.ring_size(r) == ring.size() && batch.size() >= ring.size());
+      const auto k = ct.surface_curvature(centres[r], ring);
+      const auto& b = lanes[r];
+      SMF_CHECK(std::memcmp(k.H.data(), b.H.data(), sizeof(double) * 3) == 0);
+      SMF_CHECK(std::memcmp(k.w.data(), b.w.data(), sizeof(double) * 3) == 0);
+      SMF_CHECK(std::memcmp(&k.rho, &b.rho, sizeof(double)) == 0);
+      SMF_CHECK(std::memcmp(&k.one_minus_rho, &b.one_minus_rho, sizeof(double)) == 0);
+      SMF_CHECK(k.degenerate == b.degenerate && b.flow().allFinite());
+      ++compared;
+      regular += !k.degenerate;
+    }
+  }
+  SMF_CHECK(regular > compared / 2 && regular < compared);  // both kinds were compared
+}
+
 int main()
 {
   return run_tests({{"H = 1/r on regular polyhedra", regular_polyhedra},
@@ -197,5 +262,6 @@ int main()
                     {"valence-6 sphere H -> 1/r", fine_sphere},
                     {"curve irregularity step (1 - lambda_u)", curve_irregularity_step},
                     {"surface irregularity", surface_irregularity},
-                    {"degenerate neighbourhoods", degenerate_neighbourhoods}});
+                    {"degenerate neighbourhoods", degenerate_neighbourhoods},
+                    {"the estimate in lanes equals the scalar one", lanes_equal_the_scalar_estimate}});
 }

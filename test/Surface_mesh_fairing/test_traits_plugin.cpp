@@ -203,10 +203,66 @@ void safety_shortens_then_undoes_folding_moves()
   }
 }
 
+// The default traits one vertex at a time: no `surface_batch_size`, so the
+// engine calls `surface_curvature()` per vertex.
+struct One_by_one_curvature_traits
+{
+  typedef SMF::Kostliva_curvature_traits::Curvature Curvature;
+  Curvature surface_curvature(const V3& x, const SMF::Ring& ring) const { return k.surface_curvature(x, ring); }
+  Curvature curve_curvature(const V3& p, const V3& x, const V3& n) const { return k.curve_curvature(p, x, n); }
+  SMF::Move_result move(const V3& x, const Curvature& c, double H) const { return k.move(x, c, H); }
+  SMF::Kostliva_curvature_traits k;
+};
+
+// The engine's batches of the default traits (lanes of 4 moving vertices,
+// then of 4 constrained neighbours, the last batch partial) give the
+// positions of the one-vertex path bit for bit: a noisy icosphere (valences
+// 5 and 6 in a batch) with every 7th vertex constrained.
+void batched_estimates_equal_one_by_one()
+{
+  Mesh m = make_sphere(2, 1.);
+  add_noise(m, 0.02, 5);
+  auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", false).first;
+  for(auto v : vertices(m))
+    put(constrained, v, v.idx() % 7 == 3);
+  auto run = [&](const auto& np) {
+    Mesh r = m;
+    SMF::fair_mesh(r, np.number_of_iterations(6).vertex_is_constrained_map(constrained));
+    return positions(r);
+  };
+  const std::vector<Point> batched = run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}));
+  const std::vector<Point> one_by_one =
+      run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(One_by_one_curvature_traits()));
+  SMF_CHECK(batched.size() == one_by_one.size() && batched.size() % 4 != 0);
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < batched.size(); ++i)
+  {
+    SMF_CHECK(batched[i] == one_by_one[i]);
+    moved += batched[i] != m.point(Mesh::Vertex_index(std::uint32_t(i)));
+  }
+  SMF_CHECK(moved > batched.size() / 2);
+
+  // A class derived from the default that redefines only surface_curvature()
+  // is called with its own estimate (one vertex at a time), not the base's lanes.
+  struct Counting : SMF::Kostliva_curvature_traits
+  {
+    Curvature surface_curvature(const V3& x, const SMF::Ring& ring) const
+    {
+      ++*calls;
+      return SMF::Kostliva_curvature_traits::surface_curvature(x, ring);
+    }
+    std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
+  };
+  const Counting counting;
+  SMF_CHECK(run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(counting)) == batched);
+  SMF_CHECK(*counting.calls >= 6 * (batched.size() - batched.size() / 7));  // every moving vertex, 6 iterations
+}
+
 int main()
 {
   return run_tests({{"user curvature traits are used", user_curvature_traits_are_used},
                     {"the safety shortens, then undoes, folding moves", safety_shortens_then_undoes_folding_moves},
                     {"user irregularity traits are used", user_irregularity_traits_are_used},
-                    {"degenerate estimates keep their vertex", degenerate_estimates_keep_their_vertex}});
+                    {"degenerate estimates keep their vertex", degenerate_estimates_keep_their_vertex},
+                    {"batched estimates equal one by one", batched_estimates_equal_one_by_one}});
 }

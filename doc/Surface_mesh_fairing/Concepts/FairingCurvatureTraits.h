@@ -85,6 +85,11 @@ public:
     bool is_degenerate() const;
   };
 
+  /*!
+  Optional: the number of lanes of `surface_curvatures()`.
+  */
+  static constexpr std::size_t surface_batch_size = 4;
+
   /// @}
 
   /// \name Operations
@@ -98,6 +103,23 @@ public:
   */
   Curvature surface_curvature(const CGAL::Surface_mesh_fairing::Vector_3d& x,
                               const CGAL::Surface_mesh_fairing::Ring& ring) const;
+
+  /*!
+  Optional, with `surface_batch_size`: Alg. 2 step 2 at the
+  `batch.number_of_rings()` vertices of `batch` at once, `out[l]` for the
+  ring in lane `l`, equal to what `surface_curvature()` gives for it. The
+  engine then gathers the rings of `surface_batch_size` consecutive vertices
+  into one `CGAL::Surface_mesh_fairing::Ring_batch` and makes one call, so
+  that a model can run its estimate over the vertices in lanes (the default
+  model does, bit-identical to its scalar estimate). The engine uses these
+  two members only when `surface_batch_size` is greater than 1 and
+  `surface_curvatures()` is declared in the same class as
+  `surface_curvature()`: a class derived from a model that redefines
+  `surface_curvature()` alone is called one vertex at a time, with its own
+  estimate.
+  */
+  void surface_curvatures(const CGAL::Surface_mesh_fairing::Ring_batch<surface_batch_size>& batch,
+                          Curvature* out) const;
 
   /*!
   Alg. 1 step 2: the curvature at the vertex `x` of a curve between its curve

@@ -99,7 +99,7 @@ public:
   /// What step 2 computes and step 4 needs, at inner and curve vertices alike.
   typedef Move_line Curvature;
 
-  /// The number of lanes of `surface_curvatures()` that the engine uses.
+  /// The number of lanes of `surface_curvatures()`.
   static constexpr std::size_t surface_batch_size = 4;
 
   /// Alg. 2 step 2 at `x` with ordered one-ring `ring`.
@@ -109,7 +109,7 @@ public:
     batch.add(x, ring);
     batch.close();
     Curvature k;
-    surface_curvatures(batch, &k);
+    surface_lanes(batch, &k);
     return k;
   }
 
@@ -118,16 +118,11 @@ public:
   /// bit for bit (every lane does the operations of the scalar estimate in its
   /// order; a build that contracts them into fused multiply-adds may round
   /// lanes and scalar differently).
-  template <std::size_t L>
-  void surface_curvatures(const Ring_batch<L>& batch, Curvature* out) const
+  void surface_curvatures(const Ring_batch<surface_batch_size>& batch, Curvature* out) const
   {
-    Surface_sums<L> s;
-    sum_B_and_x_hat(batch, s);
-    solve_w(s);
-    sum_d(batch, s);
-    for(std::size_t l = 0; l < batch.number_of_rings(); ++l)
-      out[l] = surface_result(batch.ring_size(l), s, l);
+    surface_lanes(batch, out);
   }
+
   /// Alg. 1 step 2 at `x` between curve neighbours `prev` and `next`.
   Curvature curve_curvature(const Vector_3d& prev, const Vector_3d& x,
                                   const Vector_3d& next) const
@@ -164,6 +159,18 @@ public:
   }
 
 private:
+  // Eq. (10) at every lane of `batch`: the one estimate behind both members.
+  template <std::size_t L>
+  static void surface_lanes(const Ring_batch<L>& batch, Curvature* out)
+  {
+    Surface_sums<L> s;
+    sum_B_and_x_hat(batch, s);
+    solve_w(s);
+    sum_d(batch, s);
+    for(std::size_t l = 0; l < batch.number_of_rings(); ++l)
+      out[l] = surface_result(batch.ring_size(l), s, l);
+  }
+
   // The sums of eq. (10) in L lanes: B (symmetric, six entries), x_hat, the
   // sum L2 of the b_i^2, then w = B^{-1} x_hat, det B, q and d.
   template <std::size_t L>

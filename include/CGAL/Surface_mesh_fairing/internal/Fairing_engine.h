@@ -53,12 +53,24 @@ struct skips_report<Visitor, std::enable_if_t<std::is_same<decltype(&Visitor::af
                                                            decltype(&Fairing_visitor_base::after_iteration)>::value> >
   : std::true_type {};
 
+/// The class that declares the member function `M`.
+template <typename M>
+struct declaring_class;
+template <typename R, typename C, typename... A>
+struct declaring_class<R (C::*)(A...) const> { typedef C type; };
+
 /// The lanes of the traits' optional batched surface estimate
-/// (`surface_batch_size`), 1 for a traits without one.
+/// (`surface_batch_size`, `surface_curvatures()`), 1 for a traits without
+/// one, or whose `surface_curvature()` is declared in another class: a class
+/// derived from a model that redefines only `surface_curvature()` is then
+/// called one vertex at a time, with its own estimate.
 template <typename Traits, typename = void>
 struct surface_lanes : std::integral_constant<std::size_t, 1> {};
 template <typename Traits>
-struct surface_lanes<Traits, std::void_t<decltype(Traits::surface_batch_size)> >
+struct surface_lanes<Traits, std::enable_if_t<std::is_same<
+    typename declaring_class<decltype(&Traits::surface_curvature)>::type,
+    typename declaring_class<decltype(&Traits::surface_curvatures)>::type>::value
+    && (Traits::surface_batch_size > 1)> >
   : std::integral_constant<std::size_t, Traits::surface_batch_size> {};
 
 /// Fills the positions of a report, which only the engine may set.
@@ -85,7 +97,6 @@ class Fairing_engine
   typedef Ring_complex::Index Index;
   typedef typename CurvatureTraits::Curvature Curvature;
   static constexpr std::size_t lanes = surface_lanes<CurvatureTraits>::value;
-  static_assert(lanes >= 1, "surface_batch_size must be at least 1");
 
   static constexpr bool report_both = !skips_report<Visitor>::value;
 
@@ -206,7 +217,7 @@ private:
       const Vector_3d d1 = x - p, d2 = x - n;
       const double scale = d1.norm() * d2.norm();
       binormal_[j] = scale > 0. ? Vector_3d(d1.cross(d2) / scale) : Vector_3d::Zero();
-    });
+    }, Sweep_executor<ConcurrencyTag>::block_size / lanes);
   }
 
   static std::size_t batches(std::size_t n) { return (n + lanes - 1) / lanes; }

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <type_traits>
 #include <vector>
@@ -59,12 +60,13 @@ public:
   /// Room for the block sums of ranges of up to `n` indices, allocated once.
   explicit Sweep_executor(std::size_t n) : partial_((n + block_size - 1) / block_size) {}
 
-  /// Calls `f(i)` for every `i < n`, in any order.
+  /// Calls `f(i)` for every `i < n`, in any order, in blocks of `block`
+  /// indices (fewer when an index stands for several vertices).
   template <typename F>
-  void for_each(std::size_t n, const F& f) const
+  void for_each(std::size_t n, const F& f, std::size_t block = block_size) const
   {
-    for_blocks((n + block_size - 1) / block_size, [&](std::size_t b) {
-      for(std::size_t i = b * block_size, e = end_of(b, n); i < e; ++i)
+    for_blocks((n + block - 1) / block, [&](std::size_t b) {
+      for(std::size_t i = b * block, e = std::min((b + 1) * block, n); i < e; ++i)
         f(i);
     });
   }
