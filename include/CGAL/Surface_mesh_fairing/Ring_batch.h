@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace CGAL {
@@ -105,9 +106,10 @@ private:
   {
     if(n <= capacity_)
       return;
-    if(heap_.empty())
-      heap_.assign(inline_, inline_ + 3 * L * inline_capacity);
+    const bool first_growth = heap_.empty();
     heap_.resize(3 * L * n);
+    if(first_growth)  // bytes, as the lanes not yet filled hold no values
+      std::memcpy(heap_.data(), inline_, sizeof inline_);
     data_ = heap_.data();
     capacity_ = n;
   }

@@ -217,7 +217,7 @@ private:
       const Vector_3d d1 = x - p, d2 = x - n;
       const double scale = d1.norm() * d2.norm();
       binormal_[j] = scale > 0. ? Vector_3d(d1.cross(d2) / scale) : Vector_3d::Zero();
-    }, Sweep_executor<ConcurrencyTag>::block_size / lanes);
+    }, std::max<std::size_t>(1, Sweep_executor<ConcurrencyTag>::block_size / lanes));  // 1024 vertices
   }
 
   static std::size_t batches(std::size_t n) { return (n + lanes - 1) / lanes; }
