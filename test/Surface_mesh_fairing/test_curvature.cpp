@@ -10,7 +10,6 @@
 
 #include <CGAL/Aff_transformation_3.h>
 
-#include <cstring>
 #include <random>
 
 using namespace smf_test;
@@ -192,7 +191,8 @@ void degenerate_neighbourhoods()
   SMF_CHECK(it.surface_irregularity(V3(0, 0, 0), SMF::Ring(same.data(), idx5.data(), 5)).is_degenerate());
 }
 
-// The batched estimate in lanes equals the scalar one bit for bit, whatever
+// The batched estimate in lanes equals the scalar one bit for bit (unless
+// multiply-adds may be fused, see same_arithmetic()), whatever
 // the valences in a batch (padding), a partial batch, rings beyond the 16
 // points held in place, and degenerate rings (too short, collinear, a point).
 void lanes_equal_the_scalar_estimate()
@@ -242,10 +242,9 @@ void lanes_equal_the_scalar_estimate()
       SMF_CHECK(batch.ring_size(r) == ring.size() && batch.size() >= ring.size());
       const auto k = ct.surface_curvature(centres[r], ring);
       const auto& b = lanes[r];
-      SMF_CHECK(std::memcmp(k.H.data(), b.H.data(), sizeof(double) * 3) == 0);
-      SMF_CHECK(std::memcmp(k.w.data(), b.w.data(), sizeof(double) * 3) == 0);
-      SMF_CHECK(std::memcmp(&k.rho, &b.rho, sizeof(double)) == 0);
-      SMF_CHECK(std::memcmp(&k.one_minus_rho, &b.one_minus_rho, sizeof(double)) == 0);
+      for(int a = 0; a < 3; ++a)
+        SMF_CHECK(same_arithmetic(k.H[a], b.H[a]) && same_arithmetic(k.w[a], b.w[a]));
+      SMF_CHECK(same_arithmetic(k.rho, b.rho) && same_arithmetic(k.one_minus_rho, b.one_minus_rho));
       SMF_CHECK(k.degenerate == b.degenerate && b.flow().allFinite());
       ++compared;
       regular += !k.degenerate;

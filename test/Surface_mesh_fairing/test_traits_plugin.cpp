@@ -216,7 +216,7 @@ struct One_by_one_curvature_traits
 
 // The engine's batches of the default traits (lanes of 4 moving vertices,
 // then of 4 constrained neighbours, the last batch partial) give the
-// positions of the one-vertex path bit for bit: a noisy icosphere (valences
+// positions of the one-vertex path bit for bit (see same_arithmetic()): a noisy icosphere (valences
 // 5 and 6 in a batch) with every 7th vertex constrained.
 void batched_estimates_equal_one_by_one()
 {
@@ -233,13 +233,17 @@ void batched_estimates_equal_one_by_one()
   const std::vector<Point> batched = run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}));
   const std::vector<Point> one_by_one =
       run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(One_by_one_curvature_traits()));
-  SMF_CHECK(batched.size() == one_by_one.size() && batched.size() % 4 != 0);
+  auto same = [](const std::vector<Point>& a, const std::vector<Point>& b) {
+    bool all = a.size() == b.size();
+    for(std::size_t i = 0; all && i < a.size(); ++i)
+      for(int c = 0; c < 3; ++c)
+        all = all && same_arithmetic(a[i][c], b[i][c]);
+    return all;
+  };
+  SMF_CHECK(batched.size() % 4 != 0 && same(batched, one_by_one));
   std::size_t moved = 0;
   for(std::size_t i = 0; i < batched.size(); ++i)
-  {
-    SMF_CHECK(batched[i] == one_by_one[i]);
     moved += batched[i] != m.point(Mesh::Vertex_index(std::uint32_t(i)));
-  }
   SMF_CHECK(moved > batched.size() / 2);
 
   // A class derived from the default that redefines only surface_curvature()
@@ -254,7 +258,7 @@ void batched_estimates_equal_one_by_one()
     std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
   };
   const Counting counting;
-  SMF_CHECK(run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(counting)) == batched);
+  SMF_CHECK(same(run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(counting)), batched));
   SMF_CHECK(*counting.calls >= 6 * (batched.size() - batched.size() / 7));  // every moving vertex, 6 iterations
 }
 

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -55,6 +56,25 @@ typedef std::array<std::size_t, 3> Triangle;
       throw std::runtime_error(smf_os.str());                                              \
     }                                                                                      \
   } while(false)
+
+/// Whether the compiler may contract a * b + c into a fused multiply-add
+/// (-march with FMA, aarch64): the same arithmetic compiled twice (in lanes,
+/// one vertex at a time) may then round differently.
+constexpr bool may_fuse_multiply_add =
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(FP_FAST_FMA)
+    true;
+#else
+    false;
+#endif
+
+/// a and b are the same double, bit for bit; within 1e-12 (relative, and
+/// absolute near 0) where multiply-adds may be fused.
+inline bool same_arithmetic(double a, double b)
+{
+  if(may_fuse_multiply_add)
+    return std::abs(a - b) <= 1e-12 * (1. + std::abs(a));
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 /// Runs the named test cases, reports each, and returns the exit status.
 inline int run_tests(const std::vector<std::pair<const char*, std::function<void()>>>& cases)
