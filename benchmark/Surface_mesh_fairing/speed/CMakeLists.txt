@@ -33,6 +33,9 @@ endif()
 # Where the extra heap goes, array by array and phase by phase (internal API).
 add_executable(engine_memory engine_memory.cpp)
 target_link_libraries(engine_memory PRIVATE smf_bench)
+# The default traits' curvature estimate, one vertex at a time and in lanes (internal API).
+add_executable(estimate_lanes estimate_lanes.cpp)
+target_link_libraries(estimate_lanes PRIVATE smf_bench)
 # The one-time cost of a call, phase by phase (internal API).
 add_executable(one_time_cost one_time_cost.cpp)
 target_link_libraries(one_time_cost PRIVATE smf_bench)
