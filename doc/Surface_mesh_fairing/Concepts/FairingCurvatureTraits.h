@@ -111,7 +111,8 @@ public:
   engine then gathers the rings of `surface_batch_size` consecutive vertices
   into one `CGAL::Surface_mesh_fairing::Ring_batch` and makes one call, so
   that a model can run its estimate over the vertices in lanes (the default
-  model does, bit-identical to its scalar estimate). The engine uses these
+  model does, bit-identical to its scalar estimate unless the compiler fuses
+  multiply-adds). The engine uses these
   two members only when `surface_batch_size` is greater than 1 and
   `surface_curvatures()` is declared in the same class as
   `surface_curvature()`: a class derived from a model that redefines

@@ -25,7 +25,7 @@ namespace Surface_mesh_fairing {
 /// estimate of a `FairingCurvatureTraits` model: lane `l` holds
 /// \f$ y_i = x_i - x \f$, the ring of its vertex \f$ x \f$ relative to it, in a
 /// structure-of-arrays layout (`y(i)[a * L + l]` is coordinate `a` of
-/// \f$ y_i \f$ in lane `l`), so that a loop over the lanes vectorises.
+/// \f$ y_i \f$ in lane `l`), so that a loop over the lanes can vectorise.
 ///
 /// Every ring is padded to the longest, `size()`, with copies of its first
 /// point: the padded edges \f$ b_i = x_i - x_{i+1} \f$ are zero, so sums over
