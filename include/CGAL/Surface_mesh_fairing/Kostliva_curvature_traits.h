@@ -160,31 +160,19 @@ public:
 
 private:
   // Eq. (10) at every lane of `batch`: the one estimate behind both members.
+  // One function, so that the sums are locals the compiler keeps in vector
+  // registers: split into helpers that take them by reference, GCC kept them
+  // in memory and 4 lanes took 0.92x the time of one instead of 0.65x
+  // (estimate_lanes, bunny00).
   template <std::size_t L>
   static void surface_lanes(const Ring_batch<L>& batch, Curvature* out)
   {
-    Surface_sums<L> s;
-    sum_B_and_x_hat(batch, s);
-    solve_w(s);
-    sum_d(batch, s);
-    for(std::size_t l = 0; l < batch.number_of_rings(); ++l)
-      out[l] = surface_result(batch.ring_size(l), s, l);
-  }
-
-  // The sums of eq. (10) in L lanes: B (symmetric, six entries), x_hat, the
-  // sum L2 of the b_i^2, then w = B^{-1} x_hat, det B, q and d.
-  template <std::size_t L>
-  struct Surface_sums
-  {
+    // B = sum B_i (symmetric, six entries), x_hat = -sum B_i y_i and L2 = sum b_i^2,
+    // over the ring from its last point down.
     double B00[L] = {}, B01[L] = {}, B02[L] = {}, B11[L] = {}, B12[L] = {}, B22[L] = {}, L2[L] = {};
-    double x_hat[3][L] = {}, w[3][L], det[L], q[L], d[L] = {};
-  };
-
-  // B = sum B_i and x_hat = -sum B_i y_i over the ring, from its last point down.
-  template <std::size_t L>
-  static void sum_B_and_x_hat(const Ring_batch<L>& batch, Surface_sums<L>& s)
-  {
-    for(std::size_t m = batch.size(), i = m; i-- > 0;)
+    double h0[L] = {}, h1[L] = {}, h2[L] = {};
+    const std::size_t m = batch.size();
+    for(std::size_t i = m; i-- > 0;)
     {
       const double *y = batch.y(i), *y_next = batch.y(i + 1 == m ? 0 : i + 1);
       for(std::size_t l = 0; l < L; ++l)
@@ -192,66 +180,59 @@ private:
         const double y0 = y[l], y1 = y[L + l], y2 = y[2 * L + l];
         const double b0 = y0 - y_next[l], b1 = y1 - y_next[L + l], b2 = y2 - y_next[2 * L + l];  // b_i
         const double bb = b0 * b0 + b1 * b1 + b2 * b2, by = b0 * y0 + b1 * y1 + b2 * y2;
-        s.B00[l] += bb - b0 * b0; s.B01[l] -= b0 * b1; s.B02[l] -= b0 * b2;
-        s.B11[l] += bb - b1 * b1; s.B12[l] -= b1 * b2; s.B22[l] += bb - b2 * b2;
-        s.x_hat[0][l] -= bb * y0 - by * b0;
-        s.x_hat[1][l] -= bb * y1 - by * b1;
-        s.x_hat[2][l] -= bb * y2 - by * b2;
-        s.L2[l] += bb;
+        B00[l] += bb - b0 * b0; B01[l] -= b0 * b1; B02[l] -= b0 * b2;
+        B11[l] += bb - b1 * b1; B12[l] -= b1 * b2; B22[l] += bb - b2 * b2;
+        h0[l] -= bb * y0 - by * b0;
+        h1[l] -= bb * y1 - by * b1;
+        h2[l] -= bb * y2 - by * b2;
+        L2[l] += bb;
       }
     }
-  }
-
-  // w = B^{-1} x_hat by cofactors, and q = x_hat^T w.
-  template <std::size_t L>
-  static void solve_w(Surface_sums<L>& s)
-  {
+    // w = B^{-1} x_hat by cofactors, and q = x_hat^T w.
+    double w0[L], w1[L], w2[L], det[L], q[L];
     for(std::size_t l = 0; l < L; ++l)
     {
-      const double B00 = s.B00[l], B01 = s.B01[l], B02 = s.B02[l], B11 = s.B11[l], B12 = s.B12[l], B22 = s.B22[l];
-      const double C00 = B11 * B22 - B12 * B12, C01 = B02 * B12 - B01 * B22,
-                   C02 = B01 * B12 - B02 * B11, C11 = B00 * B22 - B02 * B02,
-                   C12 = B01 * B02 - B00 * B12, C22 = B00 * B11 - B01 * B01;
-      const double h0 = s.x_hat[0][l], h1 = s.x_hat[1][l], h2 = s.x_hat[2][l];
-      const double det = B00 * C00 + B01 * C01 + B02 * C02;
-      s.det[l] = det;
-      s.w[0][l] = (C00 * h0 + C01 * h1 + C02 * h2) / det;
-      s.w[1][l] = (C01 * h0 + C11 * h1 + C12 * h2) / det;
-      s.w[2][l] = (C02 * h0 + C12 * h1 + C22 * h2) / det;
-      s.q[l] = h0 * s.w[0][l] + h1 * s.w[1][l] + h2 * s.w[2][l];
+      const double C00 = B11[l] * B22[l] - B12[l] * B12[l], C01 = B02[l] * B12[l] - B01[l] * B22[l],
+                   C02 = B01[l] * B12[l] - B02[l] * B11[l], C11 = B00[l] * B22[l] - B02[l] * B02[l],
+                   C12 = B01[l] * B02[l] - B00[l] * B12[l], C22 = B00[l] * B11[l] - B01[l] * B01[l];
+      det[l] = B00[l] * C00 + B01[l] * C01 + B02[l] * C02;
+      w0[l] = (C00 * h0[l] + C01 * h1[l] + C02 * h2[l]) / det[l];
+      w1[l] = (C01 * h0[l] + C11 * h1[l] + C12 * h2[l]) / det[l];
+      w2[l] = (C02 * h0[l] + C12 * h1[l] + C22 * h2[l]) / det[l];
+      q[l] = h0[l] * w0[l] + h1[l] * w1[l] + h2[l] * w2[l];
     }
-  }
-
-  // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
-  template <std::size_t L>
-  static void sum_d(const Ring_batch<L>& batch, Surface_sums<L>& s)
-  {
-    for(std::size_t m = batch.size(), i = m; i-- > 0;)
+    // d at the minimiser c: sum |b_i x (x_i - c)|^2 = sum |b_i x (y_i + w)|^2.
+    double d[L] = {};
+    for(std::size_t i = m; i-- > 0;)
     {
       const double *y = batch.y(i), *y_next = batch.y(i + 1 == m ? 0 : i + 1);
       for(std::size_t l = 0; l < L; ++l)
       {
         const double b0 = y[l] - y_next[l], b1 = y[L + l] - y_next[L + l], b2 = y[2 * L + l] - y_next[2 * L + l];
-        const double u0 = y[l] + s.w[0][l], u1 = y[L + l] + s.w[1][l], u2 = y[2 * L + l] + s.w[2][l];
+        const double u0 = y[l] + w0[l], u1 = y[L + l] + w1[l], u2 = y[2 * L + l] + w2[l];
         const double c0 = b1 * u2 - b2 * u1, c1 = b2 * u0 - b0 * u2, c2 = b0 * u1 - b1 * u0;
-        s.d[l] += c0 * c0 + c1 * c1 + c2 * c2;
+        d[l] += c0 * c0 + c1 * c1 + c2 * c2;
       }
+    }
+    for(std::size_t l = 0; l < batch.number_of_rings(); ++l)
+    {
+      const double mean_eigenvalue = (B00[l] + B11[l] + B22[l]) / 3.;
+      out[l] = surface_result(batch.ring_size(l), det[l], mean_eigenvalue, L2[l], Vector_3d(h0[l], h1[l], h2[l]),
+                              Vector_3d(w0[l], w1[l], w2[l]), q[l], d[l]);
     }
   }
 
-  // The estimate of lane l, whose ring has n points, or a degenerate one.
-  template <std::size_t L>
-  static Move_line surface_result(std::size_t n, const Surface_sums<L>& s, std::size_t l)
+  // The estimate of a ring of n points from its sums, or a degenerate one.
+  static Move_line surface_result(std::size_t n, double det, double mean_eigenvalue, double L2,
+                                  const Vector_3d& x_hat, const Vector_3d& w, double q, double d)
   {
     Move_line k;
-    const double mean_eigenvalue = (s.B00[l] + s.B11[l] + s.B22[l]) / 3.;
-    if(n < 3 || !(s.det[l] > singular_B_tolerance * mean_eigenvalue * mean_eigenvalue * mean_eigenvalue))
+    if(n < 3 || !(det > singular_B_tolerance * mean_eigenvalue * mean_eigenvalue * mean_eigenvalue))
       return k;
-    k.w = Vector_3d(s.w[0][l], s.w[1][l], s.w[2][l]);
-    const double q = s.q[l], d = s.d[l];
-    if(!(d > zero_d_tolerance * s.L2[l] * s.L2[l]) || !std::isfinite(q))
+    k.w = w;
+    if(!(d > zero_d_tolerance * L2 * L2) || !std::isfinite(q))
       return k;
-    k.H = 1.5 * Vector_3d(s.x_hat[0][l], s.x_hat[1][l], s.x_hat[2][l]) / (q + d);
+    k.H = 1.5 * x_hat / (q + d);
     k.rho = q / (q + d);
     k.one_minus_rho = d / (q + d);
     k.degenerate = false;
