@@ -162,7 +162,7 @@ private:
   // Eq. (10) at every lane of `batch`: the one estimate behind both members.
   // One function, so that the sums are locals the compiler keeps in vector
   // registers: split into helpers that take them by reference, GCC kept them
-  // in memory and 4 lanes took 0.92x the time of one instead of 0.65x
+  // in memory and 4 lanes took 0.93x the time of one instead of 0.75x
   // (estimate_lanes, bunny00).
   template <std::size_t L>
   static void surface_lanes(const Ring_batch<L>& batch, Curvature* out)
