@@ -66,7 +66,7 @@ public:
   void for_each(std::size_t n, const F& f, std::size_t block = block_size) const
   {
     for_blocks((n + block - 1) / block, [&](std::size_t b) {
-      for(std::size_t i = b * block, e = std::min((b + 1) * block, n); i < e; ++i)
+      for(std::size_t i = b * block, e = end_of(b, block, n); i < e; ++i)
         f(i);
     });
   }
@@ -79,7 +79,7 @@ public:
     const std::size_t blocks = (n + block_size - 1) / block_size;
     for_blocks(blocks, [&](std::size_t b) {
       Sweep_tally t;
-      for(std::size_t i = b * block_size, e = end_of(b, n); i < e; ++i)
+      for(std::size_t i = b * block_size, e = end_of(b, block_size, n); i < e; ++i)
         f(i, t);
       partial_[b] = t;
     });
@@ -90,9 +90,10 @@ public:
   }
 
 private:
-  static std::size_t end_of(std::size_t b, std::size_t n)
+  // The end of block b of `block` indices in a range of n.
+  static std::size_t end_of(std::size_t b, std::size_t block, std::size_t n)
   {
-    return (b + 1) * block_size < n ? (b + 1) * block_size : n;
+    return std::min((b + 1) * block, n);
   }
 
   template <typename F>
