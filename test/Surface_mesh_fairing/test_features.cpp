@@ -148,7 +148,7 @@ void features_move_only_as_curves()
   for(auto v : vertices(b))
     if(valence[std::size_t(v)] == 0)
       b.point(v) = b.point(v) + Vector(n(rng), n(rng), n(rng));
-  const Edge_flags sharp_b = b.property_map<Mesh::Edge_index, bool>("e:sharp").first;  // copied with a
+  const Edge_flags sharp_b = smf_test::existing_property_map<Mesh::Edge_index, bool>(b, "e:sharp");  // copied with a
   const Mesh a0 = a;
   const auto np = P::number_of_iterations(20).use_safety_constraints(false);
   SMF::fair_mesh(a, np.edge_is_constrained_map(sharp));

@@ -100,7 +100,7 @@ struct Cad_run
     const std::vector<Mesh> out = fair_at_counts(noisy, fair_grid, [&](Mesh& m, unsigned int k, auto& v) {
       const auto p = np.number_of_iterations(k).visitor(std::ref(v));
       if(f.name.empty()) return SMF::fair_mesh(m, p);
-      return SMF::fair_mesh(m, p.edge_is_constrained_map(m.property_map<Mesh::Edge_index, bool>(f.name).first));
+      return SMF::fair_mesh(m, p.edge_is_constrained_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(m, f.name)));
     });
     const std::string method = "fair_mesh, features: " + (f.name.empty() ? std::string("none") : f.name.substr(2));
     double best = HUGE_VAL;
@@ -156,7 +156,7 @@ struct Cad_run
     const Features on_clean = mark_sharp_edges(clean_copy, noisy, "e:clean", clean_angle, nullptr);
     Mesh prefaired = noisy;
     SMF::fair_mesh(prefaired, SMF::presets::noise().number_of_iterations(prefair_iterations));
-    const Edge_flags clean_flags = noisy.property_map<Mesh::Edge_index, bool>("e:clean").first;
+    const Edge_flags clean_flags = smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean");
     const Features detected = mark_sharp_edges(prefaired, noisy, "e:detected", detected_angle, &clean_flags);
     features.set("mesh", name)
         .set("vertices", num_vertices(clean))

@@ -14,6 +14,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <functional>
 #include <type_traits>
 
 namespace CGAL {
@@ -71,14 +72,14 @@ struct Fairing_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   typedef Fairing_parameters<T, Tag, Base> self;
   using Cgal_pack::Cgal_pack;
 
-#define CGAL_add_named_parameter(X, Y, Z)                                              \
+#define CGAL_SMF_cgal_parameter(X, Z, Stored, Arg, wrap)                               \
   template <typename K>                                                                \
-  Fairing_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const                \
+  Fairing_parameters<Stored, CGAL::internal_np::X, self> Z(Arg k) const                \
   {                                                                                    \
-    return Fairing_parameters<K, CGAL::internal_np::X, self>(k, *this);                \
+    return Fairing_parameters<Stored, CGAL::internal_np::X, self>(wrap(k), *this);     \
   }
-#include <CGAL/STL_Extension/internal/parameters_interface.h>
-#undef CGAL_add_named_parameter
+#include <CGAL/Surface_mesh_fairing/internal/cgal_parameters_interface.h>
+#undef CGAL_SMF_cgal_parameter
 
 #define CGAL_SMF_add_named_parameter(X, Y, Z)                                          \
   template <typename K>                                                                \
@@ -93,14 +94,14 @@ struct Fairing_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 
 #ifndef DOXYGEN_RUNNING
 // The free functions that start a pack, CGAL's parameters and the package's.
-#define CGAL_add_named_parameter(X, Y, Z)                                              \
+#define CGAL_SMF_cgal_parameter(X, Z, Stored, Arg, wrap)                               \
   template <typename K>                                                                \
-  Fairing_parameters<K, CGAL::internal_np::X> Z(const K& k)                            \
+  Fairing_parameters<Stored, CGAL::internal_np::X> Z(Arg k)                            \
   {                                                                                    \
-    return Fairing_parameters<K, CGAL::internal_np::X>(k);                             \
+    return Fairing_parameters<Stored, CGAL::internal_np::X>(wrap(k));                  \
   }
-#include <CGAL/STL_Extension/internal/parameters_interface.h>
-#undef CGAL_add_named_parameter
+#include <CGAL/Surface_mesh_fairing/internal/cgal_parameters_interface.h>
+#undef CGAL_SMF_cgal_parameter
 
 #define CGAL_SMF_add_named_parameter(X, Y, Z)                                          \
   template <typename K>                                                                \

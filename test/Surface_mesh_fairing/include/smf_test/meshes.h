@@ -21,9 +21,11 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace smf_test {
@@ -355,6 +357,29 @@ double mean_edge_length(const TM& tm)
 }
 
 /// The triangles of a Surface_mesh as index triples, for a soup of its points.
+/// The map a `Surface_mesh::property_map()` lookup found, or an exception:
+/// CGAL 5.5 returns a `std::pair<Map, bool>`, CGAL 6 a `std::optional<Map>`.
+template <typename Map>
+Map found_property_map(const std::pair<Map, bool>& found, const std::string& name)
+{
+  if(!found.second) throw std::runtime_error("no property map " + name);
+  return found.first;
+}
+
+template <typename Map>
+Map found_property_map(const std::optional<Map>& found, const std::string& name)
+{
+  if(!found) throw std::runtime_error("no property map " + name);
+  return *found;
+}
+
+/// The property map of `m` called `name`, which must exist.
+template <typename I, typename T>
+auto existing_property_map(const Mesh& m, const std::string& name)
+{
+  return found_property_map(m.template property_map<I, T>(name), name);
+}
+
 inline std::vector<Triangle> triangles_of(const Mesh& m)
 {
   std::vector<Triangle> triangles;
