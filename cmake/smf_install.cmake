@@ -19,6 +19,7 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/Surface_mesh_fairingConf
                                  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES "${PROJECT_BINARY_DIR}/Surface_mesh_fairingConfig.cmake"
               "${PROJECT_BINARY_DIR}/Surface_mesh_fairingConfigVersion.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/smf_eigen3_version.cmake"
         DESTINATION "${SMF_INSTALL_CMAKEDIR}")
 
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" "${PROJECT_SOURCE_DIR}/CHANGES.md" "${PROJECT_SOURCE_DIR}/README.md"

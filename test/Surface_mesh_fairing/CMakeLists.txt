@@ -11,6 +11,7 @@ endfunction()
 smf_add_test(test_curvature)
 smf_add_test(test_quadratic_root)
 smf_add_test(test_fair_mesh)
+smf_add_test(test_parameters)
 smf_add_test(test_traits_plugin)
 smf_add_test(test_laplacian_curvature)
 smf_add_test(test_move_filter)
@@ -44,7 +45,8 @@ else()
 endif()
 set(_smf_consumer_args -DSMF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DSMF_BUILD_DIR=${PROJECT_BINARY_DIR}
     -DSMF_VERSION=${PROJECT_VERSION} -DSMF_EXPECT_TBB=${_smf_expect_tbb} -DGENERATOR=${CMAKE_GENERATOR}
-    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCTEST=${CMAKE_CTEST_COMMAND})
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCTEST=${CMAKE_CTEST_COMMAND}
+    -DCGAL_DIR=${CGAL_DIR} -DCGAL_VERSION=${CGAL_VERSION})
 if(SMF_INSTALL)
   add_test(NAME package_find_package
            COMMAND ${CMAKE_COMMAND} ${_smf_consumer_args} -DMODE=find_package

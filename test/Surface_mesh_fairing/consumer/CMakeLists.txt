@@ -5,6 +5,7 @@
 #   SMF_EXPECTED_PREFIX   the prefix the package must be found in
 #   SMF_EXPECTED_VERSION  the version of the build that installed it
 #   SMF_EXPECT_TBB        whether TBB is on this machine
+#   SMF_EXPECTED_CGAL_VERSION  the CGAL the package was built with (found through CGAL_DIR)
 #   SMF_TEST_INCLUDE_DIR  the tests' mesh generators (smf_test/meshes.h)
 cmake_minimum_required(VERSION 3.14)
 project(Surface_mesh_fairing_consumer CXX)
@@ -44,6 +45,11 @@ if(SMF_EXPECT_TBB)
   target_compile_definitions(consumer PRIVATE SMF_EXPECT_TBB)
 endif()
 target_compile_definitions(consumer PRIVATE SMF_EXPECTED_VERSION="${SMF_EXPECTED_VERSION}")
+# The package's config found CGAL itself; it must be the CGAL asked for.
+if(NOT CGAL_VERSION VERSION_EQUAL SMF_EXPECTED_CGAL_VERSION)
+  message(FATAL_ERROR "the package found CGAL ${CGAL_VERSION} in ${CGAL_DIR}, not ${SMF_EXPECTED_CGAL_VERSION}")
+endif()
+target_compile_definitions(consumer PRIVATE SMF_EXPECTED_CGAL_VERSION="${SMF_EXPECTED_CGAL_VERSION}")
 
 enable_testing()
 add_test(NAME consumer COMMAND consumer)

@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/version.h>
+#include <CGAL/version.h>
 
 #include <string>
 
@@ -30,6 +31,13 @@ void version_macros_agree()
   SMF_CHECK(std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch) ==
             SMF_EXPECTED_VERSION);
   SMF_CHECK(CGAL_SURFACE_MESH_FAIRING_VERSION_NR == major * 10000 + minor * 100 + patch);
+}
+
+// The headers compiled are those of the CGAL that CMake found.
+void cgal_headers_agree()
+{
+  std::cout << "  CGAL " << CGAL_VERSION_STR << std::endl;
+  SMF_CHECK(std::string(CGAL_VERSION_STR).rfind(SMF_EXPECTED_CGAL_VERSION, 0) == 0);
 }
 
 Mesh noisy_sphere()
@@ -67,6 +75,7 @@ void parallel_sweeps_agree()
 int main()
 {
   return run_tests({{"version_macros_agree", version_macros_agree},
+                    {"cgal_headers_agree", cgal_headers_agree},
                     {"noisy_sphere_is_faired", noisy_sphere_is_faired},
 #ifdef SMF_EXPECT_TBB
                     {"parallel_sweeps_agree", parallel_sweeps_agree},

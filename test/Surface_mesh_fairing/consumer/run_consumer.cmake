@@ -6,7 +6,8 @@
 #   MODE=add_subdirectory  configures ./add_subdirectory, whose checks fail the
 #                          configuration if the package adds more than its library.
 # Other inputs: SMF_SOURCE_DIR, SMF_VERSION, SMF_EXPECT_TBB, WORK_DIR (emptied
-# first), GENERATOR, CXX_COMPILER, CTEST.
+# first), GENERATOR, CXX_COMPILER, CTEST, and CGAL_DIR and CGAL_VERSION of the
+# CGAL the package was built with, which the consumer must find too.
 cmake_minimum_required(VERSION 3.14)
 
 # Runs a command in DIR, with its output in the test's log, and stops on failure.
@@ -21,7 +22,8 @@ endfunction()
 
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
-set(configure ${CMAKE_COMMAND} -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
+set(configure ${CMAKE_COMMAND} -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
+    -DCGAL_DIR=${CGAL_DIR})
 
 if(MODE STREQUAL "add_subdirectory")
   smf_run(${WORK_DIR} ${configure} -S ${CMAKE_CURRENT_LIST_DIR}/add_subdirectory -B ${WORK_DIR}
@@ -56,6 +58,6 @@ endforeach()
 set(build ${WORK_DIR}/consumer-build)
 smf_run(${WORK_DIR} ${configure} -S ${CMAKE_CURRENT_LIST_DIR} -B ${build}
         -DCMAKE_PREFIX_PATH=${prefix} -DSMF_EXPECTED_PREFIX=${prefix} -DSMF_EXPECTED_VERSION=${SMF_VERSION}
-        -DSMF_EXPECT_TBB=${SMF_EXPECT_TBB} -DSMF_TEST_INCLUDE_DIR=${SMF_SOURCE_DIR}/test/Surface_mesh_fairing/include)
+        -DSMF_EXPECT_TBB=${SMF_EXPECT_TBB} -DSMF_EXPECTED_CGAL_VERSION=${CGAL_VERSION} -DSMF_TEST_INCLUDE_DIR=${SMF_SOURCE_DIR}/test/Surface_mesh_fairing/include)
 smf_run(${WORK_DIR} ${CMAKE_COMMAND} --build ${build} --config Release)
 smf_run(${build} ${CTEST} -C Release -V)
