@@ -1,0 +1,232 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature curves of a noisy mesh, for fair_mesh()'s edge_is_constrained_map.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_DETECT_FEATURE_CURVES_H
+#define CGAL_SURFACE_MESH_FAIRING_DETECT_FEATURE_CURVES_H
+
+#include <CGAL/Surface_mesh_fairing/parameters.h>
+#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
+#include <CGAL/Surface_mesh_fairing/internal/find_feature_edges.h>
+#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The default `feature_angle` of `detect_feature_curves()`, in degrees.
+constexpr double default_feature_angle = 60.;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The default `minimal_chain_length` of `detect_feature_curves()`, in edges.
+constexpr std::size_t default_minimal_chain_length = 5;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The default `normal_filter_passes` of `detect_feature_curves()`.
+constexpr unsigned int default_normal_filter_passes = 10;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The default `normal_filter_sigma` of `detect_feature_curves()`.
+constexpr double default_normal_filter_sigma = 0.35;
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// What `detect_feature_curves()` found, and how it compares with a reference.
+struct Feature_curves_report
+{
+  /// Edges marked as features.
+  std::size_t feature_edges = 0;
+  /// Vertices where three or more feature edges meet.
+  std::size_t corners = 0;
+  /// Whether a `reference_feature_map` was given; the members below are 0 otherwise.
+  bool has_reference = false;
+  /// Edges of the reference.
+  std::size_t reference_edges = 0;
+  /// Marked edges that are in the reference.
+  std::size_t true_positives = 0;
+
+  /// The fraction of the marked edges that are in the reference (1 if none is marked).
+  double precision() const { return feature_edges ? double(true_positives) / double(feature_edges) : 1.; }
+  /// The fraction of the reference's edges that are marked (1 if the reference is empty).
+  double recall() const { return reference_edges ? double(true_positives) / double(reference_edges) : 1.; }
+};
+
+namespace internal {
+
+template <typename TriangleMesh, typename NamedParameters>
+Feature_settings read_feature_settings(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const Feature_settings s{
+      choose_parameter(get_parameter(np, fairing_np::feature_angle), default_feature_angle),
+      choose_parameter(get_parameter(np, fairing_np::minimal_chain_length), default_minimal_chain_length),
+      choose_parameter(get_parameter(np, fairing_np::normal_filter_passes), default_normal_filter_passes),
+      choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma), default_normal_filter_sigma)};
+  if(!(s.angle > 0. && s.angle < 180.))
+    throw_precondition("0 < feature_angle < 180", "the feature angle must be in (0, 180) degrees");
+  if(!(s.filter_sigma > 0. && std::isfinite(s.filter_sigma)))
+    throw_precondition("normal_filter_sigma > 0", "the normal filter's sigma must be positive and finite");
+  return s;
+}
+
+/// Counts what was marked, writes the corners, and compares with the reference of `np`.
+template <typename TriangleMesh, typename NamedParameters>
+Feature_curves_report report_feature_curves(const TriangleMesh& tm, const Feature_mesh& m, const std::vector<char>& kept,
+                                            const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  Feature_curves_report r;
+  std::size_t i = 0;
+  const auto reference = choose_parameter(get_parameter(np, fairing_np::reference_feature_map),
+                                          CGAL::Static_boolean_property_map<typename GT::edge_descriptor, false>());
+  r.has_reference = !CGAL::parameters::is_default_parameter<NamedParameters, fairing_np::reference_feature_map_t>::value;
+  for(auto e : edges(tm))
+  {
+    const bool in_reference = get(reference, e);
+    r.feature_edges += kept[i] != 0;
+    r.reference_edges += in_reference;
+    r.true_positives += in_reference && kept[i];
+    ++i;
+  }
+  const std::vector<unsigned int> valence = kept_valence(m, kept);
+  const auto corner = choose_parameter(get_parameter(np, fairing_np::vertex_is_corner_map),
+                                       CGAL::Constant_property_map<typename GT::vertex_descriptor, bool>(false));
+  i = 0;
+  for(auto v : vertices(tm))
+  {
+    r.corners += valence[i] >= 3;
+    put(corner, v, valence[i++] >= 3);
+  }
+  return r;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshFairingRef
+
+Marks the edges of `tm` that form feature curves (sharp edges, creases), for
+the `edge_is_constrained_map` of `fair_mesh()`, on a mesh that may be noisy.
+A dihedral-angle test on the noisy face normals marks false edges all over a
+noisy surface and breaks the true ones; here the face normals are filtered
+first, then the curves are cleaned up:
+1. robust face normals: bilateral normal filtering (Zheng et al. 2011) of a
+   copy, in `normal_filter_passes` passes of one normal iteration and ten
+   vertex updates each;
+2. the dihedral angle of each edge between the filtered normals, with
+   hysteresis: an edge at or above `feature_angle` starts a curve, which runs
+   on through edges at or above half of it;
+3. the curves are thinned to one edge wide (of the three edges of a face, the
+   weakest is dropped);
+4. small gaps (up to three edges) from a free end to another curve are closed
+   along the sharpest edges;
+5. spurs (a chain from a junction to a free end) and isolated chains of fewer
+   than `minimal_chain_length` edges are dropped.
+Corners are the vertices where three or more marked edges meet.
+
+Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
+`tm` is not changed, except for the property maps given.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+\tparam EdgeIsFeatureMap a model of `WritablePropertyMap` with
+  `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm a triangle mesh
+\param edge_is_feature_map receives `true` for the feature edges, `false` for the others
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{feature_angle}
+    \cgalParamDescription{the dihedral angle, in degrees, at or above which an edge of the filtered normals starts
+      a feature curve, in (0, 180)}
+    \cgalParamType{double}
+    \cgalParamDefault{`default_feature_angle` (60)}
+  \cgalParamNEnd
+  \cgalParamNBegin{minimal_chain_length}
+    \cgalParamDescription{spurs and isolated chains of fewer edges are dropped; 0 or 1 keeps them all}
+    \cgalParamType{std::size_t}
+    \cgalParamDefault{`default_minimal_chain_length` (5)}
+  \cgalParamNEnd
+  \cgalParamNBegin{normal_filter_passes}
+    \cgalParamDescription{the strength of the normal filter: passes of bilateral normal filtering; 0 filters the
+      normals of the input once, without moving its vertices}
+    \cgalParamType{unsigned int}
+    \cgalParamDefault{`default_normal_filter_passes` (10)}
+  \cgalParamNEnd
+  \cgalParamNBegin{normal_filter_sigma}
+    \cgalParamDescription{\f$ \sigma_s \f$ of the bilateral normal filter: the difference of unit normals (0 to 2)
+      across which faces still smooth each other, positive}
+    \cgalParamType{double}
+    \cgalParamDefault{`default_normal_filter_sigma` (0.35)}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_is_corner_map}
+    \cgalParamDescription{receives `true` for the corners, `false` for the other vertices}
+    \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                   as key type and `bool` as value type}
+    \cgalParamDefault{corners are not written}
+  \cgalParamNEnd
+  \cgalParamNBegin{reference_feature_map}
+    \cgalParamDescription{the edges that are known to be features (from a clean model, in tests and benchmarks):
+      the report's precision and recall compare the marked edges with them}
+    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%edge_descriptor`
+                   as key type and `bool` as value type}
+    \cgalParamDefault{no reference}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `tm`}
+    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                   as key type and `%Point_3` as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class, used to read points}
+    \cgalParamType{a class model of `Kernel`}
+    \cgalParamDefault{a \cgal Kernel deduced from the point type}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns what was found, with precision and recall if a reference was given
+
+\throws CGAL::Precondition_exception if the halfedge structure of `tm` is inconsistent, if `tm` is not a
+  triangle mesh or has a non-finite coordinate, or if `feature_angle` is not in (0, 180) or
+  `normal_filter_sigma` is not positive; `edge_is_feature_map` is not written then.
+*/
+template <typename TriangleMesh, typename EdgeIsFeatureMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Feature_curves_report detect_feature_curves(const TriangleMesh& tm, EdgeIsFeatureMap edge_is_feature_map,
+                                            const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const internal::Feature_settings settings = internal::read_feature_settings<TriangleMesh>(np);
+  if(!internal::is_consistent_face_graph(tm))
+    internal::throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
+  if(!CGAL::is_triangle_mesh(tm))
+    internal::throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
+  const internal::Feature_mesh m = internal::read_feature_mesh(tm, vpm, gt);
+  for(const Vector_3d& p : m.points)
+    if(!p.allFinite())
+      internal::throw_precondition("finite coordinates", "the mesh has a non-finite coordinate");
+  const std::vector<char> kept = internal::find_feature_edges(m, settings);
+  std::size_t i = 0;
+  for(auto e : edges(tm))
+    put(edge_is_feature_map, e, kept[i++] != 0);
+  return internal::report_feature_curves(tm, m, kept, np);
+}
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_DETECT_FEATURE_CURVES_H

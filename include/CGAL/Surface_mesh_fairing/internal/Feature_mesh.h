@@ -1,0 +1,101 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The mesh as the feature detector reads it: points, triangles and edges
+// numbered once, each edge with its two faces, so that the filter and the
+// chain rules work on plain indices whatever the face graph.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FEATURE_MESH_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FEATURE_MESH_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+struct Feature_mesh
+{
+  typedef std::size_t Index;
+  static constexpr Index none = std::numeric_limits<Index>::max();
+
+  struct Edge
+  {
+    std::array<Index, 2> vertex;
+    std::array<Index, 2> face;  // face[1] == none on the border
+  };
+
+  std::vector<Vector_3d> points;
+  std::vector<std::array<Index, 3> > triangles;
+  std::vector<Edge> edges;
+  std::vector<std::vector<Index> > vertex_edges;  // the edges at each vertex
+  double mean_edge_length = 0.;
+
+  bool is_border(Index e) const { return edges[e].face[1] == none; }
+  /// The vertex of edge `e` other than `v`.
+  Index other(Index e, Index v) const { return edges[e].vertex[0] == v ? edges[e].vertex[1] : edges[e].vertex[0]; }
+};
+
+/// Reads `tm` (a triangle mesh), numbering vertices, faces and edges in the
+/// order of `vertices(tm)`, `faces(tm)` and `edges(tm)`.
+template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
+Feature_mesh read_feature_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt)
+{
+  typedef Feature_mesh::Index Index;
+  Feature_mesh m;
+  // Dynamic maps are scratch space: they do not change the mesh's data.
+  TriangleMesh& scratch = const_cast<TriangleMesh&>(tm);
+  auto vid = get(CGAL::dynamic_vertex_property_t<Index>(), scratch);
+  auto fid = get(CGAL::dynamic_face_property_t<Index>(), scratch);
+  for(auto v : vertices(tm))
+  {
+    put(vid, v, m.points.size());
+    m.points.push_back(to_vector_3d(get(vpm, v), gt));
+  }
+  for(auto f : faces(tm))
+  {
+    put(fid, f, m.triangles.size());
+    std::array<Index, 3> t;
+    std::size_t i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm))
+      t[i++] = get(vid, v);
+    m.triangles.push_back(t);
+  }
+  m.vertex_edges.resize(m.points.size());
+  double length = 0.;
+  for(auto e : edges(tm))
+  {
+    const auto h = halfedge(e, tm), o = opposite(h, tm);
+    Feature_mesh::Edge fe{{{get(vid, source(h, tm)), get(vid, target(h, tm))}},
+                          {{Feature_mesh::none, Feature_mesh::none}}};
+    if(!CGAL::is_border(h, tm))
+      fe.face[0] = get(fid, face(h, tm));
+    if(!CGAL::is_border(o, tm))
+      fe.face[fe.face[0] == Feature_mesh::none ? 0 : 1] = get(fid, face(o, tm));
+    m.vertex_edges[fe.vertex[0]].push_back(m.edges.size());
+    m.vertex_edges[fe.vertex[1]].push_back(m.edges.size());
+    length += (m.points[fe.vertex[0]] - m.points[fe.vertex[1]]).norm();
+    m.edges.push_back(fe);
+  }
+  m.mean_edge_length = m.edges.empty() ? 0. : length / double(m.edges.size());
+  return m;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_FEATURE_MESH_H

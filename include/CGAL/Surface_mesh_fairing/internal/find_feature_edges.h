@@ -1,0 +1,56 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The steps of detect_feature_curves() on the indexed mesh: robust normals,
+// dihedral angles with hysteresis, thinning, gap closing, short chains dropped.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FIND_FEATURE_EDGES_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FIND_FEATURE_EDGES_H
+
+#include <CGAL/Surface_mesh_fairing/internal/Feature_mesh.h>
+#include <CGAL/Surface_mesh_fairing/internal/bilateral_normal_filter.h>
+#include <CGAL/Surface_mesh_fairing/internal/feature_chains.h>
+#include <CGAL/Surface_mesh_fairing/internal/feature_edge_selection.h>
+#include <CGAL/Surface_mesh_fairing/internal/prefaired_points.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+struct Feature_settings
+{
+  double angle;                      // the high threshold of the hysteresis, degrees
+  std::size_t minimal_chain_length;  // in edges
+  unsigned int filter_passes;
+  double filter_sigma;               // sigma_s of the bilateral filter
+};
+
+// The low threshold of the hysteresis and the smallest angle a gap is closed
+// along, as fractions of the angle: a curve runs on where its filtered angle
+// halves, and a gap is bridged by edges a quarter as sharp.
+constexpr double hysteresis_low_fraction = 0.5;
+constexpr double gap_angle_fraction = 0.25;
+constexpr unsigned int maximal_gap = 3;               // edges
+constexpr unsigned int vertex_fits_per_pass = 10;
+constexpr unsigned int prefair_iterations = 10;
+
+/// One flag per edge of `m`: whether it is on a feature curve.
+inline std::vector<char> find_feature_edges(const Feature_mesh& m, const Feature_settings& s)
+{
+  Bilateral_normal_filter filter(m, prefaired_points(m, prefair_iterations), s.filter_sigma);
+  const std::vector<double> angle =
+      crease_contrast(m, dihedral_angles(m, filter.normals(s.filter_passes, vertex_fits_per_pass)));
+  std::vector<char> kept = hysteresis(m, angle, s.angle, hysteresis_low_fraction * s.angle);
+  thin(m, angle, kept);
+  close_gaps(m, angle, gap_angle_fraction * s.angle, maximal_gap, kept);
+  drop_short_chains(m, s.minimal_chain_length, kept);
+  return kept;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_FIND_FEATURE_EDGES_H
