@@ -1,0 +1,148 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// detect_feature_curves() at its defaults: on a noisy cube, a noisy cylinder
+// and a noisy block with a curved top, the edges found are the clean model's
+// sharp edges (precision and recall >= 0.9); a noisy sphere has no feature
+// curve; bad input and bad parameters throw before the map is written.
+#include <smf_test/meshes.h>
+
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace smf_test;
+namespace SMF = CGAL::Surface_mesh_fairing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace P = SMF::parameters;
+
+typedef Mesh::Property_map<Mesh::Edge_index, bool> Edge_flags;
+typedef Mesh::Property_map<Mesh::Vertex_index, bool> Vertex_flags;
+
+constexpr double noise = 0.3;  // times the mean edge length, per coordinate
+
+// The clean mesh's sharp edges at 60 degrees as "e:reference", then noise.
+Mesh noisy_with_reference(Mesh m)
+{
+  Edge_flags reference = m.add_property_map<Mesh::Edge_index, bool>("e:reference", false).first;
+  PMP::detect_sharp_edges(m, 60., reference);
+  add_noise(m, noise * mean_edge_length(m), 7u);
+  return m;
+}
+
+SMF::Feature_curves_report detect_on(Mesh& m)
+{
+  Edge_flags found = m.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  Vertex_flags corner = m.add_property_map<Mesh::Vertex_index, bool>("v:corner", false).first;
+  const SMF::Feature_curves_report r = SMF::detect_feature_curves(
+      m, found,
+      P::reference_feature_map(existing_property_map<Mesh::Edge_index, bool>(m, "e:reference")).vertex_is_corner_map(corner));
+  std::size_t marked = 0, corners = 0;
+  for(auto e : edges(m))
+    marked += found[e];
+  for(auto v : vertices(m))
+    corners += corner[v];
+  SMF_CHECK(marked == r.feature_edges && corners == r.corners && r.has_reference);
+  std::cout << "  " << r.feature_edges << " edges found, " << r.reference_edges << " sharp, precision " << r.precision()
+            << ", recall " << r.recall() << ", " << r.corners << " corners" << std::endl;
+  return r;
+}
+
+void check_recovered(Mesh m)
+{
+  m = noisy_with_reference(m);
+  const SMF::Feature_curves_report r = detect_on(m);
+  SMF_CHECK(r.reference_edges > 0);
+  SMF_CHECK(r.precision() >= 0.9);
+  SMF_CHECK(r.recall() >= 0.9);
+}
+
+// The cube [-1, 1]^3 with its top lifted by a smooth bump, z += 0.25 cos(pi x / 2):
+// a curved face that meets the sides at sharp edges of 69 to 111 degrees.
+Mesh make_block_with_curved_top(std::size_t n)
+{
+  Mesh m = make_cube(n);
+  const double pi = std::acos(-1.);
+  for(auto v : vertices(m))
+  {
+    const Point p = m.point(v);
+    const double t = 0.5 * (p.z() + 1.);  // 0 at the bottom, 1 at the top
+    m.point(v) = Point(p.x(), p.y(), p.z() + t * 0.25 * std::cos(pi * p.x() / 2.));
+  }
+  return m;
+}
+
+void cube() { check_recovered(make_cube(12)); }
+void cylinder() { check_recovered(make_cylinder(48, 12, 6)); }
+void curved_top_block() { check_recovered(make_block_with_curved_top(14)); }
+
+void cube_corners()
+{
+  Mesh m = noisy_with_reference(make_cube(12));
+  SMF_CHECK(detect_on(m).corners == 8);
+}
+
+void sphere_has_no_curve()
+{
+  Mesh m = make_sphere(3, 1.);
+  add_noise(m, noise * mean_edge_length(m), 7u);
+  Edge_flags found = m.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  const SMF::Feature_curves_report r = SMF::detect_feature_curves(m, found);
+  std::cout << "  " << r.feature_edges << " edges found on the sphere" << std::endl;
+  SMF_CHECK(r.feature_edges == 0 && !r.has_reference && r.precision() == 1.);
+}
+
+// `detect` throws CGAL::Precondition_exception and leaves every flag true.
+template <typename F>
+void check_throws(Mesh& m, const F& detect)
+{
+  Edge_flags found = m.add_property_map<Mesh::Edge_index, bool>("e:untouched", true).first;
+  bool threw = false;
+  try
+  {
+    detect(found);
+  }
+  catch(const CGAL::Precondition_exception& e)
+  {
+    threw = std::string(e.message()).size() > 0;
+  }
+  SMF_CHECK(threw);
+  for(auto e : edges(m))
+    SMF_CHECK(found[e]);
+  m.remove_property_map(found);
+}
+
+void bad_parameters()
+{
+  Mesh m = make_cube(4);
+  for(double a : {0., -10., 180., 200., std::numeric_limits<double>::quiet_NaN()})
+    check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::feature_angle(a)); });
+  for(double s : {0., -1., std::numeric_limits<double>::infinity()})
+    check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::normal_filter_sigma(s)); });
+}
+
+void bad_meshes()
+{
+  Mesh quad;
+  const auto a = quad.add_vertex(Point(0, 0, 0)), b = quad.add_vertex(Point(1, 0, 0)), c = quad.add_vertex(Point(1, 1, 0)),
+             d = quad.add_vertex(Point(0, 1, 0));
+  quad.add_face(a, b, c, d);
+  check_throws(quad, [&](Edge_flags f) { SMF::detect_feature_curves(quad, f); });
+  Mesh nan = make_cube(4);
+  nan.point(*vertices(nan).begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  check_throws(nan, [&](Edge_flags f) { SMF::detect_feature_curves(nan, f); });
+}
+
+int main()
+{
+  return run_tests({{"noisy cube: its 12 edges", cube},
+                    {"noisy cube: its 8 corners", cube_corners},
+                    {"noisy cylinder: its two rims", cylinder},
+                    {"noisy block with a curved top: its edges", curved_top_block},
+                    {"noisy sphere: no feature curve", sphere_has_no_curve},
+                    {"angle or sigma out of range: an error", bad_parameters},
+                    {"quad or non-finite mesh: an error", bad_meshes}});
+}
