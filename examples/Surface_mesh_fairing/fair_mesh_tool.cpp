@@ -6,7 +6,7 @@
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
 #include "fair_mesh_tool_io.h"
 
@@ -45,22 +45,15 @@ Mesh::Property_map<Mesh::Vertex_index, bool> constrained_vertices(Mesh& mesh, bo
   return fixed;
 }
 
-/// The edges sharper than `s.sharp_angle` degrees, found on a copy of the mesh
-/// faired `s.sharp_prefair` iterations by the noise preset (the recipe of the
-/// manual's section on feature curves); none without --sharp-angle.
+/// The edges of the feature curves detect_feature_curves() finds at
+/// `s.feature_angle` degrees; none without --features.
 Mesh::Property_map<Mesh::Edge_index, bool> feature_edges(Mesh& mesh, const smf_cli::Fairing_settings& s,
                                                          std::size_t& count)
 {
   auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:fair_mesh_sharp", false).first;
   count = 0;
-  if(s.sharp_angle == 0.)
-    return sharp;
-  Mesh copy = mesh;
-  if(s.sharp_prefair > 0)
-    SMF::fair_mesh<CGAL::Parallel_if_available_tag>(copy, SMF::presets::noise().number_of_iterations(s.sharp_prefair));
-  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, s.sharp_angle, sharp);  // the copy has the mesh's indices
-  for(Mesh::Edge_index e : edges(mesh))
-    count += sharp[e];
+  if(s.feature_angle > 0.)
+    count = SMF::detect_feature_curves(mesh, sharp, SMF::parameters::feature_angle(s.feature_angle)).feature_edges;
   return sharp;
 }
 

@@ -52,8 +52,7 @@ inline void write_parameters(Json_writer& json, const Run_result& r)
       .member("min_decrease", s.min_decrease)
       .member("safety", s.safety)
       .member("constrain_boundary", s.constrain_boundary)
-      .member("sharp_angle", s.sharp_angle)
-      .member("sharp_prefair", s.sharp_prefair)
+      .member("feature_angle", s.feature_angle)
       .member("threads", s.threads);
   json.end_object();
 }

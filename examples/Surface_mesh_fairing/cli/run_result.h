@@ -59,7 +59,7 @@ struct Run_result
   std::string output;
   std::size_t vertices = 0;
   std::size_t faces = 0;
-  std::size_t sharp_edges = 0;  // the edges --sharp-angle found
+  std::size_t sharp_edges = 0;  // the edges --features found
   Fairing_settings settings;
   SMF::Fairing_statistics stats;
   SMF::Fairing_criteria before;

@@ -7,6 +7,7 @@
 #ifndef SMF_CLI_SETTINGS_H
 #define SMF_CLI_SETTINGS_H
 
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 
@@ -30,13 +31,8 @@ struct Requested_settings
   std::optional<SMF::Fairing_schedule> schedule;
   bool no_safety = false;
   bool constrain_boundary = false;
-  std::optional<double> sharp_angle;
-  std::optional<std::size_t> sharp_prefair;
+  std::optional<double> feature_angle;
 };
-
-/// How many iterations of presets::noise() fair the copy on which
-/// --sharp-angle detects the sharp edges, unless --sharp-prefair says.
-constexpr std::size_t default_sharp_prefair = 5;
 
 /// The parameters of a run, every one with its value.
 struct Fairing_settings
@@ -52,10 +48,8 @@ struct Fairing_settings
   SMF::Fairing_schedule schedule;
   bool safety = true;
   bool constrain_boundary = false;
-  /// The dihedral angle, in degrees, above which an edge is a feature; 0 for no features.
-  double sharp_angle = 0.;
-  /// Iterations that fair the copy the features are detected on.
-  std::size_t sharp_prefair = default_sharp_prefair;
+  /// The feature_angle of detect_feature_curves(), in degrees; 0 for no features.
+  double feature_angle = 0.;
   std::size_t threads = 1;
 };
 
@@ -89,8 +83,8 @@ Fairing_settings settings_of(const Preset& preset, const Requested_settings& r, 
   s.schedule = r.schedule.value_or(value_in(preset, SMF::fairing_np::fairing_schedule, SMF::Fairing_schedule()));
   s.safety = !r.no_safety && value_in(preset, CGAL::internal_np::use_safety_constraints, true);
   s.constrain_boundary = r.constrain_boundary;
-  s.sharp_angle = r.sharp_angle.value_or(0.);
-  s.sharp_prefair = r.sharp_prefair.value_or(default_sharp_prefair);
+  // The cad preset is made for feature curves: it detects them unless told.
+  s.feature_angle = r.feature_angle.value_or(r.preset == "cad" ? SMF::default_feature_angle : 0.);
   s.threads = threads;
   return s;
 }

@@ -39,19 +39,14 @@ inline std::string change_text(double before, double after)
   return text;
 }
 
-/// The line on the features --sharp-angle found, if asked for.
+/// The line on the feature curves --features found, if asked for.
 inline std::string features_text(const Run_result& r)
 {
-  const Fairing_settings& p = r.settings;
-  if(p.sharp_angle == 0.)
+  if(r.settings.feature_angle == 0.)
     return "";
   std::ostringstream os;
-  os << "Features: " << count_text(r.sharp_edges, "edge") << " sharper than " << p.sharp_angle << " degrees, found on ";
-  if(p.sharp_prefair == 0)
-    os << "the input as read";
-  else
-    os << "a copy faired " << count_text(p.sharp_prefair, "iteration") << " with the noise preset";
-  os << ".\n";
+  os << "Features: " << count_text(r.sharp_edges, "edge") << " on feature curves detected at "
+     << r.settings.feature_angle << " degrees.\n";
   return os.str();
 }
 

@@ -104,12 +104,12 @@ inline std::vector<Option> tool_options(Tool_options& o)
        [&](const std::string&) { r.no_safety = true; }},
       {"--constrain-boundary", "", "keep the boundary vertices in place (default: boundary loops are faired too)",
        [&](const std::string&) { r.constrain_boundary = true; }},
-      {"--sharp-angle", "DEG", "keep the edges sharper than DEG degrees (dihedral angle) as feature curves, found "
-                               "with CGAL's detect_sharp_edges() on a copy faired first (default: no features)",
-       [&](const std::string& v) { r.sharp_angle = to_angle("--sharp-angle", v); }},
-      {"--sharp-prefair", "N", "iterations of the noise preset that fair that copy, 0 to detect on the input as read "
-                               "(default " + std::to_string(default_sharp_prefair) + ")",
-       [&](const std::string& v) { r.sharp_prefair = to_iterations("--sharp-prefair", v); }},
+      {"--features", "auto|DEG", "detect feature curves with detect_feature_curves() and fair them as curves: "
+                                 "auto at its default angle (" + to_text(SMF::default_feature_angle) +
+                                 " degrees), DEG at that dihedral angle (default: none; the cad preset: auto)",
+       [&](const std::string& v) { r.feature_angle = v == "auto" ? SMF::default_feature_angle : to_angle("--features", v); }},
+      {"--sharp-angle", "DEG", "the same as --features DEG",
+       [&](const std::string& v) { r.feature_angle = to_angle("--sharp-angle", v); }},
       {"--preset", "NAME", "start from the parameters of a preset: " + preset_list() +
                                " (default paper); the options above override it",
        [&](const std::string& v) {
@@ -153,8 +153,6 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
   o.output = files.size() > 1 ? files[1] : default_output(o.input);
   if(!o.report.empty() && same_file_name(o.report, o.output))
     throw Usage_error("--report " + o.report + " is the OUTPUT too");
-  if(o.requested.sharp_prefair && !o.requested.sharp_angle)
-    throw Usage_error("--sharp-prefair needs --sharp-angle");
   return o;
 }
 

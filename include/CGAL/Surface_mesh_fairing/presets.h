@@ -63,10 +63,24 @@ inline auto accurate()
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// The names `with_preset()` takes, in the order of the manual.
-inline const std::array<const char*, 4>& names()
+/// Noisy mechanical parts, with the feature curves of `detect_feature_curves()`
+/// passed as `edge_is_constrained_map` (`fair-mesh --preset cad` detects them
+/// itself): the rates of `noise()`, at most 200 iterations, and its stop rule,
+/// which ends a run once the moves have settled. With feature curves held, a
+/// noisy part keeps improving well past the 20 iterations of `noise()`.
+inline auto cad()
 {
-  static const std::array<const char*, 4> n = {{"paper", "noise", "regularity", "accurate"}};
+  return parameters::curvature_diffusion_rate(0.3)
+      .irregularity_diffusion_rate(0.1)
+      .minimal_move_decrease(0.2)
+      .number_of_iterations(200);
+}
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The names `with_preset()` takes, in the order of the manual.
+inline const std::array<const char*, 5>& names()
+{
+  static const std::array<const char*, 5> n = {{"paper", "noise", "regularity", "accurate", "cad"}};
   return n;
 }
 
@@ -85,6 +99,8 @@ bool with_preset(const std::string& name, F&& f)
     f(regularity());
   else if(name == "accurate")
     f(accurate());
+  else if(name == "cad")
+    f(cad());
   else
     return false;
   return true;

@@ -37,10 +37,11 @@ usage("--min-decrease must lie in \\[0, 1\\), not '-0.1'" good.off out.off --min
 usage("--threads must be a whole number from 1 to" good.off out.off --threads 0)
 usage("--threads must be a whole number from 1 to" good.off out.off --threads two)
 foreach(bad 0 180 -3 abc)
+  usage("--features must (lie strictly between 0 and 180 degrees|be a number), not '${bad}'" good.off out.off --features ${bad})
   usage("--sharp-angle must (lie strictly between 0 and 180 degrees|be a number), not '${bad}'" good.off out.off --sharp-angle ${bad})
 endforeach()
-usage("--sharp-prefair needs --sharp-angle" good.off out.off --sharp-prefair 3)
-usage("--sharp-prefair must be a whole number" good.off out.off --sharp-angle 40 --sharp-prefair x)
+usage("--features must be a number, not 'Auto'" good.off out.off --features Auto)
+usage("unknown option '--sharp-prefair'" good.off out.off --sharp-angle 40 --sharp-prefair 3)
 usage("unknown preset 'foo' \\(choose from paper, noise, regularity" good.off out.off --preset foo)
 # The command line itself.
 usage("unknown option '--foo'" good.off out.off --foo)

@@ -14,15 +14,16 @@ endforeach()
 
 # Each option that takes a value, and each behaviour switch, states its default.
 foreach(option "--iterations N" "--curvature-rate L" "--irregularity-rate LU" "--schedule C:I" "--min-move X"
-               "--min-decrease R" "--sharp-angle DEG" "--sharp-prefair N"
+               "--min-decrease R" "--features auto\\|DEG"
                "--preset NAME" "--threads N" "--report FILE.json" "--no-safety" "--constrain-boundary")
   smf_expect_match("--help: ${option} and its default" "${help_out}" "\n  ${option} [^-]*default")
 endforeach()
+smf_expect_match("--help: --sharp-angle, the older name" "${help_out}" "\n  --sharp-angle DEG +the same as --features DEG")
 foreach(option --progress --quiet --help --version)
   smf_expect_match("--help: ${option}" "${help_out}" "\n  ${option} ")
 endforeach()
 smf_expect_match("--help: formats" "${help_out}" "Formats [^\n]*: off, obj, ply, stl, ts")
-smf_expect_match("--help: presets" "${help_out}" "Presets:\n  paper .*\n  noise .*\n  regularity ")
+smf_expect_match("--help: presets" "${help_out}" "Presets:\n  paper .*\n  noise .*\n  regularity .*\n  accurate .*\n  cad ")
 smf_expect_match("--help: exit codes" "${help_out}"
                  "Exit codes: 0 done, 1 input or output error \\(nothing written\\), 2 bad command line")
 
