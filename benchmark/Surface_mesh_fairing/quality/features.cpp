@@ -5,18 +5,25 @@
 // shared block, casting, trim_star and rocker_arm, with noise sigma = 0.3 E
 // (seed 3), evaluated against the clean model. fair_mesh() with
 //  clean     the clean model's sharp edges (PMP::detect_sharp_edges, 60 deg)
-//  detected  the edges detected on a copy pre-faired 5 iterations by
-//            presets::noise(), at 40 deg (the manual's recipe, SMF_usage_features)
+//  detected  the curves SMF::detect_feature_curves() finds on the noisy mesh
+//            at its defaults, with its precision and recall against clean
 //  none      no features
 // each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise()
 // (lambda = 0.3, lambda_u = 0.1), at the counts of `fair_grid` (one run each);
 // Taubin over its counts and bilateral normal filtering over its grid
 // (sigma_s, normal and vertex iterations), and also in repeated passes
-// (smf_bench/bilateral.h). Writes a JSON record per result;
+// (smf_bench/bilateral.h); presets::cad() with the detected curves, one run
+// to its own stop. Writes a JSON record per result;
 // loops_features_tables.py picks each method's best setting (smallest mean
 // normal error) for results/features.md.
 //
-// usage: features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME]
+// With --organic, the organic sets (bunny, horse, open_scan and the raw scans
+// face_scan, rangescan, nicolo_scan) instead:
+// fair_mesh at its defaults and the set's primary count, with the curves
+// detect_feature_curves() finds at its defaults and without (fair-mesh with
+// and without --features auto).
+//
+// usage: features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME] [--organic]
 //   --meshes: writes each noisy mesh and the best result of each fair_mesh
 //   configuration there (PLY, listed in renders.txt; the manual's figure is
 //   made by figures/manual_figures.cpp).
@@ -26,7 +33,10 @@
 #include <smf_bench/fair_configs.h>
 #include <smf_bench/mesh_io.h>
 #include <smf_bench/records.h>
+#include <smf_bench/sets.h>
 #include <smf_bench/snapshots.h>
+
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 
@@ -45,13 +55,13 @@ const std::vector<double> bilateral_sigma_s = {0.2, 0.35, 0.5};
 const std::vector<unsigned int> bilateral_normal_iterations = {5, 10, 20};
 const std::vector<unsigned int> bilateral_vertex_iterations = {10, 20};
 const std::vector<unsigned int> bilateral_passes = {10, 20, 40, 80};
-constexpr double clean_angle = 60., detected_angle = 40.;
-constexpr unsigned int prefair_iterations = 5;
+constexpr double clean_angle = 60.;
 
 struct Features
 {
   std::string name;  // the property of the noisy mesh, "" for none
   std::size_t edges = 0, of_clean = 0;
+  double precision = 0., recall = 0.;
 };
 
 // Marks the sharp edges of `source` as property `name` of `m` (a copy of it: same edge indices).
@@ -69,6 +79,15 @@ Features mark_sharp_edges(Mesh& source, Mesh& m, const std::string& name, double
   }
   source.remove_property_map(found);
   return f;
+}
+
+// The curves detect_feature_curves() finds on `m` at its defaults, as property `name`.
+Features detect_curves(Mesh& m, const std::string& name, const Edge_flags& clean)
+{
+  Edge_flags flags = m.add_property_map<Mesh::Edge_index, bool>(name, false).first;
+  const SMF::Feature_curves_report r =
+      SMF::detect_feature_curves(m, flags, SMF::parameters::reference_feature_map(clean));
+  return Features{name, r.feature_edges, r.true_positives, r.precision(), r.recall()};
 }
 
 struct Cad_run
@@ -154,39 +173,85 @@ struct Cad_run
     add("input", "noisy input", "", "", 0, noisy);
     Mesh clean_copy = clean;
     const Features on_clean = mark_sharp_edges(clean_copy, noisy, "e:clean", clean_angle, nullptr);
-    Mesh prefaired = noisy;
-    SMF::fair_mesh(prefaired, SMF::presets::noise().number_of_iterations(prefair_iterations));
     const Edge_flags clean_flags = smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean");
-    const Features detected = mark_sharp_edges(prefaired, noisy, "e:detected", detected_angle, &clean_flags);
+    const Features detected = detect_curves(noisy, "e:detected", clean_flags);
     features.set("mesh", name)
         .set("vertices", num_vertices(clean))
         .set("clean_angle", clean_angle)
         .set("clean_sharp_edges", on_clean.edges)
-        .set("detected_angle", detected_angle)
-        .set("prefair_iterations", prefair_iterations)
+        .set("detected_angle", SMF::default_feature_angle)
         .set("detected_sharp_edges", detected.edges)
-        .set("detected_of_clean", detected.of_clean);
+        .set("detected_of_clean", detected.of_clean)
+        .set("precision", detected.precision)
+        .set("recall", detected.recall);
     std::cout << "== " << name << ": " << num_vertices(clean) << " vertices, " << on_clean.edges
-              << " sharp edges; detected " << detected.edges << ", " << detected.of_clean << " of them sharp on the clean model"
-              << std::endl;
+              << " sharp edges; detected " << detected.edges << ", " << detected.of_clean
+              << " of them sharp on the clean model (precision " << detected.precision << ", recall " << detected.recall
+              << ")" << std::endl;
     save_for_render(meshes, noisy, name + "_noisy");
     for(const Features& f : {on_clean, detected, Features{}})
     {
       fair(f, "paper", setting_label(paper_lambda, paper_lambda_u, nullptr), paper_parameters(), meshes);
       fair(f, "noise", setting_label(0.3, 0.1, nullptr, "minimal_move_decrease 0.2"), SMF::presets::noise(), meshes);
     }
+    cad(detected);
     peers();
   }
+
+  // presets::cad() with the detected curves, to its own stop.
+  void cad(const Features& f)
+  {
+    Mesh m = noisy;
+    const SMF::Fairing_statistics s = SMF::fair_mesh(
+        m, SMF::presets::cad().edge_is_constrained_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(m, f.name)));
+    const Record& r = add("fair_cad", "fair_mesh, presets::cad(), features: detected", "cad", "presets::cad()",
+                          unsigned(s.number_of_iterations), m);
+    std::cout << "  presets::cad(): stopped at " << s.number_of_iterations << ", normal error "
+              << r.metrics.normal_error_deg << " deg" << std::endl;
+  }
 };
+
+// fair_mesh at its defaults and the set's primary count, with and without the detected curves.
+Json organic_run(const Input_set& set)
+{
+  const Evaluator eval(set.mesh);
+  Json j;
+  j.set("set", set.name).set("title", set.title).set("iterations", set.primary);
+  Mesh with = set.noisy(), without = with;
+  Edge_flags curves = with.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
+  const SMF::Feature_curves_report r = SMF::detect_feature_curves(with, curves);
+  SMF::fair_mesh(with, SMF::parameters::number_of_iterations(set.primary).edge_is_constrained_map(curves));
+  SMF::fair_mesh(without, SMF::parameters::number_of_iterations(set.primary));
+  const Metrics a = eval(with), b = eval(without);
+  j.set("detected_edges", r.feature_edges).set("edges", num_edges(with));
+  j.set("mean_dist_features", a.mean_distance).set("mean_dist_none", b.mean_distance);
+  j.set("normal_error_features", a.normal_error_deg).set("normal_error_none", b.normal_error_deg);
+  std::cout << "== " << set.name << ": " << r.feature_edges << " edges detected; d/E " << a.mean_distance << " with, "
+            << b.mean_distance << " without (" << 100. * (a.mean_distance / b.mean_distance - 1.) << " %)" << std::endl;
+  return j;
+}
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME]");
+  Args args(argc, argv, "features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME] [--organic]", {"--organic"});
   const std::string out = args.get("--out"), data = args.get("--data", SMF_DEFAULT_MESH_DIR),
                     meshes = args.get("--meshes", ""), only = args.get("--only", "");
+  const bool organic = args.flag("--organic");
   args.done();
+  if(organic)
+  {
+    std::vector<Json> sets;
+    for(const char* name : {"bunny", "horse", "open_scan", "face_scan", "rangescan", "nicolo_scan"})
+    {
+      const Input_set set = make_set(name, data);
+      if(set.missing.empty() && (only.empty() || only == name))
+        sets.push_back(organic_run(set));
+    }
+    Json().set("driver", "features --organic").set("sets", sets).write(out);
+    return EXIT_SUCCESS;
+  }
   const std::vector<std::pair<std::string, std::string> > models = {
       {"fandisk", cgal_mesh("fandisk.off")},           {"block", data_mesh(data, "block.off")},
       {"casting", data_mesh(data, "casting.off")},     {"trim_star", data_mesh(data, "trim_star.off")},

@@ -8,6 +8,7 @@ against Taubin and bilateral normal filtering, and the targets of item 6).
 
 usage: loops_features_tables.py RESULTS_DIR [--core TEXT]
   TEXT: the core commit the numbers are for, written under the titles."""
+import json
 import os
 import sys
 
@@ -84,7 +85,7 @@ def loops_md(d, provenance):
 
 # ------------------------------------------------------------------ features
 FAIR_FEATURES = [("clean", "fair_mesh, the clean model's sharp edges (a)"),
-                 ("detected", "fair_mesh, edges detected on a pre-faired copy (b)"),
+                 ("detected", "fair_mesh, curves of detect_feature_curves() (b)"),
                  ("none", "fair_mesh, no features (c)")]
 
 
@@ -96,6 +97,8 @@ def best(rows, key="normal_error_deg"):
 
 
 def setting_of(r):
+    if r["kind"] == "fair_cad":
+        return f"presets::cad(), stopped at {r['iterations']} it."
     if r["kind"] == "fair":
         s = "λ = 0.1, λu = 0.01" if r["config"] == "paper" else "presets::noise() (λ = 0.3, λu = 0.1)"
         return f"{s}, {r['iterations']} it."
@@ -109,6 +112,7 @@ def method_rows(records):
     out = [("noisy input", [r for r in records if r["kind"] == "input"])]
     for key, label in FAIR_FEATURES:
         out.append((label, [r for r in records if r["kind"] == "fair" and r["method"].endswith(": " + key)]))
+    out.append(("presets::cad(), curves (b), its own stop", [r for r in records if r["kind"] == "fair_cad"]))
     for peer in ("Taubin",) + BILATERAL:
         out.append((peer, [r for r in records if r["kind"] == "peer" and r["method"] == peer]))
     return out
@@ -126,14 +130,15 @@ def features_md(d, provenance):
             "as published (one pass), and in 10, 20, 40, 80 repeated passes of 1 normal and 10 vertex iterations "
             "(normals from the previous pass's mesh) × the same σ_s; the targets compare with the better of the two. "
             "*best d/E*: the smallest distance over the same grid, at any setting. Features: (a) "
-            "`PMP::detect_sharp_edges` on the clean model at 60°; (b) on a copy faired 5 iterations by "
-            "presets::noise(), at 40° (the manual's recipe, section SMF_usage_features, and the tool's "
-            "`--sharp-angle 40`).\n\n")
-    text += md_table(["mesh", "vertices:", "sharp edges, clean (60°):", "detected (b, 40°):",
-                      "of them sharp on the clean model:"],
+            "`PMP::detect_sharp_edges` on the clean model at 60°; (b) `detect_feature_curves()` on the noisy mesh "
+            "at its defaults (60°; the tool's `--features auto`), its precision and recall against (a). "
+            "presets::cad() with (b) is one run to its own stop (`fair-mesh --preset cad`).\n\n")
+    text += md_table(["mesh", "vertices:", "sharp edges, clean (60°):", "detected (b):",
+                      "of them sharp on the clean model:", "precision:", "recall:"],
                      [[f["mesh"], f["vertices"], f["clean_sharp_edges"], f["detected_sharp_edges"],
-                       f["detected_of_clean"]] for f in d["features"]])
-    targets = []
+                       f["detected_of_clean"], fixed(f.get("precision", 0.), 3), fixed(f.get("recall", 0.), 3)]
+                      for f in d["features"]])
+    targets, detection = [], []
     for f in d["features"]:
         records = [r for r in d["records"] if r["extra"]["mesh"] == f["mesh"]]
         text += f"\n## {f['mesh']}\n\n"
@@ -159,13 +164,49 @@ def features_md(d, provenance):
             targets.append([f["mesh"], "(a) mean distance within 25 % of the bilateral peer's (at its best)",
                             f"{da:.4f} E ({100 * (da / dp - 1):+.0f} %)", f"≤ {1.25 * dp:.4f} E (1.25 × {dp:.4f})",
                             "met" if da <= 1.25 * dp else "MISSED"])
+        b, c = at_best.get(FAIR_FEATURES[1][1]), at_best.get(FAIR_FEATURES[2][1])
+        if a and b and c and peers:
+            eb, db, dc = b["metrics"]["normal_error_deg"], b["metrics"]["mean_dist"], c["metrics"]["mean_dist"]
+            detection.append(check(f"{f['mesh']}: (b) normal error at most 1.15 × (a)'s", f"{eb:.2f}° ({eb / ea:.2f} ×)",
+                                   f"≤ {1.15 * ea:.2f}°", eb <= 1.15 * ea))
+            detection.append(check(f"{f['mesh']}: (b) normal error at most the bilateral peer's best", f"{eb:.2f}°",
+                                   f"≤ {ep:.2f}°", eb <= ep))
+            detection.append(check(f"{f['mesh']}: (b) mean distance no worse than (c)'s", f"{db:.4f} E",
+                                   f"≤ {dc:.4f} E", db <= dc))
+            if f["mesh"] in ("fandisk", "block"):
+                detection.append(check(f"{f['mesh']}: precision and recall of (b) against (a)",
+                                       f"{f.get('precision', 0.):.3f} / {f.get('recall', 0.):.3f}", "≥ 0.9 / 0.9",
+                                       f.get("precision", 0.) >= 0.9 and f.get("recall", 0.) >= 0.9))
     text += "\n## Targets\n\n" + md_table(["mesh", "target", "value", "threshold", "result"], targets)
+    text += ("\n## Targets of the detected curves\n\n" +
+             md_table(["target", "value", "threshold", "result"], detection))
     text += ("\nThe targets are relative to this implementation of the peer at its best over the grid. At σ = 0.3 E "
              "the published single pass keeps much of the noise (the noisy normals differ from their neighbours by "
              "more than σ_s, so they are kept as features); repeated passes do better, and their best is often at "
              "the grid's largest count. Neither reaches the ≈ 3° that issue 10 quotes for feature-preserving "
              "denoisers; on the same fandisk with σ = 0.1 E one pass reaches about 1.5°.\n")
-    return text
+    return text + organic_md()
+
+
+def organic_md():
+    """The organic check of features_organic.json (`features --organic`), if there."""
+    path = os.path.join(sys.argv[1], "features_organic.json")
+    if not os.path.exists(path):
+        return ""
+    with open(path) as f:
+        sets = json.load(f)["sets"]
+    rows = []
+    for s in sets:
+        change = 100 * (s["mean_dist_features"] / s["mean_dist_none"] - 1)
+        rows.append([s["title"], s["iterations"], s["detected_edges"], fixed(s["mean_dist_none"], 4),
+                     fixed(s["mean_dist_features"], 4), f"{change:+.2f} %", "met" if abs(change) < 2 else "MISSED"])
+    return ("\n## Organic meshes: --features auto against no features\n\n"
+            "Driver `features --organic`: each set as the quality benchmark makes it (noise and seed of "
+            "`smf_bench/sets.h`, the raw scan as it is), fair_mesh at its defaults and the set's primary count, "
+            "with the curves detect_feature_curves() finds at its defaults and without; target: the mean distance "
+            "changes by less than 2 %.\n\n" +
+            md_table(["set", "iterations:", "edges detected:", "d/E, no features:", "d/E, --features auto:",
+                      "change:", "result"], rows))
 
 
 if __name__ == "__main__":

@@ -56,6 +56,7 @@ for driver in loops features stopping; do
   [ -z "$only" ] || [[ "$only" == *",$driver,"* ]] || continue
   t0=$(date +%s)
   "$bin/$driver" --data "$data" --out "$out/$driver.json"
+  [ "$driver" != features ] || "$bin/features" --organic --data "$data" --out "$out/features_organic.json"
   echo "-- $driver done in $(( $(date +%s) - t0 )) s"
 done | tee -a "$out/run.log"
 
