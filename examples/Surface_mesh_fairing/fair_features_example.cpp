@@ -1,16 +1,16 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Fairs a noisy CAD model and keeps its sharp edges: they are found with
-// CGAL's detect_sharp_edges() on a pre-faired copy (the noise alone would make
-// thousands of edges look sharp) and passed as feature curves.
+// Fairs a noisy CAD model and keeps its sharp edges: detect_feature_curves()
+// finds them on the noisy mesh (a dihedral-angle test on the noisy normals
+// would mark thousands of edges) and they are passed as feature curves.
 // Usage: fair_features_example [INPUT [OUTPUT]]; without INPUT, CGAL's fandisk
 // with noise of 0.3 mean edge lengths.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -46,17 +46,17 @@ int main(int argc, char* argv[])
   }
 
   /// [features]
-  // Features from noisy input: detect them on a copy pre-faired without them.
-  Mesh prefaired = mesh;
-  SMF::fair_mesh(prefaired, SMF::presets::noise().number_of_iterations(5));
-  Mesh::Property_map<Mesh::Edge_index, bool> is_sharp =
-      mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-  PMP::detect_sharp_edges(prefaired, 40., is_sharp);  // the copy has the mesh's edge indices
+  // Feature curves from noisy input, then the preset for noisy mechanical parts.
+  Mesh::Property_map<Mesh::Edge_index, bool> is_feature =
+      mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  const SMF::Feature_curves_report found = SMF::detect_feature_curves(mesh, is_feature);
 
   const SMF::Fairing_statistics stats =
-      SMF::fair_mesh(mesh, SMF::presets::noise().number_of_iterations(200).edge_is_constrained_map(is_sharp));
+      SMF::fair_mesh(mesh, SMF::presets::cad().edge_is_constrained_map(is_feature));
   /// [features]
 
+  std::cout << found.feature_edges << " feature edges detected, " << found.corners << " corners; "
+            << stats.number_of_iterations << " iterations\n";
   std::cout << stats.number_of_curves << " feature curves between " << stats.number_of_corners << " corners, "
             << stats.number_of_moving_curve_vertices << " vertices on them, "
             << stats.number_of_moving_inner_vertices << " on the faces\n";

@@ -13,14 +13,15 @@
 //                   preset; saddle_history.dat, the paper's Fig. 5, for the defaults
 //   fandisk_*.ply   CGAL's fandisk with noise sigma = 0.3 E_avg (seed 3, as the
 //                   features driver of the quality benchmark), faired by
-//                   presets::noise() without features, with the edges detected on
-//                   a pre-faired copy, and with the clean model's sharp edges
+//                   presets::noise() without features, with the curves of
+//                   detect_feature_curves(), and with the clean model's sharp edges
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
 #include <smf_bench/evaluation.h>
 #include <smf_bench/peers.h>
 #include <smf_test/meshes.h>
 
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
@@ -256,14 +257,15 @@ void fandisk()
   }
   const Mesh noisy = noisy_copy(clean, 0.3, 3);
   const smf_bench::Evaluator eval(clean);
-  const auto with_features = [&noisy](const Mesh& source, double angle, unsigned int k) {
-    return processed(noisy, [&](Mesh& m) {
-      SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(k).edge_is_constrained_map(sharp_edges(source, m, angle)));
-    });
-  };
   const Mesh none = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(50)); });
-  const Mesh prefaired = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(5)); });
-  const Mesh detected = with_features(prefaired, 40., 100), known = with_features(clean, 60., 100);
+  const Mesh detected = processed(noisy, [](Mesh& m) {
+    auto curves = m.add_property_map<Mesh::Edge_index, bool>("e:curves", false).first;
+    SMF::detect_feature_curves(m, curves);
+    SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(100).edge_is_constrained_map(curves));
+  });
+  const Mesh known = processed(noisy, [&clean](Mesh& m) {
+    SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(100).edge_is_constrained_map(sharp_edges(clean, m, 60.)));
+  });
   write_view("fandisk", clean, Vector(-1, 1.2, 1.6), Vector(0, 0, 1));
   write_ply(noisy, "fandisk_0_noisy");
   write_ply(none, "fandisk_1_no_features_50");

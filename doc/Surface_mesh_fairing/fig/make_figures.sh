@@ -97,7 +97,7 @@ montage "$work/saddle_renders.png" "$work/saddle_plot.png" -tile 1x -geometry +0
 # Fig. 5: feature curves on a noisy fandisk (results/features.md of the quality benchmark).
 figure "$fig/fandisk_features.png" 2 Gray "$(cat "$work/fandisk_view.txt")" \
   fandisk_0_noisy "noisy, sigma = 0.3 E" fandisk_1_no_features_50 "presets::noise(), no features, 50 it." \
-  fandisk_2_detected_features_100 "features detected on a pre-faired copy, 100 it." \
+  fandisk_2_detected_features_100 "curves of detect_feature_curves(), 100 it." \
   fandisk_3_clean_features_100 "the clean model's sharp edges, 100 it."
 
 # Fig. 4: the Moebius strip of the soup example.
