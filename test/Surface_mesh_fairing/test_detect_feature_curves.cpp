@@ -118,6 +118,11 @@ void check_throws(Mesh& m, const F& detect)
 void bad_parameters()
 {
   Mesh m = make_cube(4);
+  {  // integers are accepted for every parameter
+    Edge_flags f = m.add_property_map<Mesh::Edge_index, bool>("e:ints", false).first;
+    SMF::detect_feature_curves(m, f, P::feature_angle(60).minimal_chain_length(5).normal_filter_passes(10));
+    m.remove_property_map(f);
+  }
   for(double a : {0., -10., 180., 200., std::numeric_limits<double>::quiet_NaN()})
     check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::feature_angle(a)); });
   for(double s : {0., -1., std::numeric_limits<double>::infinity()})

@@ -57,16 +57,17 @@ struct Feature_curves_report
 
 namespace internal {
 
-template <typename TriangleMesh, typename NamedParameters>
+/// The settings of `np`, checked; a parameter may be given in any arithmetic type.
+template <typename NamedParameters>
 Feature_settings read_feature_settings(const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const Feature_settings s{
-      choose_parameter(get_parameter(np, fairing_np::feature_angle), default_feature_angle),
-      choose_parameter(get_parameter(np, fairing_np::minimal_chain_length), default_minimal_chain_length),
-      choose_parameter(get_parameter(np, fairing_np::normal_filter_passes), default_normal_filter_passes),
-      choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma), default_normal_filter_sigma)};
+      double(choose_parameter(get_parameter(np, fairing_np::feature_angle), default_feature_angle)),
+      std::size_t(choose_parameter(get_parameter(np, fairing_np::minimal_chain_length), default_minimal_chain_length)),
+      unsigned(choose_parameter(get_parameter(np, fairing_np::normal_filter_passes), default_normal_filter_passes)),
+      double(choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma), default_normal_filter_sigma))};
   if(!(s.angle > 0. && s.angle < 180.))
     throw_precondition("0 < feature_angle < 180", "the feature angle must be in (0, 180) degrees");
   if(!(s.filter_sigma > 0. && std::isfinite(s.filter_sigma)))
@@ -210,7 +211,7 @@ Feature_curves_report detect_feature_curves(const TriangleMesh& tm, EdgeIsFeatur
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  const internal::Feature_settings settings = internal::read_feature_settings<TriangleMesh>(np);
+  const internal::Feature_settings settings = internal::read_feature_settings(np);
   if(!internal::is_consistent_face_graph(tm))
     internal::throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
   if(!CGAL::is_triangle_mesh(tm))

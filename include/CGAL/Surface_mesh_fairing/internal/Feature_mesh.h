@@ -10,7 +10,6 @@
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
-#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>

@@ -71,7 +71,8 @@ inline void close_gaps(const Feature_mesh& m, const std::vector<double>& angle, 
   }
 }
 
-/// One chain: its edges in order, and whether each end is a free end (valence 1).
+/// One chain: its edges in order, how many of its ends are free (valence 1),
+/// and whether one of them is a junction (valence 3 or more).
 struct Feature_chain
 {
   std::vector<Feature_mesh::Index> edges;
@@ -129,8 +130,7 @@ inline void drop_short_chains(const Feature_mesh& m, std::size_t min_length, std
     changed = false;
     for(const Feature_chain& c : feature_chains(m, kept))
     {
-      const bool isolated = !c.touches_junction;
-      if(c.edges.size() < min_length && (c.free_ends > 0 || isolated))
+      if(c.edges.size() < min_length && (c.free_ends > 0 || !c.touches_junction))
       {
         for(Feature_mesh::Index e : c.edges)
           kept[e] = 0;

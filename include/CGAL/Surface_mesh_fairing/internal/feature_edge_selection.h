@@ -87,9 +87,9 @@ inline std::vector<char> hysteresis(const Feature_mesh& m, const std::vector<dou
   return kept;
 }
 
-/// Removes, weakest first, the kept edges of a face whose three edges are kept,
-/// and of a face whose two kept edges meet at a vertex where the kept edges
-/// would still join without them: a band two edges wide becomes one.
+/// Removes, weakest first, a kept edge of each face whose three edges are kept:
+/// a band two edges wide, where the filtered normals turn over two edges,
+/// becomes one.
 inline void thin(const Feature_mesh& m, const std::vector<double>& angle, std::vector<char>& kept)
 {
   typedef Feature_mesh::Index Index;
