@@ -19,7 +19,7 @@ for build in "$@"; do
   for mesh in bunny00 fandisk elephant; do
     for threads in 1 2; do
       "$tool" --quiet --threads "$threads" "$data/$mesh.off" "$out/${mesh}_t$threads.off"
-      "$tool" --quiet --threads "$threads" --preset noise --iterations 40 --sharp-angle 60 \
+      "$tool" --quiet --threads "$threads" --preset noise --iterations 40 --features 60 \
               "$data/$mesh.off" "$out/${mesh}_noise_t$threads.off"
     done
   done
