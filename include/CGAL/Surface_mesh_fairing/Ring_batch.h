@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 #include <vector>
 
 namespace CGAL {
@@ -108,8 +107,11 @@ private:
       return;
     const bool first_growth = heap_.empty();
     heap_.resize(3 * L * n);
-    if(first_growth)  // bytes, as the lanes not yet filled hold no values
-      std::memcpy(heap_.data(), inline_, sizeof inline_);
+    if(first_growth)  // the points stored, not the lanes yet to fill, which hold no values
+      for(std::size_t l = 0; l < rings_; ++l)
+        for(std::size_t i = 0; i < ring_size_[l]; ++i)
+          for(std::size_t a = 0; a < 3; ++a)
+            heap_[3 * L * i + a * L + l] = inline_[3 * L * i + a * L + l];
     data_ = heap_.data();
     capacity_ = n;
   }
