@@ -30,7 +30,9 @@ cmake --build "$build" -j"$jobs"
 
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$build" --output-on-failure -j"$jobs"
+# Not the package tests: they install the package and build a consumer of
+# their own, without the sanitizers, which the Release stages already do.
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE package
 
 if [ "$fuzz_seconds" -gt 0 ]; then
   fuzzer="$build/test/Surface_mesh_fairing/fuzz/fuzz_fair_mesh"
