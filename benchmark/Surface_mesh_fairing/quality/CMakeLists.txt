@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Quality benchmark: one driver per experiment (JSON out), tables and plots by
 # run_quality_experiments.sh, and the metrics CLI.
-foreach(driver denoise raw_scan diagnosis history stability loops features stopping)
+foreach(driver denoise raw_scan diagnosis history stability loops features stopping pinched_holes)
   add_executable(${driver} ${driver}.cpp)
   target_link_libraries(${driver} PRIVATE smf_bench)
 endforeach()

@@ -21,6 +21,8 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -59,6 +61,50 @@ struct Face_graph_constraints
   EdgeConstraintMap feature;     // feature edges
   bool fair_region_border;       // the region's border is a curve, not held
 };
+
+/// The border halfedge that follows the border halfedge `h` around the hole a
+/// user sees: the first one met turning around `target(h)` through the faces
+/// from `h`'s own. Where boundary loops touch (a pinched vertex), the border
+/// cycles of the halfedge structure may pass from one hole into another;
+/// elsewhere this is `next(h)`.
+template <typename TriangleMesh>
+typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
+next_around_hole(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h, const TriangleMesh& tm)
+{
+  auto g = opposite(h, tm);
+  if(CGAL::is_border(g, tm))
+    return next(h, tm);  // an edge without a face: no fan to turn through
+  do
+    g = opposite(prev(g, tm), tm);
+  while(!CGAL::is_border(g, tm));
+  return g;
+}
+
+/// The cycle `loop` of border vertices as the simple cycles a user sees: a
+/// cycle that passes twice through a vertex (touches itself there) is two
+/// holes touching at that vertex.
+inline std::vector<std::vector<Ring_complex::Index> > split_into_holes(const std::vector<Ring_complex::Index>& loop)
+{
+  std::vector<Ring_complex::Index> sorted(loop);
+  std::sort(sorted.begin(), sorted.end());
+  if(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
+    return {loop};
+  std::vector<std::vector<Ring_complex::Index> > holes;
+  std::vector<Ring_complex::Index> open;  // the vertices since the last closed cycle
+  for(Ring_complex::Index v : loop)
+  {
+    const auto again = std::find(open.begin(), open.end(), v);
+    if(again != open.end())
+    {
+      holes.emplace_back(again, open.end());  // from v back to v
+      open.erase(again + 1, open.end());
+    }
+    else
+      open.push_back(v);
+  }
+  holes.push_back(open);
+  return holes;
+}
 
 /// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
 /// `vertices(tm)` (kept in `vertex_of`), for fairing the faces of `region`.
@@ -120,7 +166,8 @@ Ring_complex extract_ring_complex(
       if(!CGAL::is_border(g, tm))
         (inside(g) ? some_in : some_out) = true;
     }
-    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) && (!some_out || constraints.fair_region_border);
+    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) &&
+                 (!some_out || constraints.fair_region_border);
     if(CGAL::is_border(vertex_of[i], tm))
       continue;
     canonical_rotation(fan);
@@ -154,11 +201,12 @@ Ring_complex extract_ring_complex(
   }
   rc.mean_edge_length = region_edges == 0 ? 0. : sum / double(region_edges);
 
-  // A border cycle of the region that no other curve meets is a closed curve
-  // as it is, through the vertices where it touches another cycle; the
-  // region's edges of the others are cut into curves with the rest.
+  // A hole of the region that no other curve meets is a closed curve as it
+  // is, through the vertices where it touches another hole; the region's
+  // edges of the others are cut into curves with the rest.
   std::vector<std::vector<Index> > loops;
   std::vector<Index> loop;
+  std::vector<halfedge_descriptor> hole;
   auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), scratch);
   for(halfedge_descriptor h : halfedges(tm))
     put(walked, h, false);
@@ -166,19 +214,25 @@ Ring_complex extract_ring_complex(
   {
     if(!CGAL::is_border(h, tm) || get(walked, h))
       continue;
-    ++rc.number_of_boundary_loops;
-    bool whole = true;
-    loop.clear();
-    for(halfedge_descriptor g : halfedges_around_face(h, tm))
+    hole.clear();
+    for(halfedge_descriptor g = h; hole.empty() || g != h; g = next_around_hole(g, tm))
     {
       put(walked, g, true);
+      hole.push_back(g);
+    }
+    bool whole = true;
+    loop.clear();
+    for(halfedge_descriptor g : hole)
+    {
       loop.push_back(get(vid, target(g, tm)));
       whole = whole && inside(opposite(g, tm)) && !off_boundary_curve[loop.back()];
     }
+    std::vector<std::vector<Index> > holes = split_into_holes(loop);
+    rc.number_of_boundary_loops += holes.size();
     if(whole)
-      loops.push_back(loop);
+      loops.insert(loops.end(), std::make_move_iterator(holes.begin()), std::make_move_iterator(holes.end()));
     else
-      for(halfedge_descriptor g : halfedges_around_face(h, tm))
+      for(halfedge_descriptor g : hole)
         if(inside(opposite(g, tm)))
           curve_edges.emplace_back(get(vid, source(g, tm)), get(vid, target(g, tm)));
   }
@@ -216,12 +270,12 @@ Ring_complex read_face_graph(const FaceRange& region, const TriangleMesh& tm, co
                                     CGAL::Static_boolean_property_map<typename GT::vertex_descriptor, false>());
   const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
                                     CGAL::Static_boolean_property_map<typename GT::edge_descriptor, false>());
-  const Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
-      vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false)};
   if(!is_consistent_face_graph(tm))
     throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
   if(!CGAL::is_triangle_mesh(tm))
     throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
+  const Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
+      vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false)};
   return extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
 }
 
