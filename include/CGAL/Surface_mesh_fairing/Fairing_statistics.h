@@ -39,7 +39,11 @@ enum class Stop_reason
   MINIMAL_AVERAGE_MOVE,
   /// The fairing converged: the average move over a cycle of the schedule fell
   /// by less than `minimal_move_decrease` over the last 10 cycles.
-  CONVERGED
+  CONVERGED,
+  /// The visitor's `after_iteration()` returned `false`.
+  VISITOR_REQUEST,
+  /// The iterations took longer than `maximum_running_time`.
+  MAXIMUM_RUNNING_TIME
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -71,6 +75,20 @@ private:
   friend struct internal::Report_access;
   const std::vector<Vector_3d>* x_ = nullptr;     // the engine's positions
   const internal::Engine_units* units_ = nullptr;  // how they map to the mesh
+};
+
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The two criteria of the paper averaged over the vertices `fair_mesh()`
+/// would move, as `fairing_criteria()` measures them on a mesh: how far it is
+/// from being faired (both are 0 on a faired mesh, Sec. 1).
+struct Fairing_criteria
+{
+  /// \f$ H_{avg} \f$: mean curvature magnitude \f$ H \f$ (steps 2 of Alg. 1 and 2), in 1 / mesh units.
+  double H_avg = 0.;
+  /// \f$ U_{avg} \f$: mean irregularity magnitude \f$ U \f$ (steps 6), in mesh units.
+  double U_avg = 0.;
+  /// The number of vertices the means are taken over.
+  std::size_t number_of_moving_vertices = 0;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -113,45 +131,52 @@ struct Fairing_statistics
   std::size_t number_of_curves = 0;
   /// Corners: vertices where curves end or meet, which never move.
   std::size_t number_of_corners = 0;
+  /// With `measure_fairing_criteria`, the criteria of the input, as
+  /// `fairing_criteria()` measures them (all 0 otherwise).
+  Fairing_criteria criteria_before;
+  /// With `measure_fairing_criteria`, the criteria of the output, as
+  /// `fairing_criteria()` measures them (all 0 otherwise).
+  Fairing_criteria criteria_after;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// The two criteria of the paper averaged over the vertices `fair_mesh()`
-/// would move, as `fairing_criteria()` measures them on a mesh: how far it is
-/// from being faired (both are 0 on a faired mesh, Sec. 1).
-struct Fairing_criteria
+/// Why the call stopped, in plain words.
+inline const char* stop_reason_text(Stop_reason r)
 {
-  /// \f$ H_{avg} \f$: mean curvature magnitude \f$ H \f$ (steps 2 of Alg. 1 and 2), in 1 / mesh units.
-  double H_avg = 0.;
-  /// \f$ U_{avg} \f$: mean irregularity magnitude \f$ U \f$ (steps 6), in mesh units.
-  double U_avg = 0.;
-  /// The number of vertices the means are taken over.
-  std::size_t number_of_moving_vertices = 0;
-};
+  switch(r)
+  {
+    case Stop_reason::MINIMAL_AVERAGE_MOVE: return "the vertices moved less than the minimal average move";
+    case Stop_reason::CONVERGED: return "the moves no longer decreased (converged)";
+    case Stop_reason::VISITOR_REQUEST: return "the visitor asked to stop";
+    case Stop_reason::MAXIMUM_RUNNING_TIME: return "the maximum running time was reached";
+    case Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS: break;
+  }
+  return "the iteration limit was reached";
+}
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Writes the statistics as `name: value` lines, in plain words.
 inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
 {
-  return os << "iterations: " << s.number_of_iterations << "\n"
-            << "stopped because: "
-            << (s.stop_reason == Stop_reason::MINIMAL_AVERAGE_MOVE ? "the vertices moved less than the minimal average move"
-                : s.stop_reason == Stop_reason::CONVERGED ? "the moves no longer decreased (converged)"
-                                                          : "the iteration limit was reached")
-            << "\n"
-            << "average move of the last iteration: " << s.last_average_move << "\n"
-            << "average move over the last cycle: " << s.last_cycle_average_move << "\n"
-            << "minimal average move: " << s.minimal_average_move << "\n"
-            << "mean edge length: " << s.mean_edge_length << "\n"
-            << "vertices moved on the surface: " << s.number_of_moving_inner_vertices << "\n"
-            << "vertices moved along curves: " << s.number_of_moving_curve_vertices << "\n"
-            << "boundary loops: " << s.number_of_boundary_loops << "\n"
-            << "curves (boundaries, features): " << s.number_of_curves << "\n"
-            << "corners: " << s.number_of_corners << "\n"
-            << "moves skipped, target curvature out of reach: " << s.number_of_no_admissible_root_moves << "\n"
-            << "moves skipped, degenerate neighbourhood: " << s.number_of_degenerate_moves << "\n"
-            << "moves undone so as not to fold a face: " << s.number_of_reverted_moves << "\n"
-            << "moves shortened so as not to fold a face: " << s.number_of_shortened_moves << "\n";
+  os << "iterations: " << s.number_of_iterations << "\n"
+     << "stopped because: " << stop_reason_text(s.stop_reason) << "\n"
+     << "average move of the last iteration: " << s.last_average_move << "\n"
+     << "average move over the last cycle: " << s.last_cycle_average_move << "\n"
+     << "minimal average move: " << s.minimal_average_move << "\n"
+     << "mean edge length: " << s.mean_edge_length << "\n"
+     << "vertices moved on the surface: " << s.number_of_moving_inner_vertices << "\n"
+     << "vertices moved along curves: " << s.number_of_moving_curve_vertices << "\n"
+     << "boundary loops: " << s.number_of_boundary_loops << "\n"
+     << "curves (boundaries, features): " << s.number_of_curves << "\n"
+     << "corners: " << s.number_of_corners << "\n"
+     << "moves skipped, target curvature out of reach: " << s.number_of_no_admissible_root_moves << "\n"
+     << "moves skipped, degenerate neighbourhood: " << s.number_of_degenerate_moves << "\n"
+     << "moves undone so as not to fold a face: " << s.number_of_reverted_moves << "\n"
+     << "moves shortened so as not to fold a face: " << s.number_of_shortened_moves << "\n";
+  if(s.criteria_before.number_of_moving_vertices > 0)
+    os << "H_avg before, after: " << s.criteria_before.H_avg << ", " << s.criteria_after.H_avg << "\n"
+       << "U_avg before, after: " << s.criteria_before.U_avg << ", " << s.criteria_after.U_avg << "\n";
+  return os;
 }
 
 } // namespace Surface_mesh_fairing

@@ -9,11 +9,15 @@
 #include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
 #include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+#include <CGAL/Surface_mesh_fairing/internal/read_rigidity.h>
 
 #include <CGAL/property_map.h>
 
+#include <boost/range/irange.hpp>
+
 #include <cstddef>
 #include <iterator>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -21,9 +25,11 @@ namespace Surface_mesh_fairing {
 namespace internal {
 
 /// The polyline as a Ring_complex of one curve: closed when its first point
-/// is repeated as its last (the repeat is not a vertex of its own).
+/// is repeated as its last (the repeat is not a vertex of its own), with the
+/// rigidities of its vertices (see read_rigidity()).
 template <typename PointRange, typename VertexConstraintMap>
-Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstraintMap vcm, bool closed)
+Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstraintMap vcm, bool closed,
+                                        std::vector<double> rigidity)
 {
   typedef Ring_complex::Index Index;
   Ring_complex rc;
@@ -45,8 +51,9 @@ Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstr
   rc.mean_edge_length = edges.empty() ? 0. : sum / double(edges.size());
   std::vector<std::uint8_t> movable(nv);
   for(Index i = 0; i < nv; ++i)
-    movable[i] = get(vcm, std::size_t(i)) ? 0 : 1;
+    movable[i] = get(vcm, std::size_t(i)) || is_rigid(rigidity, i) ? 0 : 1;
   assign_roles(rc, {}, std::move(edges), movable, {});
+  rc.rigidity = std::move(rigidity);
   return rc;
 }
 
@@ -78,8 +85,10 @@ the paper leaves open are those of `fair_mesh()` (\ref SMF_decisions).
   `irregularity_diffusion_rate`, `minimal_average_move`,
   `relative_minimal_average_move`, `fairing_schedule`, `curvature_traits`,
   `irregularity_traits`, `visitor` (`Iteration_report::position()` takes the
-  index of a point, the repeated last point of a closed polyline excluded) and
-  `vertex_is_constrained_map` (with the index `std::size_t` of a point as key)
+  index of a point, the repeated last point of a closed polyline excluded),
+  `maximum_running_time`, `measure_fairing_criteria`,
+  `vertex_is_constrained_map` and `vertex_rigidity_map` (both with the index
+  `std::size_t` of a point as key)
 
 \returns the statistics of the call, as for `fair_mesh()`
 \throws CGAL::Precondition_exception on a non-finite coordinate or a parameter out of range
@@ -96,7 +105,8 @@ Fairing_statistics fair_polyline(PointRange& polyline, const NamedParameters& np
                                     CGAL::Static_boolean_property_map<std::size_t, false>());
   const std::size_t n = std::size_t(std::distance(polyline.begin(), polyline.end()));
   const bool closed = n > 1 && *polyline.begin() == *std::prev(polyline.end());
-  internal::Ring_complex rc = internal::ring_complex_from_polyline(polyline, vcm, closed);
+  internal::Ring_complex rc = internal::ring_complex_from_polyline(
+      polyline, vcm, closed, internal::read_rigidity(np, boost::irange(std::size_t(0), n - (closed ? 1 : 0))));
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   internal::write_back_moved<Point>(rc, [&](std::size_t i, const Point& p) { polyline.begin()[i] = p; });
   if(closed)

@@ -10,8 +10,11 @@
 #include <CGAL/Surface_mesh_fairing/internal/extract_from_soup.h>
 #include <CGAL/Surface_mesh_fairing/internal/fair_ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+#include <CGAL/Surface_mesh_fairing/internal/read_rigidity.h>
 
 #include <CGAL/property_map.h>
+
+#include <boost/range/irange.hpp>
 
 #include <array>
 #include <utility>
@@ -39,7 +42,7 @@ faired as open curves, as where boundary loops touch on a mesh.
 \param points the vertex positions, overwritten with the faired ones
 \param triangles the triangles, as indices into `points`
 \param np the named parameters of `fair_mesh()`; `vertex_is_constrained_map`
-  takes the vertex index (`std::size_t`) as key, `edge_is_constrained_map` the
+  and `vertex_rigidity_map` take the vertex index (`std::size_t`) as key, `edge_is_constrained_map` the
   edge as a `std::pair<std::size_t, std::size_t>` of vertex indices, the smaller
   first; `vertex_point_map` is not used
 
@@ -60,12 +63,13 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
   const std::size_t nv = points.size();
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                     CGAL::Static_boolean_property_map<std::size_t, false>());
+  std::vector<double> rigidity = internal::read_rigidity(np, boost::irange(std::size_t(0), nv));
   std::vector<Vector_3d> x(nv);
   std::vector<std::uint8_t> constrained(nv);
   for(std::size_t i = 0; i < nv; ++i)
   {
     x[i] = internal::to_vector_3d(points[i]);
-    constrained[i] = get(vcm, i) ? 1 : 0;
+    constrained[i] = get(vcm, i) || internal::is_rigid(rigidity, i) ? 1 : 0;
   }
   std::vector<std::array<Index, 3> > faces;
   for(const auto& t : triangles)
@@ -93,6 +97,7 @@ Fairing_statistics fair_triangle_soup(PointRange& points, const TriangleRange& t
   for(std::size_t e = 0; e < edges.edge.size(); ++e)
     feature[e] = edges.count[e] == 2 && get(ecm, std::pair<std::size_t, std::size_t>(edges.edge[e])) ? 1 : 0;
   internal::Ring_complex rc = internal::ring_complex_from_soup(std::move(x), faces, edges, feature, constrained);
+  rc.rigidity = std::move(rigidity);
   const Fairing_statistics stats = internal::fair_ring_complex<ConcurrencyTag>(rc, np);
   internal::write_back_moved<Point>(rc, [&](std::size_t i, const Point& p) { points[i] = p; });
   return stats;

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -41,6 +42,8 @@ struct Engine_settings
   Fairing_schedule schedule;
   bool prevent_flips = true;
   bool preserve_curve_area = true;
+  double maximum_running_time = std::numeric_limits<double>::infinity();  // seconds, of the iterations
+  bool measure_criteria = false;  // fill criteria_before and criteria_after
 };
 
 /// Whether `Visitor` reads nothing the engine computes for the report only:
@@ -110,7 +113,7 @@ public:
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
       largest_coordinate_(rc.units.largest_coordinate()),
-      curve_moving_(rc.slot_vertex.size(), 0),
+      curve_moving_(rc.slot_vertex.size(), 0), rigid_(!rc.rigidity.empty()),
       executor_(std::max({rc.number_of_vertices(), rc.slot_vertex.size(), rc.triangles.size()}))
   {
     for(Index j : rc.slot_moving)
@@ -142,14 +145,17 @@ public:
     const std::size_t cycle = settings_.schedule.curvature_iterations
                             + settings_.schedule.irregularity_iterations;
     Stopping_rule stop(cycle, settings_.theta_mov, settings_.move_decrease);
+    const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     for(std::size_t k = 1; k <= settings_.k_max; ++k)
     {
       Iteration_report report;
       report.iteration = k;
       report.criterion = (k - 1) % cycle < settings_.schedule.curvature_iterations
                            ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
-      Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report)
-                                                                       : irregularity_iteration(report);
+      // The first iteration measures both criteria at x^0 as criteria() does.
+      const bool both = report_both || (settings_.measure_criteria && k == 1);
+      Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report, both)
+                                                                       : irregularity_iteration(report, both);
       const Sweep_tally moves = settle_moves(t.count);
       t.reverted = moves.reverted;
       t.shortened = moves.shortened;
@@ -159,6 +165,8 @@ public:
       report.H_avg = units.curvature_to_mesh(report.H_avg);
       report.U_avg = units.length_to_mesh(report.U_avg);
       Report_access::set_positions(report, rc_.x, units);
+      if(settings_.measure_criteria && k == 1)
+        stats.criteria_before = Fairing_criteria{report.H_avg, report.U_avg, number_of_moving()};
 
       stats.number_of_iterations = k;
       stats.last_average_move = report.average_move;
@@ -166,15 +174,21 @@ public:
       stats.number_of_degenerate_moves += t.degenerate;
       stats.number_of_reverted_moves += t.reverted;
       stats.number_of_shortened_moves += t.shortened;
-      visitor_.after_iteration(report);
-      const std::optional<Stop_reason> reason = stop.after_iteration(average_move);  // step 10
+      const bool go_on = visit(report);
+      std::optional<Stop_reason> reason = stop.after_iteration(average_move);  // step 10
       stats.last_cycle_average_move = units.length_to_mesh(stop.last_cycle_average_move());
+      if(!go_on)
+        reason = Stop_reason::VISITOR_REQUEST;
+      else if(!reason && k < settings_.k_max && seconds_since(start) >= settings_.maximum_running_time)
+        reason = Stop_reason::MAXIMUM_RUNNING_TIME;
       if(reason)
       {
         stats.stop_reason = *reason;
         break;
       }
     }
+    if(settings_.measure_criteria)
+      stats.criteria_after = criteria();
     return stats;
   }
 
@@ -190,6 +204,24 @@ public:
   }
 
 private:
+  // Calls the visitor; returns false if it asks to stop (a visitor returning
+  // void never does).
+  bool visit(const Iteration_report& report)
+  {
+    if constexpr(std::is_void<decltype(visitor_.after_iteration(report))>::value)
+    {
+      visitor_.after_iteration(report);
+      return true;
+    }
+    else
+      return bool(visitor_.after_iteration(report));
+  }
+
+  static double seconds_since(std::chrono::steady_clock::time_point start)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
   std::size_t number_of_moving() const { return rc_.surface_moving.size() + rc_.slot_moving.size(); }
 
   double mean(double sum) const
@@ -378,12 +410,13 @@ private:
   void record(Index v, const Move_result& r, Sweep_tally& t)
   {
     Move_status status = r.status;
-    if(status == Move_status::MOVED && !(r.position.cwiseAbs().maxCoeff() <= largest_coordinate_))
+    const Vector_3d position = rigid_ && status == Move_status::MOVED ? damped(v, r.position) : r.position;
+    if(status == Move_status::MOVED && !(position.cwiseAbs().maxCoeff() <= largest_coordinate_))
       status = Move_status::DEGENERATE;
     switch(status)
     {
       case Move_status::MOVED:
-        y_[v] = r.position;
+        y_[v] = position;
         rc_.units.mark_moved(v);
         ++t.count;  // here: the moves
         return;
@@ -393,7 +426,17 @@ private:
     y_[v] = rc_.x[v];
   }
 
-  Sweep_tally curvature_iteration(Iteration_report& report)
+  // Beyond the paper, the vertex weighting its Sec. 6 proposes
+  // (vertex_rigidity_map): the move of v to p scaled by 1 - r_v; r_v = 0
+  // keeps p exactly, r_v = 1 never gets here (such a vertex is fixed).
+  Vector_3d damped(Index v, const Vector_3d& p) const
+  {
+    const double r = rc_.rigidity[v];
+    return r == 0. ? p : Vector_3d(rc_.x[v] + (1. - r) * (p - rc_.x[v]));
+  }
+
+  // With `both`, the report also gets U_avg at x^k.
+  Sweep_tally curvature_iteration(Iteration_report& report, bool both)
   {
     estimate_curvature();
     const Sweep_tally t = sweep_moving(
@@ -406,14 +449,15 @@ private:
           record(rc_.slot_vertex[j], move(ct_, slot_x(j), C_[j], curve_target(j)), s);
         });
     report.H_avg = mean(t.H);
-    if(report_both)
+    if(both)
       report.U_avg = mean(irregularity_sweep(false).U);
     return t;
   }
 
-  Sweep_tally irregularity_iteration(Iteration_report& report)
+  // With `both`, the report also gets H_avg at x^k.
+  Sweep_tally irregularity_iteration(Iteration_report& report, bool both)
   {
-    if(report_both)
+    if(both)
     {
       estimate_curvature();
       report.H_avg = H_average();
@@ -693,6 +737,7 @@ private:
   std::vector<std::uint8_t> changed_;                // by the safety's last round
   double largest_coordinate_;  // in engine units, so that scale times it is finite
   std::vector<std::uint8_t> curve_moving_;  // by slot
+  bool rigid_;  // some vertex has a rigidity r > 0: moves are damped
   std::vector<Index> closed_curves_;        // those of 3 slots or more, whose areas are kept
   Sweep_executor<ConcurrencyTag> executor_;
 };

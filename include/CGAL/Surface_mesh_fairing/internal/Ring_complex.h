@@ -50,6 +50,7 @@ struct Ring_complex
   std::vector<Index> slot_estimated;        // slots with a curve estimate (not ends)
 
   std::vector<std::array<Index, 3> > triangles;  // the faces with a moving vertex, for the flip test
+  std::vector<double> rigidity;     // r of vertex_rigidity_map by vertex; empty: every r is 0
   Engine_units units;               // scale, numbering and moved flags towards the mesh
   double mean_edge_length = 0.;     // E_avg, engine units
   std::size_t number_of_boundary_loops = 0;

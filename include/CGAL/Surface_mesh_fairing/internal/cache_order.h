@@ -147,6 +147,8 @@ inline void renumber(Ring_complex& rc, std::vector<Ring_complex::Index> new_of_o
   permute(rc.x, new_of_old);
   permute(rc.has_ring, new_of_old);
   permute(rc.on_surface, new_of_old);
+  if(!rc.rigidity.empty())
+    permute(rc.rigidity, new_of_old);
   for(Index& v : rc.slot_vertex)
     v = new_of_old[v];
   in_new_order(rc.surface_moving, new_of_old);

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+#include <CGAL/Surface_mesh_fairing/internal/read_rigidity.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -60,6 +62,7 @@ struct Face_graph_constraints
   VertexConstraintMap fixed;     // constrained vertices
   EdgeConstraintMap feature;     // feature edges
   bool fair_region_border;       // the region's border is a curve, not held
+  std::vector<double> rigidity;  // by vertex index, see read_rigidity()
 };
 
 /// The border halfedge that follows the border halfedge `h` around the hole a
@@ -166,7 +169,7 @@ Ring_complex extract_ring_complex(
       if(!CGAL::is_border(g, tm))
         (inside(g) ? some_in : some_out) = true;
     }
-    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) &&
+    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) && !is_rigid(constraints.rigidity, i) &&
                  (!some_out || constraints.fair_region_border);
     if(CGAL::is_border(vertex_of[i], tm))
       continue;
@@ -274,9 +277,12 @@ Ring_complex read_face_graph(const FaceRange& region, const TriangleMesh& tm, co
     throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
   if(!CGAL::is_triangle_mesh(tm))
     throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
-  const Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
-      vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false)};
-  return extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
+  Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
+      vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false),
+      read_rigidity(np, vertices(tm))};
+  Ring_complex rc = extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
+  rc.rigidity = std::move(constraints.rigidity);
+  return rc;
 }
 
 /// Writes the positions of the vertices the engine moved through the vertex

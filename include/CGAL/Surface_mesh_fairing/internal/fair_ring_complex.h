@@ -19,6 +19,7 @@
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace CGAL {
@@ -56,6 +57,8 @@ inline void check_settings(const Engine_settings& s)
     throw_precondition("0 <= minimal_move_decrease < 1", "the minimal decrease of the moves must lie in [0, 1)");
   if(s.schedule.curvature_iterations + s.schedule.irregularity_iterations == 0)
     throw_precondition("schedule not empty", "the schedule must run at least one iteration a cycle");
+  if(!(s.maximum_running_time >= 0.))
+    throw_precondition("maximum_running_time >= 0", "the maximum running time must be non-negative");
 }
 
 inline void check_positions(const Ring_complex& rc)
@@ -89,6 +92,9 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
   s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
   s.preserve_curve_area = choose_parameter(get_parameter(np, fairing_np::preserve_curve_area), true);
+  s.maximum_running_time = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time),
+                                            std::numeric_limits<double>::infinity());
+  s.measure_criteria = choose_parameter(get_parameter(np, fairing_np::measure_fairing_criteria), false);
   check_settings(s);
   return s;
 }

@@ -17,3 +17,5 @@ CGAL_SMF_add_named_parameter(fair_region_border_t, fair_region_border, fair_regi
 CGAL_SMF_add_named_parameter(preserve_curve_area_t, preserve_curve_area, preserve_curve_area)
 CGAL_SMF_add_named_parameter(minimal_move_decrease_t, minimal_move_decrease, minimal_move_decrease)
 CGAL_SMF_add_named_parameter(move_filter_t, move_filter, move_filter)
+CGAL_SMF_add_named_parameter(vertex_rigidity_map_t, vertex_rigidity_map, vertex_rigidity_map)
+CGAL_SMF_add_named_parameter(measure_fairing_criteria_t, measure_fairing_criteria, measure_fairing_criteria)
