@@ -16,7 +16,12 @@ itself (this is also the way to pass a visitor that is not copy
 constructible).
 
 `after_iteration()` is called on a non-`const` object after every iteration,
-including the last one, before the stopping test of step 10. The mesh itself
+including the last one, before the stopping test of step 10. It may return
+`bool`: `false` asks `fair_mesh()` to stop; the mesh then holds the iteration
+just completed, and `Fairing_statistics::stop_reason` is
+`Stop_reason::VISITOR_REQUEST`. A visitor whose `after_iteration()` returns
+`void` (as `Fairing_visitor_base`'s) never stops the run. This is how a long
+run is cancelled, for instance when the user asks to. The mesh itself
 is written only when `fair_mesh()` returns; the visitor reads the current
 positions with `Iteration_report::position()`. An exception thrown by the visitor leaves
 `fair_mesh()` with the mesh unchanged.
@@ -35,10 +40,11 @@ public:
   /// @{
 
   /*!
-  Called after each iteration with what it did; the return value, if any, is
-  ignored.
+  Called after each iteration with what it did. Returns `true` to go on,
+  `false` to stop after this iteration; the return type may also be `void`
+  (never stops).
   */
-  void after_iteration(const CGAL::Surface_mesh_fairing::Iteration_report& report);
+  bool after_iteration(const CGAL::Surface_mesh_fairing::Iteration_report& report);
 
   /// @}
 };

@@ -46,7 +46,9 @@ become more regular.
   neighbours: for the surface, a curve acts like a boundary.
 It stops after \f$ k_{max} \f$ iterations, or earlier (step 10) when the
 vertices move by less than \f$ \theta_{mov} \f$ on average over a cycle of
-the schedule, or when that average no longer decreases (`minimal_move_decrease`).
+the schedule, or when that average no longer decreases (`minimal_move_decrease`),
+or when the visitor asks to or the time limit is reached; the mesh then holds
+the last completed iteration.
 
 Only vertices of `faces` move; those also on a face out of `faces` (the
 region's border) stay in place unless `fair_region_border` is `true`.
@@ -165,6 +167,19 @@ mesh only to rounding (the order in which sums over a ring add up).
                    as key type and `bool` as value type}
     \cgalParamDefault{no vertex is constrained}
   \cgalParamNEnd
+  \cgalParamNBegin{vertex_rigidity_map}
+    \cgalParamDescription{the rigidity \f$ r \in [0, 1] \f$ of each vertex: the paper's conclusion (Sec. 6)
+      proposes "a vertex weighting scheme which makes individual vertices more or less rigid", for instance
+      controlled by image gradient; a scanner's per-vertex confidence or quality is such a weight. Every move
+      of a vertex, of both criteria (steps 4 and 8), on the surface and on curves, is scaled by
+      \f$ 1 - r \f$: a vertex of rigidity 0 moves as without the map, one of rigidity 1 never moves (as a
+      constrained vertex), one of 0.5 half as far. What acts after the moves of an iteration, the flip safety
+      and `preserve_curve_area`, acts on the scaled moves. A map of zeros gives the result without a map, bit
+      for bit. Beyond the paper, which does not define the scheme}
+    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                   as key type and a value type convertible to `double`}
+    \cgalParamDefault{every vertex has rigidity 0}
+  \cgalParamNEnd
   \cgalParamNBegin{edge_is_constrained_map}
     \cgalParamDescription{a property map telling which edges are features (sharp edges, creases). Feature edges
       form curves that Alg. 1 fairs as boundary loops are faired; the surface treats them as a boundary.
@@ -190,9 +205,25 @@ mesh only to rounding (the order in which sums over a ring add up).
     \cgalParamDefault{`Kostliva_irregularity_traits`}
   \cgalParamNEnd
   \cgalParamNBegin{visitor}
-    \cgalParamDescription{called after each iteration; pass `std::ref(v)` to keep its state}
+    \cgalParamDescription{called after each iteration; pass `std::ref(v)` to keep its state. If its
+      `after_iteration()` returns `false`, the fairing stops (`Stop_reason::VISITOR_REQUEST`)}
     \cgalParamType{a model of `FairingVisitor`}
     \cgalParamDefault{`Fairing_visitor_base`}
+  \cgalParamNEnd
+  \cgalParamNBegin{maximum_running_time}
+    \cgalParamDescription{a time limit in seconds, checked after each iteration: once the iterations have
+      taken this long, the fairing stops (`Stop_reason::MAXIMUM_RUNNING_TIME`). The mesh holds the last
+      completed iteration, so a limit of 0 runs one iteration}
+    \cgalParamType{double}
+    \cgalParamDefault{no limit}
+  \cgalParamNEnd
+  \cgalParamNBegin{measure_fairing_criteria}
+    \cgalParamDescription{if `true`, `Fairing_statistics::criteria_before` and `criteria_after` hold the
+      criteria of the input and of the output, equal to what `fairing_criteria()` measures on them, for the
+      cost of about one iteration: the first iteration estimates both criteria at the input, and one more
+      estimate follows the last}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`false`}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
@@ -201,7 +232,8 @@ mesh only to rounding (the order in which sums over a ring add up).
 \throws CGAL::Precondition_exception if the halfedge structure of `tm` is
   inconsistent (as `CGAL::is_valid_polygon_mesh()` checks, but isolated vertices are
   allowed), if `tm` is not a triangle mesh, has a non-finite coordinate, or a parameter is out of range (\f$ \lambda,
-  \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule).
+  \lambda_u \notin (0,1) \f$, negative \f$ \theta_{mov} \f$, empty schedule, a rigidity out of [0, 1] or NaN,
+  a negative running time).
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters
