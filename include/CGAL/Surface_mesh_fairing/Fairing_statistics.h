@@ -125,7 +125,8 @@ struct Fairing_statistics
   std::size_t number_of_moving_inner_vertices = 0;
   /// Curve vertices moved by Alg. 1: on boundary loops, feature curves and a faired region border.
   std::size_t number_of_moving_curve_vertices = 0;
-  /// Boundary loops (border cycles) of the input.
+  /// Boundary loops of the input: the holes a user sees, which at a vertex
+  /// where loops touch are traced through the faces around it.
   std::size_t number_of_boundary_loops = 0;
   /// Curves faired by Alg. 1, open and closed.
   std::size_t number_of_curves = 0;

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // A Ring_complex from any BGL face graph: read once, through the vertex
-// point map, with the fans and border cycles of the halfedge structure.
+// point map, with the fans of the halfedge structure and the holes traced
+// through them.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_EXTRACT_FROM_FACE_GRAPH_H
@@ -111,10 +112,11 @@ inline std::vector<std::vector<Ring_complex::Index> > split_into_holes(const std
 
 /// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
 /// `vertices(tm)` (kept in `vertex_of`), for fairing the faces of `region`.
-/// A vertex with a closed fan has its ring; the curves are the border cycles
-/// of the region's faces, the feature edges of the region and, if asked, the
-/// edges between the region and the rest; only vertices of the region's faces
-/// move, those of its border only if it is a curve.
+/// A vertex with a closed fan has its ring; the curves are the holes of the
+/// region's faces (next_around_hole(), split_into_holes()), the feature edges
+/// of the region and, if asked, the edges between the region and the rest;
+/// only vertices of the region's faces move, those of its border only if it
+/// is a curve.
 template <typename FaceRange, typename TriangleMesh, typename VertexPointMap, typename Constraints,
           typename GeomTraits>
 Ring_complex extract_ring_complex(
@@ -195,7 +197,7 @@ Ring_complex extract_ring_complex(
     sum += (rc.x[ends.first] - rc.x[ends.second]).norm();
     ++region_edges;
     if(CGAL::is_border(h, tm) || CGAL::is_border(o, tm))
-      continue;  // with its border cycle, below
+      continue;  // with its hole, below
     if((in_h != in_o && constraints.fair_region_border) || get(constraints.feature, e))
     {
       curve_edges.push_back(ends);

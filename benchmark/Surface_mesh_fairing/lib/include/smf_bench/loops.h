@@ -14,8 +14,9 @@
 //
 // Where two loops touch (a vertex with four border edges, 51 of them on the
 // range scan bun000) the split into loops is not given by the faces alone:
-// border_cycles() takes the one of a halfedge graph, which is the one
-// fair_mesh() fairs; boundary_loops() of a Flat_mesh picks one.
+// border_cycles() takes the one of a halfedge graph; boundary_loops() of a
+// Flat_mesh picks one. fair_mesh() fairs the holes traced through the faces
+// around such a vertex (quality/pinched_holes.cpp measures those).
 #ifndef SMF_BENCH_LOOPS_H
 #define SMF_BENCH_LOOPS_H
 
