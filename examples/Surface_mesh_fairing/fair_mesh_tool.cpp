@@ -13,6 +13,7 @@
 #include "cli/errors.h"
 #include "cli/fairing_log.h"
 #include "cli/file_checks.h"
+#include "cli/peak_memory.h"
 #include "cli/pending_file.h"
 #include "cli/report.h"
 #include "cli/summary.h"
@@ -147,7 +148,8 @@ int fair_mesh_tool(int argc, char* argv[])
   Mesh mesh;
   progress.note("reading " + o.input);
   const smf_cli::Stopwatch reading;
-  read_tool_mesh(o.input, mesh);
+  const Tool_input input = read_tool_mesh(o.input, o.no_repair, mesh);
+  r.repairs = input.repairs;
   r.time.read = reading.seconds();
   r.vertices = num_vertices(mesh);
   r.faces = num_faces(mesh);
@@ -159,8 +161,9 @@ int fair_mesh_tool(int argc, char* argv[])
   progress.note("writing " + o.output);
   const smf_cli::Stopwatch writing;
   smf_cli::Pending_file output(o.output);
-  write_tool_mesh(output, mesh);
+  r.attributes = write_tool_mesh(output, mesh, input);
   r.time.write = writing.seconds();
+  r.peak_memory = smf_cli::peak_memory_bytes();
   r.time.total = total.seconds();
   std::optional<smf_cli::Pending_file> report;
   if(!o.report.empty())

@@ -5,13 +5,83 @@
 #include "fair_mesh_tool_io.h"
 
 #include "cli/mesh_io.h"
+#include "cli/obj_file.h"
+#include "cli/off_file.h"
+#include "cli/ply_file.h"
 
-void read_tool_mesh(const std::string& path, Mesh& mesh)
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+namespace {
+
+/// The attribute-keeping reader of the format of `path`, or null to read with CGAL.
+std::shared_ptr<const smf_cli::Attribute_file> read_records(const std::string& path,
+                                                            std::vector<smf_cli::File_point>& points,
+                                                            smf_cli::File_polygons& polygons)
 {
-  smf_cli::read_triangle_mesh(path, mesh);
+  const std::string ext = smf_cli::extension_of(path);
+  if(ext == "ply")
+    return std::make_shared<smf_cli::Ply_file>(path, points, polygons);
+  if(ext == "obj")
+    return std::make_shared<smf_cli::Obj_file>(path, points, polygons);
+  if(ext == "off")
+    return smf_cli::Off_file::read(path, points, polygons);
+  return nullptr;
 }
 
-void write_tool_mesh(const smf_cli::Pending_file& file, const Mesh& mesh)
+smf_cli::Output_mesh output_of(Mesh& mesh, const Tool_input& input)
 {
+  smf_cli::Output_mesh m;
+  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
+  const auto face_input = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:input").first;
+  m.same_elements = !input.repairs.any();
+  m.points.assign(mesh.points().begin(), mesh.points().end());
+  if(input.file->has_normals())
+  {
+    auto normals = mesh.add_property_map<Mesh::Vertex_index, K::Vector_3>("v:fair_mesh_normal").first;
+    CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals);
+    m.normals.assign(normals.begin(), normals.end());
+    mesh.remove_property_map(normals);
+  }
+  if(m.same_elements)
+    return m;
+  for(Mesh::Vertex_index v : vertices(mesh))
+    m.vertex_source.push_back(vertex_input[v]);
+  for(Mesh::Face_index f : faces(mesh))
+  {
+    m.face_source.push_back(face_input[f]);
+    m.faces.emplace_back();
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, mesh), mesh))
+      m.faces.back().push_back(std::size_t(v));
+  }
+  return m;
+}
+
+} // namespace
+
+Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh)
+{
+  Tool_input input;
+  input.path = path;
+  std::vector<smf_cli::File_point> points;
+  smf_cli::File_polygons polygons;
+  input.file = read_records(path, points, polygons);
+  if(input.file == nullptr && !CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
+    throw smf_cli::File_error("cannot read " + path + ": it is not a valid ." + smf_cli::extension_of(path) + " file");
+  input.repairs = smf_cli::build_mesh(path, points, polygons, !no_repair, mesh);
+  return input;
+}
+
+smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input)
+{
+  if(input.file != nullptr && smf_cli::extension_of(file.path()) == smf_cli::extension_of(input.path))
+  {
+    input.file->write(file.temporary(), output_of(mesh, input));
+    return input.file->notes();
+  }
   smf_cli::write_mesh(file, mesh);
+  smf_cli::Attribute_notes notes;
+  if(input.file != nullptr)
+    notes.dropped.push_back("every attribute of the input: the output is a ." + smf_cli::extension_of(file.path()) +
+                            " file, written by CGAL");
+  return notes;
 }

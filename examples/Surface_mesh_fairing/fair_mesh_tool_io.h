@@ -1,27 +1,40 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The mesh type of fair-mesh and its reading and writing. CGAL's readers
-// and writers of every format take most of the tool's build time, so they
-// are compiled apart (fair_mesh_tool_io.cpp), beside the fairing.
+// The mesh type of fair-mesh and its reading and writing. CGAL's readers,
+// writers and repairs take most of the tool's build time, so they are
+// compiled apart (fair_mesh_tool_io.cpp), beside the fairing.
 
 #ifndef SMF_FAIR_MESH_TOOL_IO_H
 #define SMF_FAIR_MESH_TOOL_IO_H
 
+#include "cli/attribute_file.h"
+#include "cli/mesh_repair.h"
 #include "cli/pending_file.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <memory>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
-/// `smf_cli::read_triangle_mesh()` for `Mesh`.
-void read_tool_mesh(const std::string& path, Mesh& mesh);
+/// The input as read: its records, for writing it back, and its repairs.
+struct Tool_input
+{
+  std::string path;
+  /// Null for a format read by CGAL, which keeps no attribute.
+  std::shared_ptr<const smf_cli::Attribute_file> file;
+  smf_cli::Repair_counts repairs;
+};
 
-/// `smf_cli::write_mesh()` for `Mesh`.
-void write_tool_mesh(const smf_cli::Pending_file& file, const Mesh& mesh);
+/// Reads the mesh at `path`, repaired unless `no_repair` (see `smf_cli::build_mesh()`).
+Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh);
+
+/// Writes `mesh` with the attributes of `input` where the output is of the
+/// input's format; returns what was kept, recomputed and dropped.
+smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input);
 
 #endif // SMF_FAIR_MESH_TOOL_IO_H

@@ -13,6 +13,9 @@
 #include <CGAL/Surface_mesh_fairing/version.h>
 
 #include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace smf_cli {
 
@@ -97,6 +100,38 @@ inline void write_statistics(Json_writer& json, const SMF::Fairing_statistics& s
   json.end_object();
 }
 
+inline void write_repairs(Json_writer& json, const Repair_counts& c)
+{
+  json.key("repairs").begin_object();
+  json.member("input_vertices", c.input_vertices)
+      .member("input_faces", c.input_faces)
+      .member("triangulated_polygons", c.triangulated_polygons)
+      .member("duplicate_points", c.duplicate_points)
+      .member("removed_polygons", c.removed_polygons)
+      .member("isolated_points", c.isolated_points)
+      .member("non_manifold_edges", c.non_manifold_edges)
+      .member("non_manifold_vertices", c.non_manifold_vertices)
+      .member("duplicated_vertices", c.duplicated_vertices)
+      .member("reoriented_polygons", c.reoriented_polygons)
+      .member("faces_without_source", c.faces_without_source);
+  json.end_object();
+}
+
+inline void write_attributes(Json_writer& json, const Attribute_notes& n)
+{
+  json.key("attributes").begin_object();
+  const std::pair<const char*, const std::vector<std::string>*> lists[] = {
+      {"kept", &n.kept}, {"recomputed", &n.recomputed}, {"dropped", &n.dropped}};
+  for(const auto& list : lists)
+  {
+    json.key(list.first).begin_array();
+    for(const std::string& item : *list.second)
+      json.value(item);
+    json.end_array();
+  }
+  json.end_object();
+}
+
 inline void write_report(std::ostream& os, const Run_result& r)
 {
   const double edge = r.stats.mean_edge_length;
@@ -111,7 +146,10 @@ inline void write_report(std::ostream& os, const Run_result& r)
       .member("sharp_edges", r.sharp_edges)
       .member("mean_edge_length", edge);
   json.end_object();
-  json.key("output").begin_object().member("file", r.output).end_object();
+  write_repairs(json, r.repairs);
+  json.key("output").begin_object().member("file", r.output);
+  write_attributes(json, r.attributes);
+  json.end_object();
   write_parameters(json, r);
   json.member("stop_reason", stop_reason_name(r.stats.stop_reason));
   write_criteria(json, "criteria_at_start", r.before);
@@ -130,6 +168,8 @@ inline void write_report(std::ostream& os, const Run_result& r)
       .member("write", r.time.write)
       .member("total", r.time.total);
   json.end_object();
+  json.member("peak_memory_bytes", r.peak_memory)
+      .member("peak_memory_bytes_per_vertex", r.vertices > 0 ? double(r.peak_memory) / double(r.vertices) : 0.);
   write_statistics(json, r.stats);
   json.end_object();
 }

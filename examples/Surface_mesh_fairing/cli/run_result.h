@@ -6,6 +6,8 @@
 #ifndef SMF_CLI_RUN_RESULT_H
 #define SMF_CLI_RUN_RESULT_H
 
+#include "attribute_file.h"
+#include "repair_counts.h"
 #include "settings.h"
 
 #include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
@@ -60,6 +62,9 @@ struct Run_result
   std::size_t vertices = 0;
   std::size_t faces = 0;
   std::size_t sharp_edges = 0;  // the edges --sharp-angle found
+  Repair_counts repairs;
+  Attribute_notes attributes;
+  std::size_t peak_memory = 0;  // bytes, 0 if unknown
   Fairing_settings settings;
   SMF::Fairing_statistics stats;
   SMF::Fairing_criteria before;

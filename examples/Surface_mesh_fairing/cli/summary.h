@@ -12,6 +12,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace smf_cli {
 
@@ -55,6 +56,56 @@ inline std::string features_text(const Run_result& r)
   return os.str();
 }
 
+/// The list "a, b and c".
+inline std::string list_text(const std::vector<std::string>& items)
+{
+  std::string text;
+  for(std::size_t i = 0; i < items.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return text;
+}
+
+/// The line on the repairs of the input, if any.
+inline std::string repairs_text(const Run_result& r)
+{
+  const Repair_counts& c = r.repairs;
+  if(!c.any())
+    return "";
+  std::vector<std::string> done;
+  const auto add = [&](std::size_t n, const char* one, const char* many) {
+    if(n > 0)
+      done.push_back(std::to_string(n) + " " + (n == 1 ? one : many));
+  };
+  add(c.triangulated_polygons, "polygon of more than 3 sides triangulated",
+      "polygons of more than 3 sides triangulated");
+  add(c.duplicate_points, "duplicate point merged", "duplicate points merged");
+  add(c.removed_polygons, "degenerate or duplicate face removed", "degenerate or duplicate faces removed");
+  add(c.isolated_points, "vertex of no face removed", "vertices of no face removed");
+  add(c.non_manifold_edges, "non-manifold edge separated", "non-manifold edges separated");
+  add(c.non_manifold_vertices, "non-manifold vertex separated", "non-manifold vertices separated");
+  add(c.duplicated_vertices, "vertex duplicated to separate them", "vertices duplicated to separate them");
+  add(c.reoriented_polygons, "face reoriented", "faces reoriented");
+  add(c.faces_without_source, "new face without attributes of its own", "new faces without attributes of their own");
+  std::string text = "Repaired the input with CGAL (--no-repair refuses such input): " + list_text(done) + ".";
+  if(c.input_vertices != r.vertices || c.input_faces != r.faces)
+    text += " It had " + std::to_string(c.input_vertices) + " vertices and " + std::to_string(c.input_faces) +
+            " faces; the faired mesh has " + std::to_string(r.vertices) + " and " + std::to_string(r.faces) + ".";
+  return text + "\n";
+}
+
+/// The line on what the output keeps of the input's attributes.
+inline std::string attributes_text(const Attribute_notes& n)
+{
+  std::string text;
+  if(!n.kept.empty())
+    text += "kept " + list_text(n.kept);
+  if(!n.recomputed.empty())
+    text += (text.empty() ? "" : "; ") + std::string("recomputed for the faired surface ") + list_text(n.recomputed);
+  if(!n.dropped.empty())
+    text += (text.empty() ? "" : "; ") + std::string("dropped ") + list_text(n.dropped);
+  return text.empty() ? "" : "Attributes: " + text + ".\n";
+}
+
 inline void print_summary(std::ostream& os, const Run_result& r)
 {
   const SMF::Fairing_statistics& s = r.stats;
@@ -66,7 +117,7 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
      << p.irregularity_rate << ", schedule " << schedule_text(p.schedule) << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
-     << features_text(r)
+     << repairs_text(r) << features_text(r)
      << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "
      << count_text(p.threads, "thread") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "
@@ -82,7 +133,8 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << "Moves limited so as not to fold a face: " << s.number_of_shortened_moves << " shortened, "
      << s.number_of_reverted_moves << " undone.\n"
      << "Wrote " << r.output << " in " << duration_text(r.time.write) << "; " << duration_text(r.time.total)
-     << " in all.\n";
+     << " in all.\n"
+     << attributes_text(r.attributes);
 }
 
 } // namespace smf_cli

@@ -47,6 +47,7 @@ struct Tool_options
   std::string report;
   Requested_settings requested;
   std::size_t threads = available_threads();
+  bool no_repair = false;
   bool progress = false;
   bool quiet = false;
   bool help = false;
@@ -126,6 +127,9 @@ inline std::vector<Option> tool_options(Tool_options& o)
            throw Usage_error("--threads must be 1: this fair-mesh was built without TBB");
 #endif
        }},
+      {"--no-repair", "", "refuse an input that is not a triangle mesh (default: triangulate its polygons and "
+                          "repair it with CGAL's soup repair, and say so)",
+       [&](const std::string&) { o.no_repair = true; }},
       {"--report", "FILE.json", "also write everything measured, iteration by iteration, as JSON (default: none)",
        [&](const std::string& v) { o.report = v; }},
       {"--progress", "", "show the progress on stderr: a bar on a terminal, a line per 5 % otherwise",

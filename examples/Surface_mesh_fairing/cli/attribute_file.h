@@ -1,0 +1,76 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A mesh file read so that it can be written back with new vertex positions
+// and nothing else changed: the formats' readers (ply_file.h, obj_file.h,
+// off_file.h) keep every record as it came and parse only the coordinates
+// and the faces' vertex indices.
+
+#ifndef SMF_CLI_ATTRIBUTE_FILE_H
+#define SMF_CLI_ATTRIBUTE_FILE_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cstddef>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace smf_cli {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 File_point;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel::Vector_3 File_vector;
+
+/// No input record: a face a repair made up.
+constexpr std::size_t no_source = std::numeric_limits<std::size_t>::max();
+
+/// The polygons of a file, each the indices of its points in the file.
+typedef std::vector<std::vector<std::size_t> > File_polygons;
+
+/// The mesh to write, in the indices of the output: vertex `i` takes the
+/// record of the input vertex `vertex_source[i]` with the position
+/// `points[i]`, face `f` the record of the input face `face_source[f]`
+/// (or `no_source`) with the vertices `faces[f]`.
+struct Output_mesh
+{
+  /// The input's vertices and faces, in their order: records are copied unchanged.
+  bool same_elements = true;
+  std::vector<std::size_t> vertex_source;
+  std::vector<std::size_t> face_source;
+  File_polygons faces;  // empty when `same_elements`
+  std::vector<File_point> points;
+  std::vector<File_vector> normals;  // the faired surface's, when the file stores normals
+};
+
+/// What the output keeps of the input's attributes, for the summary.
+struct Attribute_notes
+{
+  std::vector<std::string> kept;
+  std::vector<std::string> recomputed;
+  std::vector<std::string> dropped;
+};
+
+/// Appends `x` with the digits that give back the same double (17), or float (9).
+inline void append_number(std::string& out, double x, int digits = 17)
+{
+  char text[32];
+  const int n = std::snprintf(text, sizeof(text), "%.*g", digits, x);
+  out.append(text, std::size_t(n));
+}
+
+/// A file read by one of the attribute-keeping readers.
+class Attribute_file
+{
+public:
+  virtual ~Attribute_file() = default;
+  /// Whether the file stores vertex normals, which the output recomputes.
+  virtual bool has_normals() const = 0;
+  virtual Attribute_notes notes() const = 0;
+  /// Writes the mesh with every record of the input; throws `File_error`.
+  virtual void write(const std::string& path, const Output_mesh& mesh) const = 0;
+};
+
+} // namespace smf_cli
+
+#endif // SMF_CLI_ATTRIBUTE_FILE_H
