@@ -6,7 +6,7 @@ set(SMF_SHARED_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH
 find_package(Python3 COMPONENTS Interpreter QUIET)
 
 add_subdirectory(lib)
-foreach(dir speed quality robustness)
+foreach(dir speed quality robustness tool)
   add_subdirectory(${dir})
 endforeach()
 add_subdirectory(figures)

@@ -16,7 +16,7 @@ namespace {
 /// The attribute-keeping reader of the format of `path`, or null to read with CGAL.
 std::shared_ptr<const smf_cli::Attribute_file> read_records(const std::string& path,
                                                             std::vector<smf_cli::File_point>& points,
-                                                            smf_cli::File_polygons& polygons)
+                                                            smf_cli::Polygon_list& polygons)
 {
   const std::string ext = smf_cli::extension_of(path);
   if(ext == "ply")
@@ -63,10 +63,16 @@ Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh)
   Tool_input input;
   input.path = path;
   std::vector<smf_cli::File_point> points;
-  smf_cli::File_polygons polygons;
+  smf_cli::Polygon_list polygons;
   input.file = read_records(path, points, polygons);
-  if(input.file == nullptr && !CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
-    throw smf_cli::File_error("cannot read " + path + ": it is not a valid ." + smf_cli::extension_of(path) + " file");
+  if(input.file == nullptr)
+  {
+    smf_cli::File_polygons soup;
+    if(!CGAL::IO::read_polygon_soup(path, points, soup, CGAL::parameters::verbose(false)))
+      throw smf_cli::File_error("cannot read " + path + ": it is not a valid ." + smf_cli::extension_of(path) +
+                                " file");
+    polygons = smf_cli::Polygon_list::of(soup);
+  }
   input.repairs = smf_cli::build_mesh(path, points, polygons, !no_repair, mesh);
   return input;
 }

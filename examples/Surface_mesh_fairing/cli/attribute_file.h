@@ -11,7 +11,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -25,8 +27,44 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel::Vector_3 File_vecto
 /// No input record: a face a repair made up.
 constexpr std::size_t no_source = std::numeric_limits<std::size_t>::max();
 
-/// The polygons of a file, each the indices of its points in the file.
+/// Polygons as the indices of their points, one vector each: CGAL's soup functions take them.
 typedef std::vector<std::vector<std::size_t> > File_polygons;
+
+/// The polygons of a file, each the indices of its points in the file, in
+/// two arrays: a vector per polygon would cost several times the memory.
+class Polygon_list
+{
+public:
+  std::size_t size() const { return starts_.size() - 1; }
+  /// Appends a polygon of `n` corners and returns them, to be set before the next call.
+  std::uint32_t* add(std::size_t n)
+  {
+    corners_.resize(corners_.size() + n);
+    starts_.push_back(corners_.size());
+    return corners_.data() + corners_.size() - n;
+  }
+  const std::uint32_t* begin(std::size_t f) const { return corners_.data() + starts_[f]; }
+  const std::uint32_t* end(std::size_t f) const { return corners_.data() + starts_[f + 1]; }
+
+  File_polygons to_vectors() const
+  {
+    File_polygons p(size());
+    for(std::size_t f = 0; f < size(); ++f)
+      p[f].assign(begin(f), end(f));
+    return p;
+  }
+  static Polygon_list of(const File_polygons& p)
+  {
+    Polygon_list list;
+    for(const std::vector<std::size_t>& polygon : p)
+      std::copy(polygon.begin(), polygon.end(), list.add(polygon.size()));
+    return list;
+  }
+
+private:
+  std::vector<std::uint32_t> corners_;
+  std::vector<std::size_t> starts_ = std::vector<std::size_t>(1, 0);
+};
 
 /// The mesh to write, in the indices of the output: vertex `i` takes the
 /// record of the input vertex `vertex_source[i]` with the position

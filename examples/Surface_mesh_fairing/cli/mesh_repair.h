@@ -141,7 +141,7 @@ struct Face_source_copier : PMP::Triangulate_faces::Default_visitor<Mesh>
 };
 
 /// The refusal of an input that is not a triangle mesh.
-inline File_error not_a_mesh(const std::string& path, const File_polygons& polygons)
+inline File_error not_a_mesh(const std::string& path, const Polygon_list& polygons)
 {
   return File_error("cannot read " + path + " as a surface: its " + std::to_string(polygons.size()) +
                     " faces do not form a manifold, consistently oriented mesh");
@@ -165,7 +165,7 @@ void triangulate(const std::string& path, Mesh& mesh, bool repair, Face_map face
 /// Builds `mesh` face by face as CGAL's readers do, which keeps the vertices
 /// where boundaries touch; false if a face does not fit.
 template <typename Mesh>
-bool add_faces(const std::vector<File_point>& points, const File_polygons& polygons, Mesh& mesh)
+bool add_faces(const std::vector<File_point>& points, const Polygon_list& polygons, Mesh& mesh)
 {
   typedef typename Mesh::Vertex_index Vertex;
   mesh.reserve(typename Mesh::size_type(points.size()), typename Mesh::size_type(3 * polygons.size() / 2),
@@ -173,11 +173,11 @@ bool add_faces(const std::vector<File_point>& points, const File_polygons& polyg
   for(const File_point& p : points)
     mesh.add_vertex(p);
   std::vector<Vertex> face;
-  for(const std::vector<std::size_t>& polygon : polygons)
+  for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     face.clear();
-    for(std::size_t v : polygon)
-      face.push_back(Vertex(typename Mesh::size_type(v)));
+    for(const std::uint32_t* v = polygons.begin(f); v != polygons.end(f); ++v)
+      face.push_back(Vertex(typename Mesh::size_type(*v)));
     if(face.size() < 3 || mesh.add_face(face) == Mesh::null_face())
     {
       mesh.clear();
@@ -190,7 +190,7 @@ bool add_faces(const std::vector<File_point>& points, const File_polygons& polyg
 /// Builds `mesh` from the soup, repairing it unless `no_repair`, and adds to
 /// it the maps `v:input` and `f:input` of each element's input record.
 template <typename Mesh>
-Repair_counts build_mesh(const std::string& path, std::vector<File_point>& points, File_polygons& polygons,
+Repair_counts build_mesh(const std::string& path, std::vector<File_point>& points, Polygon_list& polygons,
                          bool repair, Mesh& mesh)
 {
   Repair_counts c;
@@ -201,12 +201,13 @@ Repair_counts build_mesh(const std::string& path, std::vector<File_point>& point
   {
     if(!repair)
       throw not_a_mesh(path, polygons);
-    repair_soup(points, polygons, c, vertex_source, face_source);
-    if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    File_polygons soup = polygons.to_vectors();
+    repair_soup(points, soup, c, vertex_source, face_source);
+    if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
       throw not_a_mesh(path, polygons);
-    PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+    PMP::polygon_soup_to_polygon_mesh(points, soup, mesh);
   }
-  File_polygons().swap(polygons);
+  polygons = Polygon_list();
   auto vertex_input = mesh.template add_property_map<typename Mesh::Vertex_index, std::size_t>("v:input").first;
   auto face_input = mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:input").first;
   for(auto v : vertices(mesh))

@@ -24,7 +24,7 @@ namespace smf_cli {
 class Obj_file : public Attribute_file
 {
 public:
-  Obj_file(const std::string& path, std::vector<File_point>& points, File_polygons& polygons)
+  Obj_file(const std::string& path, std::vector<File_point>& points, Polygon_list& polygons)
     : path_(path), text_(path)
   {
     const auto& lines = text_.lines();
@@ -42,9 +42,13 @@ public:
       else if(k == "g" || k == "o" || k == "usemtl" || k == "mtllib")
         kept_.push_back(k);
     }
-    polygons.resize(faces_.size());
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-      parse_face(faces_[f], points.size(), polygons[f]);
+    std::vector<std::size_t> polygon;
+    for(std::size_t l : faces_)
+    {
+      polygon.clear();
+      parse_face(l, points.size(), polygon);
+      std::copy(polygon.begin(), polygon.end(), polygons.add(polygon.size()));
+    }
     std::sort(kept_.begin(), kept_.end());
     kept_.erase(std::unique(kept_.begin(), kept_.end()), kept_.end());
   }

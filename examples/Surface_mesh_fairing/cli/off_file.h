@@ -12,6 +12,7 @@
 #include "attribute_file.h"
 #include "text_lines.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <fstream>
 #include <memory>
@@ -26,7 +27,7 @@ class Off_file : public Attribute_file
 public:
   /// Reads `path`, or returns null for a variant it does not know (binary, other dimensions).
   static std::unique_ptr<Off_file> read(const std::string& path, std::vector<File_point>& points,
-                                        File_polygons& polygons)
+                                        Polygon_list& polygons)
   {
     std::unique_ptr<Off_file> f(new Off_file(path));
     return f->parse(points, polygons) ? std::move(f) : nullptr;
@@ -126,7 +127,7 @@ private:
     return true;
   }
 
-  bool parse(std::vector<File_point>& points, File_polygons& polygons)
+  bool parse(std::vector<File_point>& points, Polygon_list& polygons)
   {
     std::size_t nv = 0, nf = 0;
     if(!parse_header(nv, nf))
@@ -147,9 +148,12 @@ private:
         throw bad("it is not a valid .off file");
       vertex_values_ = vertex_values_ || text_.skip_blanks(line, end) != line.end;
     }
-    polygons.resize(nf);
-    for(std::vector<std::size_t>& polygon : polygons)
+    std::vector<std::size_t> polygon;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
       parse_face(l = next_line(l + 1), nv, polygon);
+      std::copy(polygon.begin(), polygon.end(), polygons.add(polygon.size()));
+    }
     if(vertex_lines_.empty())
       vertex_lines_.push_back(counts_line_ + 1);
     if(face_lines_.empty())

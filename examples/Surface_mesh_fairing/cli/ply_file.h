@@ -17,6 +17,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+
+#include <boost/range/iterator_range.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,11 +29,16 @@ class Ply_file : public Attribute_file
 {
 public:
   /// Reads `path`, putting its vertices and faces in `points` and `polygons`.
-  Ply_file(const std::string& path, std::vector<File_point>& points, File_polygons& polygons) : path_(path)
+  Ply_file(const std::string& path, std::vector<File_point>& points, Polygon_list& polygons) : path_(path)
   {
     std::ifstream is(path, std::ios::binary);
     header_ = read_ply_header(is, path);
-    body_.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+    const std::streampos start = is.tellg();
+    is.seekg(0, std::ios::end);
+    body_.resize(std::size_t(is.tellg() - start));
+    is.seekg(start);
+    if(!is.read(&body_[0], std::streamsize(body_.size())))
+      throw bad("cannot read its data");
     vertex_ = element_index("vertex");
     face_ = element_index("face");
     if(vertex_ == none || face_ == none)
@@ -245,29 +252,28 @@ private:
     }
   }
 
-  void read_faces(std::size_t vertices, File_polygons& polygons) const
+  void read_faces(std::size_t vertices, Polygon_list& polygons) const
   {
     const Ply_element& f = face_element();
     const Ply_property& list = f.properties[indices_];
     const Ply_binary b(header_.encoding);
-    polygons.resize(f.count);
     std::vector<Span> spans(f.properties.size());
     std::size_t at = sections_[face_];
-    for(std::vector<std::size_t>& polygon : polygons)
+    for(std::size_t face = 0; face < f.count; ++face)
     {
       at = skip_record(f, at, spans.data());
       const char* p = &body_[spans[indices_].begin];
       char* next = nullptr;
       const std::size_t n = ascii() ? std::strtoull(p, &next, 10) : std::size_t(b.get(p, list.count_type));
-      polygon.resize(n);
+      std::uint32_t* polygon = polygons.add(n);
       p = ascii() ? next : p + size_of(list.count_type);
-      for(std::size_t& i : polygon)
+      for(std::uint32_t& i : boost::make_iterator_range(polygon, polygon + n))
       {
         const double x = ascii() ? std::strtod(p, &next) : b.get(p, list.type);
         p = ascii() ? next : p + size_of(list.type);
         if(!(x >= 0. && x < double(vertices)))
           throw bad("a face refers to vertex " + std::to_string((long long)x) + " of " + std::to_string(vertices));
-        i = std::size_t(x);
+        i = std::uint32_t(x);
       }
     }
   }
