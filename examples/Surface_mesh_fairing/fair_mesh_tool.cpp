@@ -141,6 +141,7 @@ int fair_mesh_tool(int argc, char* argv[])
   if(!o.report.empty())
     smf_cli::check_writable(o.report);
 
+  const smf_cli::Interrupt_handler interrupts;
   smf_cli::Progress progress(o.progress);
   smf_cli::Run_result r;
   r.input = o.input;
@@ -153,8 +154,10 @@ int fair_mesh_tool(int argc, char* argv[])
   r.time.read = reading.seconds();
   r.vertices = num_vertices(mesh);
   r.faces = num_faces(mesh);
+  smf_cli::stop_if_interrupted("while reading " + o.input);
 
   SMF::presets::with_preset(o.requested.preset, [&](const auto& preset) { fair(mesh, preset, o, progress, r); });
+  smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));
 
   // Both files are written under temporary names and renamed only once
   // both are complete: a failure leaves neither.
@@ -173,6 +176,7 @@ int fair_mesh_tool(int argc, char* argv[])
     smf_cli::write_report(json, r);
     smf_cli::write_text(*report, json.str());
   }
+  smf_cli::stop_if_interrupted("while writing " + o.output);
   output.commit();
   if(report)
     report->commit();

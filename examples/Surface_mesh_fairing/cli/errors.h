@@ -7,6 +7,8 @@
 #ifndef SMF_CLI_ERRORS_H
 #define SMF_CLI_ERRORS_H
 
+#include "interrupt.h"
+
 #include <CGAL/exceptions.h>
 
 #include <exception>
@@ -22,13 +24,15 @@ enum Exit_code
 {
   EXIT_DONE = 0,      ///< the mesh was faired and written
   EXIT_FILE_ERROR = 1, ///< an input or output problem, nothing was written
-  EXIT_USAGE = 2      ///< a bad command line, nothing was read
+  EXIT_USAGE = 2,     ///< a bad command line, nothing was read
+  EXIT_INTERRUPTED = 130 ///< stopped by SIGINT (Ctrl-C), nothing was written
 };
 
 /// The exit codes, for --help.
 inline const char* exit_codes_help()
 {
-  return "Exit codes: 0 done, 1 input or output error (nothing written), 2 bad command line.\n";
+  return "Exit codes: 0 done, 1 input or output error (nothing written), 2 bad command line, 130 interrupted\n"
+         "(Ctrl-C: the fairing stops after its current iteration and nothing is written).\n";
 }
 
 /// A bad command line (exit code 2).
@@ -56,6 +60,11 @@ int run_program(const std::string& program, Body&& body)
   {
     std::cerr << program << ": " << e.what() << " (see " << program << " --help)" << std::endl;
     return EXIT_USAGE;
+  }
+  catch(const Interrupted& e)
+  {
+    std::cerr << program << ": " << e.what() << std::endl;
+    return EXIT_INTERRUPTED;
   }
   catch(const File_error& e)
   {

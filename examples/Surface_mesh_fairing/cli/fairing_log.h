@@ -6,11 +6,13 @@
 #ifndef SMF_CLI_FAIRING_LOG_H
 #define SMF_CLI_FAIRING_LOG_H
 
+#include "interrupt.h"
 #include "progress.h"
 #include "run_result.h"
 
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 
+#include <csignal>
 #include <cstddef>
 #include <vector>
 
@@ -26,7 +28,8 @@ public:
     progress_.update(0, max_iterations_, 0.);
   }
 
-  void after_iteration(const SMF::Iteration_report& r)
+  /// False, to stop the run, once SIGINT came.
+  bool after_iteration(const SMF::Iteration_report& r)
   {
     Iteration_record record;
     record.report = r;  // for the averages: position() is only valid during this call
@@ -35,6 +38,9 @@ public:
     last_ = now;
     records_.push_back(record);
     progress_.update(r.iteration, max_iterations_, now);
+    if(r.iteration == raise_after_)
+      std::raise(SIGINT);
+    return !interrupt_requested;
   }
 
   const std::vector<Iteration_record>& records() const { return records_; }
@@ -45,6 +51,7 @@ private:
   Stopwatch clock_;
   double last_ = 0.;
   std::vector<Iteration_record> records_;
+  std::size_t raise_after_ = test_interrupt_iteration();
 };
 
 } // namespace smf_cli

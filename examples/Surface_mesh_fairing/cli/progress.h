@@ -15,16 +15,30 @@
 #include <iostream>
 #include <string>
 
+#if defined(_WIN32)
+#include <io.h>
+#else
 #include <unistd.h>
+#endif
 
 namespace smf_cli {
+
+/// Whether stderr is a terminal.
+inline bool stderr_is_terminal()
+{
+#if defined(_WIN32)
+  return _isatty(_fileno(stderr)) != 0;
+#else
+  return isatty(fileno(stderr)) != 0;
+#endif
+}
 
 /// What fair-mesh reports on stderr while it works.
 class Progress
 {
 public:
   /// Silent unless `enabled`.
-  explicit Progress(bool enabled) : enabled_(enabled), terminal_(enabled && isatty(fileno(stderr))) {}
+  explicit Progress(bool enabled) : enabled_(enabled), terminal_(enabled && stderr_is_terminal()) {}
 
   /// A step that takes a while without iterations, such as reading.
   void note(const std::string& what)
