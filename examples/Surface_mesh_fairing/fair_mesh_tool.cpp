@@ -81,8 +81,19 @@ smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const M
 }
 
 /// Fairs `mesh` with the preset `preset` and the options, filling `r`.
+/// Runs fair_mesh() with `np`, and the rigidity map if there is one.
+template <typename NamedParameters>
+SMF::Fairing_statistics fair_with(Mesh& mesh, const NamedParameters& np,
+                                  const std::optional<Mesh::Property_map<Mesh::Vertex_index, double> >& rigidity)
+{
+  if(rigidity)
+    return SMF::fair_mesh<CGAL::Parallel_if_available_tag>(mesh, np.vertex_rigidity_map(*rigidity));
+  return SMF::fair_mesh<CGAL::Parallel_if_available_tag>(mesh, np);
+}
+
 template <typename Preset>
-void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_cli::Progress& progress,
+void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
+          const std::optional<Mesh::Property_map<Mesh::Vertex_index, double> >& rigidity, smf_cli::Progress& progress,
           smf_cli::Run_result& r)
 {
   r.settings = smf_cli::settings_of(preset, o.requested, o.threads);
@@ -94,26 +105,26 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
 #endif
     const auto sharp = feature_edges(mesh, r.settings, r.sharp_edges);
-    const auto measure = preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp);
-    smf_cli::Stopwatch measuring;
-    r.before = SMF::fairing_criteria(mesh, measure);
-    r.time.measure = measuring.seconds();
-
     smf_cli::Stopwatch fairing;
     smf_cli::Fairing_log log(progress, r.settings.iterations);
-    r.stats = SMF::fair_mesh<CGAL::Parallel_if_available_tag>(
-        mesh, smf_cli::parameters_of(preset, r.settings)
-                  .vertex_is_constrained_map(fixed)
-                  .edge_is_constrained_map(sharp)
-                  .visitor(std::ref(log)));
+    r.stats = fair_with(mesh,
+                        smf_cli::parameters_of(preset, r.settings)
+                            .vertex_is_constrained_map(fixed)
+                            .edge_is_constrained_map(sharp)
+                            .measure_fairing_criteria(true)
+                            .visitor(std::ref(log)),
+                        rigidity);
     r.time.fair = fairing.seconds();
     progress.finish(r.stats.number_of_iterations, r.time.fair);
     r.iterations = log.records();
+    r.before = r.stats.criteria_before;
+    r.after = r.stats.criteria_after;
+    if(r.stats.number_of_iterations == 0)  // the statistics measure the input at the first iteration
+      r.before = r.after = SMF::fairing_criteria(mesh, preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp));
 
-    measuring = smf_cli::Stopwatch();
-    r.after = SMF::fairing_criteria(mesh, measure);
+    const smf_cli::Stopwatch measuring;
     r.moved = displacement(input, mesh);
-    r.time.measure += measuring.seconds();
+    r.time.measure = measuring.seconds();
   }
   catch(const CGAL::Precondition_exception& e)
   {
@@ -156,7 +167,13 @@ int fair_mesh_tool(int argc, char* argv[])
   r.faces = num_faces(mesh);
   smf_cli::stop_if_interrupted("while reading " + o.input);
 
-  SMF::presets::with_preset(o.requested.preset, [&](const auto& preset) { fair(mesh, preset, o, progress, r); });
+  std::optional<Mesh::Property_map<Mesh::Vertex_index, double> > rigidity;
+  r.rigidity.property = o.rigidity;
+  r.rigidity.invert = o.rigidity_invert;
+  if(!o.rigidity.empty())
+    rigidity = read_rigidity(input, mesh, r.rigidity);
+  SMF::presets::with_preset(o.requested.preset,
+                            [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
   smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));
 
   // Both files are written under temporary names and renamed only once

@@ -77,6 +77,21 @@ Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh)
   return input;
 }
 
+Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& input, Mesh& mesh,
+                                                             smf_cli::Rigidity_source& s)
+{
+  CGAL_assertion(input.file != nullptr);  // the options ask for a .ply input
+  const std::vector<double> r = smf_cli::rigidities(*input.file, input.path, s);
+  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
+  auto rigidity = mesh.add_property_map<Mesh::Vertex_index, double>("v:fair_mesh_rigidity", 0.).first;
+  for(Mesh::Vertex_index v : vertices(mesh))
+  {
+    rigidity[v] = r[vertex_input[v]];
+    s.rigid_vertices += rigidity[v] == 1.;
+  }
+  return rigidity;
+}
+
 smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input)
 {
   if(input.file != nullptr && smf_cli::extension_of(file.path()) == smf_cli::extension_of(input.path))

@@ -11,6 +11,7 @@
 #include "cli/attribute_file.h"
 #include "cli/mesh_repair.h"
 #include "cli/pending_file.h"
+#include "cli/rigidity.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -32,6 +33,10 @@ struct Tool_input
 
 /// Reads the mesh at `path`, repaired unless `no_repair` (see `smf_cli::build_mesh()`).
 Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh);
+
+/// The map `v:fair_mesh_rigidity` of --rigidity, from the property `s.property` of the input; sets `s`.
+Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& input, Mesh& mesh,
+                                                             smf_cli::Rigidity_source& s);
 
 /// Writes `mesh` with the attributes of `input` where the output is of the
 /// input's format; returns what was kept, recomputed and dropped.

@@ -105,6 +105,15 @@ public:
   /// Whether the file stores vertex normals, which the output recomputes.
   virtual bool has_normals() const = 0;
   virtual Attribute_notes notes() const = 0;
+  /// The values of the scalar vertex property `name`, by input vertex; false if there is none.
+  virtual bool vertex_values(const std::string& name, std::vector<double>& values) const
+  {
+    (void)name;
+    (void)values;
+    return false;
+  }
+  /// The names of the vertex properties, for messages.
+  virtual std::string vertex_property_names() const { return ""; }
   /// Writes the mesh with every record of the input; throws `File_error`.
   virtual void write(const std::string& path, const Output_mesh& mesh) const = 0;
 };

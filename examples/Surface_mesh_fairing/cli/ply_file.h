@@ -74,6 +74,33 @@ public:
     return n;
   }
 
+  bool vertex_values(const std::string& name, std::vector<double>& values) const override
+  {
+    const Ply_element& v = vertex_element();
+    const std::size_t p = v.find(name);
+    if(p == v.properties.size() || v.properties[p].is_list)
+      return false;
+    values.clear();
+    values.reserve(v.count);
+    std::vector<Span> spans(v.properties.size());
+    std::size_t at = sections_[vertex_];
+    for(std::size_t i = 0; i < v.count; ++i)
+    {
+      const std::size_t begin = fixed_vertex_size_ ? at + offsets_[p] : (skip_record(v, at, spans.data()), spans[p].begin);
+      at = fixed_vertex_size_ ? at + stride_ : skip_record(v, at);
+      values.push_back(value(v.properties[p], begin));
+    }
+    return true;
+  }
+
+  std::string vertex_property_names() const override
+  {
+    std::string names;
+    for(const Ply_property& p : vertex_element().properties)
+      names += (names.empty() ? "" : ", ") + p.name;
+    return names;
+  }
+
   void write(const std::string& path, const Output_mesh& m) const override
   {
     std::ofstream os(path, std::ios::binary);
@@ -289,6 +316,12 @@ private:
       out += line + header_.line_end;
   }
 
+  /// Whether `a` and `b` are the same value of type `t`.
+  static bool same_value(Ply_type t, double a, double b)
+  {
+    return t == Ply_type::FLOAT32 ? float(a) == float(b) : a == b;
+  }
+
   /// Appends `x` encoded as a `t`.
   void append_value(std::string& out, Ply_type t, double x) const
   {
@@ -333,8 +366,12 @@ private:
     std::size_t copied = at;
     for(std::size_t k = 0; k < n; ++k)
     {
+      const Ply_property& p = v.properties[which[k]];
       out.append(body_, copied, spans[which[k]].begin - copied);
-      append_value(out, v.properties[which[k]].type, values[k]);
+      if(same_value(p.type, value(p, spans[which[k]].begin), values[k]))  // an unmoved vertex keeps its text
+        out.append(body_, spans[which[k]].begin, spans[which[k]].end - spans[which[k]].begin);
+      else
+        append_value(out, p.type, values[k]);
       copied = spans[which[k]].end;
     }
     out.append(body_, copied, end - copied);

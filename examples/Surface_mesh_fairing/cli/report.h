@@ -26,9 +26,11 @@ inline const char* criterion_name(SMF::Fairing_criterion c)
 
 inline const char* stop_reason_name(SMF::Stop_reason r)
 {
-  return r == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE ? "minimal_average_move"
-         : r == SMF::Stop_reason::CONVERGED        ? "converged"
-                                                   : "maximum_number_of_iterations";
+  return r == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE   ? "minimal_average_move"
+         : r == SMF::Stop_reason::CONVERGED            ? "converged"
+         : r == SMF::Stop_reason::VISITOR_REQUEST      ? "visitor_request"
+         : r == SMF::Stop_reason::MAXIMUM_RUNNING_TIME ? "maximum_running_time"
+                                                       : "maximum_number_of_iterations";
 }
 
 inline void write_criteria(Json_writer& json, const std::string& key, const SMF::Fairing_criteria& c)
@@ -58,6 +60,16 @@ inline void write_parameters(Json_writer& json, const Run_result& r)
       .member("sharp_angle", s.sharp_angle)
       .member("sharp_prefair", s.sharp_prefair)
       .member("threads", s.threads);
+  if(!r.rigidity.property.empty())
+  {
+    json.key("rigidity").begin_object();
+    json.member("property", r.rigidity.property)
+        .member("invert", r.rigidity.invert)
+        .member("min", r.rigidity.min)
+        .member("max", r.rigidity.max)
+        .member("rigid_vertices", r.rigidity.rigid_vertices);
+    json.end_object();
+  }
   json.end_object();
 }
 

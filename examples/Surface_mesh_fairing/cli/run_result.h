@@ -8,6 +8,7 @@
 
 #include "attribute_file.h"
 #include "repair_counts.h"
+#include "rigidity.h"
 #include "settings.h"
 
 #include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
@@ -41,7 +42,7 @@ struct Iteration_record
 struct Timings
 {
   double read = 0.;
-  /// The two measures of H_avg and U_avg and of the displacement.
+  /// The displacement (H_avg and U_avg come with the fairing).
   double measure = 0.;
   double fair = 0.;
   double write = 0.;
@@ -63,6 +64,7 @@ struct Run_result
   std::size_t faces = 0;
   std::size_t sharp_edges = 0;  // the edges --sharp-angle found
   Repair_counts repairs;
+  Rigidity_source rigidity;
   Attribute_notes attributes;
   std::size_t peak_memory = 0;  // bytes, 0 if unknown
   Fairing_settings settings;

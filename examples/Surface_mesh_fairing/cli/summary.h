@@ -93,6 +93,16 @@ inline std::string repairs_text(const Run_result& r)
   return text + "\n";
 }
 
+/// The line on --rigidity, if asked for.
+inline std::string rigidity_text(const Rigidity_source& s)
+{
+  if(s.property.empty())
+    return "";
+  return "Rigidity: vertex property " + s.property + " from " + short_number(s.invert ? s.max : s.min) +
+         " (moves freely) to " + short_number(s.invert ? s.min : s.max) + " (stays in place); " +
+         std::to_string(s.rigid_vertices) + " vertices stay in place.\n";
+}
+
 /// The line on what the output keeps of the input's attributes.
 inline std::string attributes_text(const Attribute_notes& n)
 {
@@ -117,7 +127,7 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
      << p.irregularity_rate << ", schedule " << schedule_text(p.schedule) << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
-     << repairs_text(r) << features_text(r)
+     << repairs_text(r) << features_text(r) << rigidity_text(r.rigidity)
      << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "
      << count_text(p.threads, "thread") << " and stopped because " << stop_text(r) << ".\n"
      << "Vertices free to move: " << s.number_of_moving_inner_vertices << " inside the surface, "

@@ -48,6 +48,8 @@ struct Tool_options
   Requested_settings requested;
   std::size_t threads = available_threads();
   bool no_repair = false;
+  std::string rigidity;  // a PLY vertex property, empty for none
+  bool rigidity_invert = false;
   bool progress = false;
   bool quiet = false;
   bool help = false;
@@ -130,6 +132,17 @@ inline std::vector<Option> tool_options(Tool_options& o)
       {"--no-repair", "", "refuse an input that is not a triangle mesh (default: triangulate its polygons and "
                           "repair it with CGAL's soup repair, and say so)",
        [&](const std::string&) { o.no_repair = true; }},
+      {"--rigidity", "PROPERTY[:invert]", "how rigid each vertex is, from a vertex property of a PLY input "
+                                          "(confidence, quality, ...) rescaled from its [min, max] to [0, 1]: "
+                                          "vertices at the maximum stay in place, at the minimum move freely, "
+                                          "between them move less; :invert makes the minimum rigid (default: none)",
+       [&](const std::string& v) {
+         const std::size_t colon = v.find(':');
+         o.rigidity = v.substr(0, colon);
+         o.rigidity_invert = colon != std::string::npos;
+         if(o.rigidity.empty() || (colon != std::string::npos && v.substr(colon + 1) != "invert"))
+           throw Usage_error("--rigidity takes PROPERTY or PROPERTY:invert, not '" + v + "'");
+       }},
       {"--report", "FILE.json", "also write everything measured, iteration by iteration, as JSON (default: none)",
        [&](const std::string& v) { o.report = v; }},
       {"--progress", "", "show the progress on stderr: a bar on a terminal, a line per 5 % otherwise",
@@ -159,6 +172,8 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
     throw Usage_error("--report " + o.report + " is the OUTPUT too");
   if(o.requested.sharp_prefair && !o.requested.sharp_angle)
     throw Usage_error("--sharp-prefair needs --sharp-angle");
+  if(!o.rigidity.empty() && extension_of(o.input) != "ply")
+    throw Usage_error("--rigidity needs a .ply INPUT, whose vertex property it reads");
   return o;
 }
 

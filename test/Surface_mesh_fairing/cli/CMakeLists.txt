@@ -28,9 +28,9 @@ endforeach()
 set_tests_properties(cli_fair_mesh_help cli_fair_mesh_errors cli_fair_mesh_run cli_fair_mesh_example_arguments
                      cli_fair_polyhedron_example_arguments PROPERTIES LABELS "cli")
 
-# Scanner-like files (make_scan_files): attributes kept, messy input repaired, Ctrl-C.
+# Scanner-like files (make_scan_files): attributes kept, messy input repaired, Ctrl-C, --rigidity.
 add_executable(make_scan_files make_scan_files.cpp)
-foreach(script attributes repair interrupt)
+foreach(script attributes repair interrupt rigidity)
   add_test(NAME cli_fair_mesh_${script}
            COMMAND ${CMAKE_COMMAND} ${cli_common} -DMAKE_SCAN_FILES=$<TARGET_FILE:make_scan_files>
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${script} -P ${cli_dir}/fair_mesh_${script}.cmake)

@@ -9,7 +9,7 @@ file(MAKE_DIRECTORY ${WORK_DIR})
 execute_process(COMMAND ${MAKE_SCAN_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
 smf_expect_equal("make_scan_files" "${rc}" 0)
 set(ENV{SMF_FAIR_MESH_RAISE_SIGINT_AFTER} 3)
-smf_expect_failure(${FAIR_MESH} fair-mesh 130 "interrupted after [0-9]+ iterations?; nothing was written"
+smf_expect_failure(${FAIR_MESH} fair-mesh 130 "interrupted after 3 iterations; nothing was written"
                    --report run.json scan_le.ply out.ply)
 # An existing output stays as it was.
 set(ENV{SMF_FAIR_MESH_RAISE_SIGINT_AFTER} 1)
