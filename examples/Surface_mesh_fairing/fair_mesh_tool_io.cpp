@@ -11,6 +11,8 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
+#include <optional>
+
 namespace {
 
 /// The attribute-keeping reader of the format of `path`, or null to read with CGAL.
@@ -31,8 +33,6 @@ std::shared_ptr<const smf_cli::Attribute_file> read_records(const std::string& p
 smf_cli::Output_mesh output_of(Mesh& mesh, const Tool_input& input)
 {
   smf_cli::Output_mesh m;
-  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
-  const auto face_input = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:input").first;
   m.same_elements = !input.repairs.any();
   m.points.assign(mesh.points().begin(), mesh.points().end());
   if(input.file->has_normals())
@@ -44,6 +44,8 @@ smf_cli::Output_mesh output_of(Mesh& mesh, const Tool_input& input)
   }
   if(m.same_elements)
     return m;
+  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
+  const auto face_input = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:input").first;
   for(Mesh::Vertex_index v : vertices(mesh))
     m.vertex_source.push_back(vertex_input[v]);
   for(Mesh::Face_index f : faces(mesh))
@@ -82,11 +84,13 @@ Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& i
 {
   CGAL_assertion(input.file != nullptr);  // the options ask for a .ply input
   const std::vector<double> r = smf_cli::rigidities(*input.file, input.path, s);
-  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
   auto rigidity = mesh.add_property_map<Mesh::Vertex_index, double>("v:fair_mesh_rigidity", 0.).first;
+  std::optional<Mesh::Property_map<Mesh::Vertex_index, std::size_t> > vertex_input;
+  if(input.repairs.any())
+    vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
   for(Mesh::Vertex_index v : vertices(mesh))
   {
-    rigidity[v] = r[vertex_input[v]];
+    rigidity[v] = r[vertex_input ? (*vertex_input)[v] : std::size_t(v)];
     s.rigid_vertices += rigidity[v] == 1.;
   }
   return rigidity;

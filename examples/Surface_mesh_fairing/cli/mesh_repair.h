@@ -188,7 +188,8 @@ bool add_faces(const std::vector<File_point>& points, const Polygon_list& polygo
 }
 
 /// Builds `mesh` from the soup, repairing it unless `no_repair`, and adds to
-/// it the maps `v:input` and `f:input` of each element's input record.
+/// it, if it repaired anything, the maps `v:input` and `f:input` of each
+/// element's input record (without repairs, the records are in the mesh's order).
 template <typename Mesh>
 Repair_counts build_mesh(const std::string& path, std::vector<File_point>& points, Polygon_list& polygons,
                          bool repair, Mesh& mesh)
@@ -208,14 +209,16 @@ Repair_counts build_mesh(const std::string& path, std::vector<File_point>& point
     PMP::polygon_soup_to_polygon_mesh(points, soup, mesh);
   }
   polygons = Polygon_list();
+  if(faces(mesh).empty())
+    throw File_error("the input " + path + " has no face");
+  if(!c.soup_repaired() && CGAL::is_triangle_mesh(mesh))
+    return c;
   auto vertex_input = mesh.template add_property_map<typename Mesh::Vertex_index, std::size_t>("v:input").first;
   auto face_input = mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:input").first;
   for(auto v : vertices(mesh))
     vertex_input[v] = vertex_source.empty() ? std::size_t(v) : vertex_source[std::size_t(v)];
   for(auto f : faces(mesh))
     face_input[f] = face_source.empty() ? std::size_t(f) : face_source[std::size_t(f)];
-  if(faces(mesh).empty())
-    throw File_error("the input " + path + " has no face");
   triangulate(path, mesh, repair, face_input, c);
   return c;
 }
