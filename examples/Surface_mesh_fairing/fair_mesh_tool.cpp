@@ -120,7 +120,8 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
     r.before = r.stats.criteria_before;
     r.after = r.stats.criteria_after;
     if(r.stats.number_of_iterations == 0)  // the statistics measure the input at the first iteration
-      r.before = r.after = SMF::fairing_criteria(mesh, preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp));
+      r.before = r.after =
+          SMF::fairing_criteria(mesh, preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp));
 
     const smf_cli::Stopwatch measuring;
     r.moved = displacement(input, mesh);
@@ -172,6 +173,8 @@ int fair_mesh_tool(int argc, char* argv[])
   r.rigidity.invert = o.rigidity_invert;
   if(!o.rigidity.empty())
     rigidity = read_rigidity(input, mesh, r.rigidity);
+  if(input.file != nullptr)
+    input.file->release();
   SMF::presets::with_preset(o.requested.preset,
                             [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
   smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));

@@ -112,6 +112,8 @@ public:
     (void)values;
     return false;
   }
+  /// Frees what can be read again from the file when `write()` needs it.
+  virtual void release() const {}
   /// The names of the vertex properties, for messages.
   virtual std::string vertex_property_names() const { return ""; }
   /// Writes the mesh with every record of the input; throws `File_error`.

@@ -33,11 +33,10 @@ public:
   {
     std::ifstream is(path, std::ios::binary);
     header_ = read_ply_header(is, path);
-    const std::streampos start = is.tellg();
+    body_start_ = is.tellg();
     is.seekg(0, std::ios::end);
-    body_.resize(std::size_t(is.tellg() - start));
-    is.seekg(start);
-    if(!is.read(&body_[0], std::streamsize(body_.size())))
+    body_size_ = std::size_t(is.tellg() - body_start_);
+    if(!load_body(is))
       throw bad("cannot read its data");
     vertex_ = element_index("vertex");
     face_ = element_index("face");
@@ -56,6 +55,9 @@ public:
   }
 
   bool has_normals() const override { return normal_[0] != none; }
+
+  /// Frees the records while the mesh is faired; `write()` reads them again.
+  void release() const override { std::string().swap(body_); }
 
   Attribute_notes notes() const override
   {
@@ -86,7 +88,9 @@ public:
     std::size_t at = sections_[vertex_];
     for(std::size_t i = 0; i < v.count; ++i)
     {
-      const std::size_t begin = fixed_vertex_size_ ? at + offsets_[p] : (skip_record(v, at, spans.data()), spans[p].begin);
+      std::size_t begin = at + offsets_[p];
+      if(!fixed_vertex_size_)
+        skip_record(v, at, spans.data()), begin = spans[p].begin;
       at = fixed_vertex_size_ ? at + stride_ : skip_record(v, at);
       values.push_back(value(v.properties[p], begin));
     }
@@ -103,6 +107,10 @@ public:
 
   void write(const std::string& path, const Output_mesh& m) const override
   {
+    std::ifstream input(path_, std::ios::binary);
+    input.seekg(0, std::ios::end);
+    if(body_.empty() && (!input || std::size_t(input.tellg() - body_start_) != body_size_ || !load_body(input)))
+      throw File_error("the input " + path_ + " changed while it was faired");
     std::ofstream os(path, std::ios::binary);
     std::string out;
     write_header(out, m);
@@ -128,6 +136,13 @@ private:
   };
 
   File_error bad(const std::string& why) const { return File_error("cannot read " + path_ + ": " + why); }
+
+  bool load_body(std::ifstream& is) const
+  {
+    body_.resize(body_size_);
+    is.seekg(body_start_);
+    return body_size_ == 0 || bool(is.read(&body_[0], std::streamsize(body_size_)));
+  }
 
   bool ascii() const { return header_.encoding == Ply_encoding::ASCII; }
   const Ply_element& vertex_element() const { return header_.elements[vertex_]; }
@@ -469,7 +484,9 @@ private:
 
   std::string path_;
   Ply_header header_;
-  std::string body_;
+  mutable std::string body_;  // the records, after the header
+  std::streampos body_start_;
+  std::size_t body_size_ = 0;
   std::vector<std::size_t> sections_;  // where each element starts in body_, and the end
   std::size_t vertex_ = none, face_ = none;
   std::size_t point_[3] = {none, none, none};

@@ -34,7 +34,8 @@ smf_expect_equal("quads: report" "${n}" 144)
 json_get(n "${quads_json}" input faces)
 smf_expect_equal("quads: faces faired" "${n}" 288)
 smf_expect_match("quads: summary" "${quads_out}"
-                 "Repaired the input with CGAL \\(--no-repair refuses such input\\): 144 polygons of more than 3 sides triangulated\\.")
+                 "Repaired the input with CGAL \\(--no-repair refuses such input\\): 144 polygons of more than 3 sides\
+ triangulated\\.")
 smf_expect_match("quads: counts" "${quads_out}" "It had 169 vertices and 144 faces; the faired mesh has 169 and 288\\.")
 file(STRINGS ${WORK_DIR}/out_quads.off lines)
 list(GET lines 1 counts)

@@ -39,7 +39,8 @@ check(confidence 1 60)          # the band i < 3 (39 vertices) at confidence 1
 check(confidence:invert 0.25 60)
 
 file(REMOVE ${WORK_DIR}/out.ply)
-smf_expect_failure(${FAIR_MESH} fair-mesh 1 "--rigidity quality: the vertices of scan_ascii.ply have no scalar property quality"
+smf_expect_failure(${FAIR_MESH} fair-mesh 1
+                   "--rigidity quality: the vertices of scan_ascii.ply have no scalar property quality"
                    --rigidity quality scan_ascii.ply out.ply)
 smf_expect_failure(${FAIR_MESH} fair-mesh 2 "--rigidity needs a .ply INPUT" --rigidity confidence quads.off out.off)
 smf_expect_failure(${FAIR_MESH} fair-mesh 2 "--rigidity takes PROPERTY or PROPERTY:invert"
