@@ -13,6 +13,7 @@
 #include "cli/errors.h"
 #include "cli/fairing_log.h"
 #include "cli/file_checks.h"
+#include "cli/peak_memory.h"
 #include "cli/pending_file.h"
 #include "cli/report.h"
 #include "cli/summary.h"
@@ -73,8 +74,19 @@ smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const M
 }
 
 /// Fairs `mesh` with the preset `preset` and the options, filling `r`.
+/// Runs fair_mesh() with `np`, and the rigidity map if there is one.
+template <typename NamedParameters>
+SMF::Fairing_statistics fair_with(Mesh& mesh, const NamedParameters& np,
+                                  const std::optional<Mesh::Property_map<Mesh::Vertex_index, double> >& rigidity)
+{
+  if(rigidity)
+    return SMF::fair_mesh<CGAL::Parallel_if_available_tag>(mesh, np.vertex_rigidity_map(*rigidity));
+  return SMF::fair_mesh<CGAL::Parallel_if_available_tag>(mesh, np);
+}
+
 template <typename Preset>
-void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_cli::Progress& progress,
+void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
+          const std::optional<Mesh::Property_map<Mesh::Vertex_index, double> >& rigidity, smf_cli::Progress& progress,
           smf_cli::Run_result& r)
 {
   r.settings = smf_cli::settings_of(preset, o.requested, o.threads);
@@ -86,26 +98,27 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o, smf_
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
 #endif
     const auto sharp = feature_edges(mesh, r.settings, r.sharp_edges);
-    const auto measure = preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp);
-    smf_cli::Stopwatch measuring;
-    r.before = SMF::fairing_criteria(mesh, measure);
-    r.time.measure = measuring.seconds();
-
     smf_cli::Stopwatch fairing;
     smf_cli::Fairing_log log(progress, r.settings.iterations);
-    r.stats = SMF::fair_mesh<CGAL::Parallel_if_available_tag>(
-        mesh, smf_cli::parameters_of(preset, r.settings)
-                  .vertex_is_constrained_map(fixed)
-                  .edge_is_constrained_map(sharp)
-                  .visitor(std::ref(log)));
+    r.stats = fair_with(mesh,
+                        smf_cli::parameters_of(preset, r.settings)
+                            .vertex_is_constrained_map(fixed)
+                            .edge_is_constrained_map(sharp)
+                            .measure_fairing_criteria(true)
+                            .visitor(std::ref(log)),
+                        rigidity);
     r.time.fair = fairing.seconds();
     progress.finish(r.stats.number_of_iterations, r.time.fair);
     r.iterations = log.records();
+    r.before = r.stats.criteria_before;
+    r.after = r.stats.criteria_after;
+    if(r.stats.number_of_iterations == 0)  // the statistics measure the input at the first iteration
+      r.before = r.after =
+          SMF::fairing_criteria(mesh, preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp));
 
-    measuring = smf_cli::Stopwatch();
-    r.after = SMF::fairing_criteria(mesh, measure);
+    const smf_cli::Stopwatch measuring;
     r.moved = displacement(input, mesh);
-    r.time.measure += measuring.seconds();
+    r.time.measure = measuring.seconds();
   }
   catch(const CGAL::Precondition_exception& e)
   {
@@ -133,6 +146,7 @@ int fair_mesh_tool(int argc, char* argv[])
   if(!o.report.empty())
     smf_cli::check_writable(o.report);
 
+  const smf_cli::Interrupt_handler interrupts;
   smf_cli::Progress progress(o.progress);
   smf_cli::Run_result r;
   r.input = o.input;
@@ -140,20 +154,32 @@ int fair_mesh_tool(int argc, char* argv[])
   Mesh mesh;
   progress.note("reading " + o.input);
   const smf_cli::Stopwatch reading;
-  read_tool_mesh(o.input, mesh);
+  const Tool_input input = read_tool_mesh(o.input, o.no_repair, mesh);
+  r.repairs = input.repairs;
   r.time.read = reading.seconds();
   r.vertices = num_vertices(mesh);
   r.faces = num_faces(mesh);
+  smf_cli::stop_if_interrupted("while reading " + o.input);
 
-  SMF::presets::with_preset(o.requested.preset, [&](const auto& preset) { fair(mesh, preset, o, progress, r); });
+  std::optional<Mesh::Property_map<Mesh::Vertex_index, double> > rigidity;
+  r.rigidity.property = o.rigidity;
+  r.rigidity.invert = o.rigidity_invert;
+  if(!o.rigidity.empty())
+    rigidity = read_rigidity(input, mesh, r.rigidity);
+  if(input.file != nullptr)
+    input.file->release();
+  SMF::presets::with_preset(o.requested.preset,
+                            [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
+  smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));
 
   // Both files are written under temporary names and renamed only once
   // both are complete: a failure leaves neither.
   progress.note("writing " + o.output);
   const smf_cli::Stopwatch writing;
   smf_cli::Pending_file output(o.output);
-  write_tool_mesh(output, mesh);
+  r.attributes = write_tool_mesh(output, mesh, input);
   r.time.write = writing.seconds();
+  r.peak_memory = smf_cli::peak_memory_bytes();
   r.time.total = total.seconds();
   std::optional<smf_cli::Pending_file> report;
   if(!o.report.empty())
@@ -163,6 +189,7 @@ int fair_mesh_tool(int argc, char* argv[])
     smf_cli::write_report(json, r);
     smf_cli::write_text(*report, json.str());
   }
+  smf_cli::stop_if_interrupted("while writing " + o.output);
   output.commit();
   if(report)
     report->commit();

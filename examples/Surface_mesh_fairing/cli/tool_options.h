@@ -47,6 +47,9 @@ struct Tool_options
   std::string report;
   Requested_settings requested;
   std::size_t threads = available_threads();
+  bool no_repair = false;
+  std::string rigidity;  // a PLY vertex property, empty for none
+  bool rigidity_invert = false;
   bool progress = false;
   bool quiet = false;
   bool help = false;
@@ -126,6 +129,20 @@ inline std::vector<Option> tool_options(Tool_options& o)
            throw Usage_error("--threads must be 1: this fair-mesh was built without TBB");
 #endif
        }},
+      {"--no-repair", "", "refuse an input that is not a triangle mesh (default: triangulate its polygons and "
+                          "repair it with CGAL's soup repair, and say so)",
+       [&](const std::string&) { o.no_repair = true; }},
+      {"--rigidity", "PROPERTY[:invert]", "how rigid each vertex is, from a vertex property of a PLY input "
+                                          "(confidence, quality, ...) rescaled from its [min, max] to [0, 1]: "
+                                          "vertices at the maximum stay in place, at the minimum move freely, "
+                                          "between them move less; :invert makes the minimum rigid (default: none)",
+       [&](const std::string& v) {
+         const std::size_t colon = v.find(':');
+         o.rigidity = v.substr(0, colon);
+         o.rigidity_invert = colon != std::string::npos;
+         if(o.rigidity.empty() || (colon != std::string::npos && v.substr(colon + 1) != "invert"))
+           throw Usage_error("--rigidity takes PROPERTY or PROPERTY:invert, not '" + v + "'");
+       }},
       {"--report", "FILE.json", "also write everything measured, iteration by iteration, as JSON (default: none)",
        [&](const std::string& v) { o.report = v; }},
       {"--progress", "", "show the progress on stderr: a bar on a terminal, a line per 5 % otherwise",
@@ -153,6 +170,8 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
   o.output = files.size() > 1 ? files[1] : default_output(o.input);
   if(!o.report.empty() && same_file_name(o.report, o.output))
     throw Usage_error("--report " + o.report + " is the OUTPUT too");
+  if(!o.rigidity.empty() && extension_of(o.input) != "ply")
+    throw Usage_error("--rigidity needs a .ply INPUT, whose vertex property it reads");
   return o;
 }
 
