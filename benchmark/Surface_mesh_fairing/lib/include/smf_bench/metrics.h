@@ -39,9 +39,16 @@
 #include <smf_bench/flat_mesh.h>
 #include <smf_bench/folds.h>
 
+#include <CGAL/version.h>
+// CGAL 6 names the 3D AABB traits and primitives with a _3 and deprecates the old headers.
+#if CGAL_VERSION_NR >= 1060000000
+#include <CGAL/AABB_traits_3.h>
+#include <CGAL/AABB_triangle_primitive_3.h>
+#else
 #include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#endif
+#include <CGAL/AABB_tree.h>
 
 #include <algorithm>
 #include <array>
@@ -90,8 +97,13 @@ class Reference
 {
 public:
   typedef std::vector<Triangle_3>::const_iterator Iterator;
+#if CGAL_VERSION_NR >= 1060000000
+  typedef CGAL::AABB_triangle_primitive_3<K, Iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits_3<K, Primitive> > Tree;
+#else
   typedef CGAL::AABB_triangle_primitive<K, Iterator> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+#endif
 
   explicit Reference(const Flat_mesh& ref, const Shape_options& so = Shape_options())
     : m_(ref), so_(so), tris_(ref.triangles()), tree_(tris_.begin(), tris_.end())
