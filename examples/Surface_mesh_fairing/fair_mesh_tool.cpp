@@ -4,7 +4,6 @@
 // fair-mesh: fairs a triangle mesh file from the command line and says in
 // plain words what it did. `fair-mesh --help` lists the options.
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
-#include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
@@ -112,9 +111,6 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
     r.iterations = log.records();
     r.before = r.stats.criteria_before;
     r.after = r.stats.criteria_after;
-    if(r.stats.number_of_iterations == 0)  // the statistics measure the input at the first iteration
-      r.before = r.after =
-          SMF::fairing_criteria(mesh, preset.vertex_is_constrained_map(fixed).edge_is_constrained_map(sharp));
 
     const smf_cli::Stopwatch measuring;
     r.moved = displacement(input, mesh);

@@ -51,6 +51,17 @@ void measured_as_fairing_criteria(const NP& np)
   SMF_CHECK(s.criteria_after.H_avg < s.criteria_before.H_avg);
 }
 
+// Without an iteration, both are the criteria of the input.
+void measured_without_iterations()
+{
+  Mesh m = noisy_patch();
+  const auto np = P::number_of_iterations(0).measure_fairing_criteria(true);
+  const SMF::Fairing_statistics s = SMF::fair_mesh(m, np);
+  SMF_CHECK(s.number_of_iterations == 0);
+  check_equal(s.criteria_before, SMF::fairing_criteria(m, np));
+  check_equal(s.criteria_after, s.criteria_before);
+}
+
 void not_measured_by_default()
 {
   Mesh m = noisy_patch();
@@ -72,5 +83,6 @@ int main()
         [] { measured_as_fairing_criteria(P::fairing_schedule(SMF::Fairing_schedule{0, 1}).number_of_iterations(3)); }},
        {"criteria before and after, stopped early",
         [] { measured_as_fairing_criteria(P::maximum_running_time(0.)); }},
+       {"criteria before and after, no iteration", measured_without_iterations},
        {"criteria are 0 when not measured", not_measured_by_default}});
 }

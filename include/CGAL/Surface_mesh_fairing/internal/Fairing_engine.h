@@ -188,7 +188,11 @@ public:
       }
     }
     if(settings_.measure_criteria)
+    {
       stats.criteria_after = criteria();
+      if(stats.number_of_iterations == 0)  // k_max = 0: the output is the input
+        stats.criteria_before = stats.criteria_after;
+    }
     return stats;
   }
 

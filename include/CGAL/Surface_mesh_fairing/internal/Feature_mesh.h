@@ -48,6 +48,18 @@ struct Feature_mesh
   Index other(Index e, Index v) const { return edges[e].vertex[0] == v ? edges[e].vertex[1] : edges[e].vertex[0]; }
 };
 
+/// The three edges of each face.
+inline std::vector<std::array<Feature_mesh::Index, 3> > face_edges(const Feature_mesh& m)
+{
+  std::vector<std::array<Feature_mesh::Index, 3> > fe(m.triangles.size());
+  std::vector<unsigned char> count(m.triangles.size(), 0);
+  for(Feature_mesh::Index e = 0; e < m.edges.size(); ++e)
+    for(Feature_mesh::Index f : m.edges[e].face)
+      if(f != Feature_mesh::none)
+        fe[f][count[f]++] = e;
+  return fe;
+}
+
 /// Reads `tm` (a triangle mesh), numbering vertices, faces and edges in the
 /// order of `vertices(tm)`, `faces(tm)` and `edges(tm)`.
 template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>

@@ -41,12 +41,7 @@ inline std::vector<double> dihedral_angles(const Feature_mesh& m, const std::vec
 inline std::vector<double> crease_contrast(const Feature_mesh& m, const std::vector<double>& angle)
 {
   typedef Feature_mesh::Index Index;
-  std::vector<std::array<Index, 3> > face_edges(m.triangles.size());
-  std::vector<unsigned char> count(m.triangles.size(), 0);
-  for(Index e = 0; e < m.edges.size(); ++e)
-    for(Index f : m.edges[e].face)
-      if(f != Feature_mesh::none)
-        face_edges[f][count[f]++] = e;
+  const std::vector<std::array<Index, 3> > face_edge = face_edges(m);
   std::vector<double> c(angle);
   for(Index e = 0; e < m.edges.size(); ++e)
   {
@@ -56,7 +51,7 @@ inline std::vector<double> crease_contrast(const Feature_mesh& m, const std::vec
       if(f == Feature_mesh::none)
         continue;
       double smaller = HUGE_VAL;
-      for(Index g : face_edges[f])
+      for(Index g : face_edge[f])
         if(g != e)
           smaller = std::min(smaller, angle[g]);
       side = std::max(side, smaller);
@@ -93,12 +88,7 @@ inline std::vector<char> hysteresis(const Feature_mesh& m, const std::vector<dou
 inline void thin(const Feature_mesh& m, const std::vector<double>& angle, std::vector<char>& kept)
 {
   typedef Feature_mesh::Index Index;
-  std::vector<std::array<Index, 3> > face_edges(m.triangles.size());
-  std::vector<unsigned char> count(m.triangles.size(), 0);
-  for(Index e = 0; e < m.edges.size(); ++e)
-    for(Index f : m.edges[e].face)
-      if(f != Feature_mesh::none)
-        face_edges[f][count[f]++] = e;
+  const std::vector<std::array<Index, 3> > face_edge = face_edges(m);
   std::vector<Index> order;
   for(Index e = 0; e < m.edges.size(); ++e)
     if(kept[e])
@@ -109,7 +99,7 @@ inline void thin(const Feature_mesh& m, const std::vector<double>& angle, std::v
     {
       if(f == Feature_mesh::none || !kept[e])
         continue;
-      const auto& fe = face_edges[f];
+      const auto& fe = face_edge[f];
       if(kept[fe[0]] && kept[fe[1]] && kept[fe[2]])
         kept[e] = 0;
     }
