@@ -13,14 +13,15 @@
 #include "errors.h"
 #include "ply_format.h"
 
+#include <boost/range/iterator_range.hpp>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-
-#include <boost/range/iterator_range.hpp>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace smf_cli {
@@ -398,7 +399,11 @@ private:
     const std::size_t n = has_normals() && !m.normals.empty() ? 6 : 3;
     const std::size_t all[6] = {point_[0], point_[1], point_[2], normal_[0], normal_[1], normal_[2]};
     std::size_t rank[6] = {0, 1, 2, 3, 4, 5};
-    std::sort(rank, rank + n, [&](std::size_t a, std::size_t b) { return all[a] < all[b]; });
+    // The n <= 6 coordinates in the order of the record, by insertion: GCC 12
+    // sees std::sort on so short an array run out of its bounds (-Warray-bounds).
+    for(std::size_t k = 1; k < n; ++k)
+      for(std::size_t j = k; j > 0 && all[rank[j]] < all[rank[j - 1]]; --j)
+        std::swap(rank[j], rank[j - 1]);
     std::size_t which[6];
     for(std::size_t k = 0; k < n; ++k)
       which[k] = all[rank[k]];
