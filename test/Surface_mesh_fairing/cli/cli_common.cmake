@@ -51,6 +51,15 @@ function(smf_expect_less what a b)
 endfunction()
 
 # Ends the script: an error if any check failed.
+# The report's value at the JSON path, e.g. `json_get(x "${json}" statistics number_of_iterations)`.
+function(json_get var json)
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+  if(error)
+    smf_fail("report: ${error}")
+  endif()
+  set(${var} "${value}" PARENT_SCOPE)
+endfunction()
+
 function(smf_finish)
   get_property(failures GLOBAL PROPERTY smf_failures)
   list(LENGTH failures n)

@@ -19,14 +19,6 @@ function(fair prefix)
   set(${prefix}_json "${json}" PARENT_SCOPE)
 endfunction()
 
-function(json_get var json)
-  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
-  if(error)
-    smf_fail("report: ${error}")
-  endif()
-  set(${var} "${value}" PARENT_SCOPE)
-endfunction()
-
 # Quads: 144 polygons, each triangulated; the vertices stay.
 fair(quads quads.off out_quads.off)
 json_get(n "${quads_json}" repairs triangulated_polygons)

@@ -23,15 +23,6 @@ function(fair prefix report)
   set(${prefix}_json "${json}" PARENT_SCOPE)
 endfunction()
 
-# The report's value at the JSON path, e.g. `json_get(x "${json}" statistics number_of_iterations)`.
-function(json_get var json)
-  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
-  if(error)
-    smf_fail("report: ${error}")
-  endif()
-  set(${var} "${value}" PARENT_SCOPE)
-endfunction()
-
 # The summary's number captured by the first group of `regex`.
 function(summary_number var summary regex)
   if("${summary}" MATCHES "${regex}")
