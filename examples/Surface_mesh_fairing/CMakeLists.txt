@@ -1,20 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The two examples and the fair-mesh tool; cli/ holds their command-line
-# helpers. CGAL::Data gives them CGAL's bunny00 as their default input.
+# The examples, each a single file that needs CGAL alone, and the fair-mesh
+# tool (cli/ holds its parts), whose command line is CLI11's and report
+# nlohmann::json's. CGAL::Data gives them CGAL's bunny00 as their default input.
 include(GNUInstallDirs)
-
-foreach(example fair_mesh_example fair_polyhedron_example)
-  add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE Surface_mesh_fairing CGAL::Data)
-endforeach()
+find_package(CLI11 2.1 CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 add_executable(fair-mesh fair_mesh_tool.cpp fair_mesh_tool_io.cpp)
-target_link_libraries(fair-mesh PRIVATE Surface_mesh_fairing CGAL::Data)
+target_link_libraries(fair-mesh PRIVATE Surface_mesh_fairing CGAL::Data CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SMF_INSTALL)
   install(TARGETS fair-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# The user manual's snippets (doc/Surface_mesh_fairing), each built and run as a test.
+# fair_mesh_example and fair_polyhedron_example take INPUT [OUTPUT [ITERATIONS]]
+# (test/Surface_mesh_fairing/cli checks them); the others are the user manual's
+# snippets (doc/Surface_mesh_fairing), each built and run as a test.
+foreach(example fair_mesh_example fair_polyhedron_example)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE Surface_mesh_fairing CGAL::Data)
+endforeach()
 function(smf_manual_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Surface_mesh_fairing CGAL::Data)

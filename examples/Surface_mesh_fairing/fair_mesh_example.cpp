@@ -7,11 +7,13 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/exceptions.h>
 
-#include "cli/example_arguments.h"
-#include "cli/mesh_io.h"
-
+#include <cctype>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -19,26 +21,44 @@ namespace SMF = CGAL::Surface_mesh_fairing;
 
 int main(int argc, char* argv[])
 {
-  return smf_cli::run_program("fair_mesh_example", [&] {
-    // Checks the arguments, and that the input can be read and the output written.
-    const auto args = smf_cli::parse_example_arguments(argc, argv, "fair_mesh_example",
-                                                       "Fairs a CGAL::Surface_mesh with the default parameters.",
-                                                       "faired.off");
-    if(!args)
-      return smf_cli::EXIT_DONE;  // --help
+  const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/bunny00.off");
+  const std::string output = argc > 2 ? argv[2] : "faired.off";
+  // ITERATIONS: a whole number, at most 100000.
+  char* end = nullptr;
+  const unsigned long iterations = argc > 3 ? std::strtoul(argv[3], &end, 10) : SMF::default_number_of_iterations;
+  const bool help = argc > 1 && std::string(argv[1]) == "--help";
+  if(help || argc > 4 ||
+     (argc > 3 && (!std::isdigit(static_cast<unsigned char>(argv[3][0])) || *end != '\0' || iterations > 100000)))
+  {
+    (help ? std::cout : std::cerr) << "Usage: " << argv[0] << " [INPUT [OUTPUT [ITERATIONS]]], ITERATIONS from 0 to 100000\n";
+    return help ? 0 : 2;
+  }
 
-    Mesh mesh;
-    smf_cli::read_triangle_mesh(args->input, mesh);
-    std::cout << args->input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(input, mesh, CGAL::parameters::verbose(false)) || !CGAL::is_triangle_mesh(mesh))
+  {
+    std::cerr << "Error: cannot read " << input << " as a triangle mesh\n";
+    return 1;
+  }
+  std::cout << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
 
+  try
+  {
     const SMF::Fairing_statistics stats =
-        SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(args->iterations));
+        SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(iterations));
     std::cout << stats;
+  }
+  catch(const CGAL::Precondition_exception& e)  // e.g. a NaN or infinite coordinate
+  {
+    std::cerr << "Error: cannot fair " << input << ": " << e.message() << "\n";
+    return 1;
+  }
 
-    smf_cli::Pending_file output(args->output);
-    smf_cli::write_mesh(output, mesh);
-    output.commit();
-    std::cout << "written to " << args->output << "\n";
-    return smf_cli::EXIT_DONE;
-  });
+  if(!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
+  {
+    std::cerr << "Error: cannot write " << output << "\n";
+    return 1;
+  }
+  std::cout << "written to " << output << "\n";
+  return 0;
 }

@@ -4,12 +4,14 @@
 // fair-mesh's reading and writing, in a translation unit of its own.
 #include "fair_mesh_tool_io.h"
 
-#include "cli/mesh_io.h"
+#include "cli/file_checks.h"
 #include "cli/obj_file.h"
 #include "cli/off_file.h"
 #include "cli/ply_file.h"
 
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <optional>
 
@@ -103,7 +105,8 @@ smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh
     input.file->write(file.temporary(), output_of(mesh, input));
     return input.file->notes();
   }
-  smf_cli::write_mesh(file, mesh);
+  if(!CGAL::IO::write_polygon_mesh(file.temporary(), mesh, CGAL::parameters::stream_precision(17)))
+    throw smf_cli::File_error("cannot write the output " + file.path());
   smf_cli::Attribute_notes notes;
   if(input.file != nullptr)
     notes.dropped.push_back("every attribute of the input: the output is a ." + smf_cli::extension_of(file.path()) +

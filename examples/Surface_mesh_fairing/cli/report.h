@@ -7,184 +7,129 @@
 #ifndef SMF_CLI_REPORT_H
 #define SMF_CLI_REPORT_H
 
-#include "json_writer.h"
 #include "run_result.h"
 
 #include <CGAL/Surface_mesh_fairing/version.h>
 
+#include <nlohmann/json.hpp>
+
 #include <ostream>
-#include <string>
-#include <utility>
-#include <vector>
+
+// The report is an ordered_json, which keeps the members in the order given.
+// SMF_JSON_MEMBERS of nlohmann::json 3.11.2 converts to
+// nlohmann::json alone, whose members are sorted: this one does the same
+// for ordered_json, with the helper macros of nlohmann::json.
+#define SMF_JSON_MEMBERS(Type, ...)                                                    \
+  inline void to_json(nlohmann::ordered_json& nlohmann_json_j, const Type& nlohmann_json_t) \
+  {                                                                                     \
+    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_TO, __VA_ARGS__))            \
+  }
+
+// The conversions are found by argument-dependent lookup, in the namespace of each type.
+namespace CGAL {
+namespace Surface_mesh_fairing {
+
+NLOHMANN_JSON_SERIALIZE_ENUM(Fairing_criterion, {{Fairing_criterion::CURVATURE, "curvature"},
+                                                 {Fairing_criterion::IRREGULARITY, "irregularity"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(Stop_reason, {{Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS, "maximum_number_of_iterations"},
+                                           {Stop_reason::MINIMAL_AVERAGE_MOVE, "minimal_average_move"},
+                                           {Stop_reason::CONVERGED, "converged"},
+                                           {Stop_reason::VISITOR_REQUEST, "visitor_request"},
+                                           {Stop_reason::MAXIMUM_RUNNING_TIME, "maximum_running_time"}})
+
+inline void to_json(nlohmann::ordered_json& j, const Fairing_criteria& c)
+{
+  j = {{"H_avg", c.H_avg}, {"U_avg", c.U_avg}, {"moving_vertices", c.number_of_moving_vertices}};
+}
+
+SMF_JSON_MEMBERS(Fairing_statistics, number_of_iterations, stop_reason, last_average_move,
+                                   last_cycle_average_move, minimal_average_move, mean_edge_length,
+                                   number_of_no_admissible_root_moves, number_of_degenerate_moves,
+                                   number_of_reverted_moves, number_of_shortened_moves,
+                                   number_of_moving_inner_vertices, number_of_moving_curve_vertices,
+                                   number_of_boundary_loops, number_of_curves, number_of_corners)
+
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
 
 namespace smf_cli {
 
-inline const char* criterion_name(SMF::Fairing_criterion c)
+SMF_JSON_MEMBERS(Repair_counts, input_vertices, input_faces, triangulated_polygons, duplicate_points,
+                                   removed_polygons, isolated_points, non_manifold_edges, non_manifold_vertices,
+                                   duplicated_vertices, reoriented_polygons, faces_without_source)
+SMF_JSON_MEMBERS(Attribute_notes, kept, recomputed, dropped)
+SMF_JSON_MEMBERS(Timings, read, measure, fair, write, total)
+
+inline void to_json(nlohmann::ordered_json& j, const Iteration_record& it)
 {
-  return c == SMF::Fairing_criterion::CURVATURE ? "curvature" : "irregularity";
+  j = {{"iteration", it.report.iteration},
+           {"criterion", it.report.criterion},
+           {"H_avg", it.report.H_avg},
+           {"U_avg", it.report.U_avg},
+           {"average_move", it.report.average_move},
+           {"seconds", it.seconds}};
 }
 
-inline const char* stop_reason_name(SMF::Stop_reason r)
-{
-  return r == SMF::Stop_reason::MINIMAL_AVERAGE_MOVE   ? "minimal_average_move"
-         : r == SMF::Stop_reason::CONVERGED            ? "converged"
-         : r == SMF::Stop_reason::VISITOR_REQUEST      ? "visitor_request"
-         : r == SMF::Stop_reason::MAXIMUM_RUNNING_TIME ? "maximum_running_time"
-                                                       : "maximum_number_of_iterations";
-}
-
-inline void write_criteria(Json_writer& json, const std::string& key, const SMF::Fairing_criteria& c)
-{
-  json.key(key).begin_object();
-  json.member("H_avg", c.H_avg).member("U_avg", c.U_avg).member("moving_vertices", c.number_of_moving_vertices);
-  json.end_object();
-}
-
-inline void write_parameters(Json_writer& json, const Run_result& r)
+inline nlohmann::ordered_json parameters_json(const Run_result& r)
 {
   const Fairing_settings& s = r.settings;
-  json.key("parameters").begin_object();
-  json.member("preset", s.preset)
-      .member("iterations", s.iterations)
-      .member("curvature_rate", s.curvature_rate)
-      .member("irregularity_rate", s.irregularity_rate);
-  json.key("schedule").begin_object();
-  json.member("curvature_iterations", s.schedule.curvature_iterations)
-      .member("irregularity_iterations", s.schedule.irregularity_iterations);
-  json.end_object();
-  json.member("relative_min_move", s.relative_min_move)
-      .member("min_move", r.stats.minimal_average_move)
-      .member("min_decrease", s.min_decrease)
-      .member("safety", s.safety)
-      .member("constrain_boundary", s.constrain_boundary)
-      .member("feature_angle", s.feature_angle)
-      .member("threads", s.threads);
-  if(!r.rigidity.property.empty())
-  {
-    json.key("rigidity").begin_object();
-    json.member("property", r.rigidity.property)
-        .member("invert", r.rigidity.invert)
-        .member("min", r.rigidity.min)
-        .member("max", r.rigidity.max)
-        .member("rigid_vertices", r.rigidity.rigid_vertices);
-    json.end_object();
-  }
-  json.end_object();
-}
-
-inline void write_iterations(Json_writer& json, const Run_result& r)
-{
-  json.key("iterations").begin_array();
-  for(const Iteration_record& it : r.iterations)
-  {
-    json.begin_object();
-    json.member("iteration", it.report.iteration)
-        .member("criterion", criterion_name(it.report.criterion))
-        .member("H_avg", it.report.H_avg)
-        .member("U_avg", it.report.U_avg)
-        .member("average_move", it.report.average_move)
-        .member("seconds", it.seconds);
-    json.end_object();
-  }
-  json.end_array();
-}
-
-/// Every member of `Fairing_statistics`, by its name.
-inline void write_statistics(Json_writer& json, const SMF::Fairing_statistics& s)
-{
-  json.key("statistics").begin_object();
-  json.member("number_of_iterations", s.number_of_iterations)
-      .member("stop_reason", stop_reason_name(s.stop_reason))
-      .member("last_average_move", s.last_average_move)
-      .member("last_cycle_average_move", s.last_cycle_average_move)
-      .member("minimal_average_move", s.minimal_average_move)
-      .member("mean_edge_length", s.mean_edge_length)
-      .member("number_of_no_admissible_root_moves", s.number_of_no_admissible_root_moves)
-      .member("number_of_degenerate_moves", s.number_of_degenerate_moves)
-      .member("number_of_reverted_moves", s.number_of_reverted_moves)
-      .member("number_of_shortened_moves", s.number_of_shortened_moves)
-      .member("number_of_moving_inner_vertices", s.number_of_moving_inner_vertices)
-      .member("number_of_moving_curve_vertices", s.number_of_moving_curve_vertices)
-      .member("number_of_boundary_loops", s.number_of_boundary_loops)
-      .member("number_of_curves", s.number_of_curves)
-      .member("number_of_corners", s.number_of_corners);
-  json.end_object();
-}
-
-inline void write_repairs(Json_writer& json, const Repair_counts& c)
-{
-  json.key("repairs").begin_object();
-  json.member("input_vertices", c.input_vertices)
-      .member("input_faces", c.input_faces)
-      .member("triangulated_polygons", c.triangulated_polygons)
-      .member("duplicate_points", c.duplicate_points)
-      .member("removed_polygons", c.removed_polygons)
-      .member("isolated_points", c.isolated_points)
-      .member("non_manifold_edges", c.non_manifold_edges)
-      .member("non_manifold_vertices", c.non_manifold_vertices)
-      .member("duplicated_vertices", c.duplicated_vertices)
-      .member("reoriented_polygons", c.reoriented_polygons)
-      .member("faces_without_source", c.faces_without_source);
-  json.end_object();
-}
-
-inline void write_attributes(Json_writer& json, const Attribute_notes& n)
-{
-  json.key("attributes").begin_object();
-  const std::pair<const char*, const std::vector<std::string>*> lists[] = {
-      {"kept", &n.kept}, {"recomputed", &n.recomputed}, {"dropped", &n.dropped}};
-  for(const auto& list : lists)
-  {
-    json.key(list.first).begin_array();
-    for(const std::string& item : *list.second)
-      json.value(item);
-    json.end_array();
-  }
-  json.end_object();
+  nlohmann::ordered_json j = {
+      {"preset", s.preset},
+      {"iterations", s.iterations},
+      {"curvature_rate", s.curvature_rate},
+      {"irregularity_rate", s.irregularity_rate},
+      {"schedule",
+       {{"curvature_iterations", s.schedule.curvature_iterations},
+        {"irregularity_iterations", s.schedule.irregularity_iterations}}},
+      {"relative_min_move", s.relative_min_move},
+      {"min_move", r.stats.minimal_average_move},
+      {"min_decrease", s.min_decrease},
+      {"safety", s.safety},
+      {"constrain_boundary", s.constrain_boundary},
+      {"feature_angle", s.feature_angle},
+      {"threads", s.threads}};
+  const Rigidity_source& g = r.rigidity;
+  if(!g.property.empty())
+    j["rigidity"] = {{"property", g.property}, {"invert", g.invert}, {"min", g.min}, {"max", g.max},
+                     {"rigid_vertices", g.rigid_vertices}};
+  return j;
 }
 
 inline void write_report(std::ostream& os, const Run_result& r)
 {
   const double edge = r.stats.mean_edge_length;
-  Json_writer json(os);
-  json.begin_object();
-  json.member("tool", "fair-mesh").member("version", CGAL_SURFACE_MESH_FAIRING_VERSION);
-  json.key("input").begin_object();
-  json.member("file", r.input)
-      .member("vertices", r.vertices)
-      .member("faces", r.faces)
-      .member("boundary_loops", r.stats.number_of_boundary_loops)
-      .member("sharp_edges", r.sharp_edges)
-      .member("mean_edge_length", edge);
-  json.end_object();
-  write_repairs(json, r.repairs);
-  json.key("output").begin_object().member("file", r.output);
-  write_attributes(json, r.attributes);
-  json.end_object();
-  write_parameters(json, r);
-  json.member("stop_reason", stop_reason_name(r.stats.stop_reason));
-  write_criteria(json, "criteria_at_start", r.before);
-  write_criteria(json, "criteria_at_end", r.after);
-  json.key("displacement").begin_object();
-  json.member("mean", r.moved.mean)
-      .member("max", r.moved.max)
-      .member("mean_in_edge_lengths", edge > 0. ? r.moved.mean / edge : 0.)
-      .member("max_in_edge_lengths", edge > 0. ? r.moved.max / edge : 0.);
-  json.end_object();
-  write_iterations(json, r);
-  json.key("timings").begin_object();
-  json.member("read", r.time.read)
-      .member("measure", r.time.measure)
-      .member("fair", r.time.fair)
-      .member("write", r.time.write)
-      .member("total", r.time.total);
-  json.end_object();
-  json.member("peak_memory_bytes", r.peak_memory)
-      .member("peak_memory_bytes_per_vertex", r.vertices > 0 ? double(r.peak_memory) / double(r.vertices) : 0.);
-  write_statistics(json, r.stats);
-  json.end_object();
+  const nlohmann::ordered_json j = {
+      {"tool", "fair-mesh"},
+      {"version", CGAL_SURFACE_MESH_FAIRING_VERSION},
+      {"input",
+       {{"file", r.input},
+        {"vertices", r.vertices},
+        {"faces", r.faces},
+        {"boundary_loops", r.stats.number_of_boundary_loops},
+        {"sharp_edges", r.sharp_edges},
+        {"mean_edge_length", edge}}},
+      {"repairs", r.repairs},
+      {"output", {{"file", r.output}, {"attributes", r.attributes}}},
+      {"parameters", parameters_json(r)},
+      {"stop_reason", r.stats.stop_reason},
+      {"criteria_at_start", r.before},
+      {"criteria_at_end", r.after},
+      {"displacement",
+       {{"mean", r.moved.mean},
+        {"max", r.moved.max},
+        {"mean_in_edge_lengths", edge > 0. ? r.moved.mean / edge : 0.},
+        {"max_in_edge_lengths", edge > 0. ? r.moved.max / edge : 0.}}},
+      {"iterations", r.iterations},
+      {"timings", r.time},
+      {"peak_memory_bytes", r.peak_memory},
+      {"peak_memory_bytes_per_vertex", r.vertices > 0 ? double(r.peak_memory) / double(r.vertices) : 0.},
+      {"statistics", r.stats}};
+  // A file name that is not UTF-8 is written with U+FFFD in place of its bad bytes.
+  os << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
 }
 
 } // namespace smf_cli
+
+#undef SMF_JSON_MEMBERS
 
 #endif // SMF_CLI_REPORT_H

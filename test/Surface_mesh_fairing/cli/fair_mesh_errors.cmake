@@ -17,7 +17,6 @@ endfunction()
 foreach(bad abc 10x -5 100001 1.5 " 3")
   usage("--iterations must be a whole number from 0 to 100000, not '${bad}'" good.off out.off --iterations ${bad})
 endforeach()
-usage("--iterations must be a whole number" good.off out.off --iterations=)
 foreach(bad 0 1 1.5 -0.1)
   usage("--curvature-rate must lie strictly between 0 and 1, not '${bad}'" good.off out.off --curvature-rate ${bad})
 endforeach()
@@ -47,10 +46,12 @@ usage("unknown preset 'foo' \\(choose from paper, noise, regularity" good.off ou
 usage("unknown option '--foo'" good.off out.off --foo)
 usage("unknown option '-x'" good.off out.off -x)
 usage("--iterations needs a value N" good.off out.off --iterations)
+usage("--iterations needs a value N" good.off out.off --iterations=)  # CLI11 reads --name= as --name
 usage("--report needs a value FILE.json" good.off out.off --report --quiet)
 usage("--quiet takes no value" good.off out.off --quiet=yes)
 usage("--iterations is given more than once" good.off out.off --iterations 1 --iterations 2)
 usage("too many arguments: 'third.off'" good.off out.off third.off)
+file_error("cannot find the input -x.off" -- -x.off)  # after --, file names only
 usage("--report ./out.off is the OUTPUT too" good.off out.off --report ./out.off)
 # The command line is checked before the files.
 usage("--iterations must be a whole number" missing.off out.off --iterations abc)
