@@ -72,7 +72,6 @@ smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const M
   return d;
 }
 
-/// Fairs `mesh` with the preset `preset` and the options, filling `r`.
 /// Runs fair_mesh() with `np`, and the rigidity map if there is one.
 template <typename NamedParameters>
 SMF::Fairing_statistics fair_with(Mesh& mesh, const NamedParameters& np,
@@ -83,6 +82,7 @@ SMF::Fairing_statistics fair_with(Mesh& mesh, const NamedParameters& np,
   return SMF::fair_mesh<CGAL::Parallel_if_available_tag>(mesh, np);
 }
 
+/// Fairs `mesh` with the preset `preset` and the options, filling `r`.
 template <typename Preset>
 void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
           const std::optional<Mesh::Property_map<Mesh::Vertex_index, double> >& rigidity, smf_cli::Progress& progress,

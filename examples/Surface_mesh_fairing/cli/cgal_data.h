@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The default input of the command-line programs: CGAL's bunny00.
+// The default input of fair-mesh: CGAL's bunny00.
 
 #ifndef SMF_CLI_CGAL_DATA_H
 #define SMF_CLI_CGAL_DATA_H

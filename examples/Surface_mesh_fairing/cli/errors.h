@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The two kinds of failure of the command-line programs and their exit
+// The two kinds of failure of fair-mesh and their exit
 // codes: every failure ends as one line on stderr, never as an abort.
 
 #ifndef SMF_CLI_ERRORS_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The checks of the command-line programs' files, made before any work
+// The checks of fair-mesh's files, made before any work
 // starts: each failure gets a message of its own.
 
 #ifndef SMF_CLI_FILE_CHECKS_H
