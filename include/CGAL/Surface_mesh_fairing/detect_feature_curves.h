@@ -7,7 +7,7 @@
 #define CGAL_SURFACE_MESH_FAIRING_DETECT_FEATURE_CURVES_H
 
 #include <CGAL/Surface_mesh_fairing/parameters.h>
-#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
+#include <CGAL/Surface_mesh_fairing/internal/face_graph_input.h>
 #include <CGAL/Surface_mesh_fairing/internal/find_feature_edges.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
@@ -182,13 +182,12 @@ Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
     \cgalParamDefault{no reference}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
-    \cgalParamDescription{a property map associating points to the vertices of `tm`}
-    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
-                   as key type and `%Point_3` as value type}
+    \cgalParamDescription{the points of the vertices of `tm`, read only}
+    \cgalParamType{a `ReadablePropertyMap` from vertex descriptors to `%Point_3`}
     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{an instance of a geometric traits class, used to read points}
+    \cgalParamDescription{the geometric traits that read the points}
     \cgalParamType{a class model of `Kernel`}
     \cgalParamDefault{a \cgal Kernel deduced from the point type}
   \cgalParamNEnd
@@ -205,18 +204,10 @@ template <typename TriangleMesh, typename EdgeIsFeatureMap,
 Feature_curves_report detect_feature_curves(const TriangleMesh& tm, EdgeIsFeatureMap edge_is_feature_map,
                                             const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
   const internal::Feature_settings settings = internal::read_feature_settings(np);
-  if(!internal::is_consistent_face_graph(tm))
-    internal::throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
-  if(!CGAL::is_triangle_mesh(tm))
-    internal::throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
-  const internal::Feature_mesh m = internal::read_feature_mesh(tm, vpm, gt);
+  internal::check_triangle_mesh(tm);
+  const internal::Feature_mesh m =
+      internal::read_feature_mesh(tm, internal::vertex_point_map_of(tm, np), internal::geom_traits_of<TriangleMesh>(np));
   for(const Vector_3d& p : m.points)
     if(!p.allFinite())
       internal::throw_precondition("finite coordinates", "the mesh has a non-finite coordinate");

@@ -42,13 +42,13 @@ Ring_complex ring_complex_from_polyline(const PointRange& polyline, VertexConstr
   rc.ring_begin.assign(nv + 1, 0);
   rc.has_ring.assign(nv, 0);
   std::vector<Curve_edge> edges;
-  double sum = 0.;
+  Mean_edge_length mean;
   for(Index i = 0; i + 1 < nv + (closed ? 1 : 0); ++i)
   {
     edges.emplace_back(i, (i + 1) % nv);
-    sum += (rc.x[(i + 1) % nv] - rc.x[i]).norm();
+    mean.add(rc.x[(i + 1) % nv], rc.x[i]);
   }
-  rc.mean_edge_length = edges.empty() ? 0. : sum / double(edges.size());
+  rc.mean_edge_length = mean.value();
   std::vector<std::uint8_t> movable(nv);
   for(Index i = 0; i < nv; ++i)
     movable[i] = get(vcm, std::size_t(i)) || is_rigid(rigidity, i) ? 0 : 1;

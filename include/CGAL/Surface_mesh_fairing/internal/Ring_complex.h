@@ -65,6 +65,22 @@ struct Ring_complex
   }
 };
 
+/// E_avg of the edges added, each from its end points: the one mean of every entry.
+class Mean_edge_length
+{
+public:
+  void add(const Vector_3d& a, const Vector_3d& b)
+  {
+    sum_ += (a - b).norm();
+    ++count_;
+  }
+  double value() const { return count_ == 0 ? 0. : sum_ / double(count_); }
+
+private:
+  double sum_ = 0.;
+  std::size_t count_ = 0;
+};
+
 /// Rotates a cyclic sequence to start at its smallest element, so that two
 /// data structures holding the same mesh give the same arrays.
 inline void canonical_rotation(std::vector<Ring_complex::Index>& cycle)

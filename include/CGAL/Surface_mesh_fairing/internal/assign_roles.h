@@ -10,6 +10,7 @@
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_ASSIGN_ROLES_H
 
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/vertex_incidence.h>
 
 #include <algorithm>
 #include <array>
@@ -28,7 +29,17 @@ class Curve_graph
 public:
   typedef Ring_complex::Index Index;
 
-  Curve_graph(std::vector<Curve_edge> edges, std::size_t nv) : first_(nv + 1, 0)
+  Curve_graph(std::vector<Curve_edge> edges, std::size_t nv) : edges_(sorted_unique(std::move(edges))), at_(edges_, nv) {}
+
+  std::size_t number_of_edges() const { return edges_.size(); }
+  Index valence(Index v) const { return at_.count(v); }
+  /// The `i`-th curve edge at `v`.
+  Index edge(Index v, Index i) const { return at_.incident[at_.first[v] + i]; }
+  Index other(Index e, Index v) const { return edges_[e].first == v ? edges_[e].second : edges_[e].first; }
+
+private:
+  // The edges as (smaller, larger), sorted, without repeats or loops.
+  static std::vector<Curve_edge> sorted_unique(std::vector<Curve_edge> edges)
   {
     for(Curve_edge& e : edges)
       if(e.first > e.second)
@@ -37,33 +48,11 @@ public:
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     edges.erase(std::remove_if(edges.begin(), edges.end(), [](const Curve_edge& e) { return e.first == e.second; }),
                 edges.end());
-    edges_ = std::move(edges);
-    for(const Curve_edge& e : edges_)
-    {
-      ++first_[e.first + 1];
-      ++first_[e.second + 1];
-    }
-    for(std::size_t v = 0; v < nv; ++v)
-      first_[v + 1] += first_[v];
-    incident_.resize(2 * edges_.size());
-    std::vector<Index> fill(first_.begin(), first_.end() - 1);
-    for(Index e = 0; e < edges_.size(); ++e)
-    {
-      incident_[fill[edges_[e].first]++] = e;
-      incident_[fill[edges_[e].second]++] = e;
-    }
+    return edges;
   }
 
-  std::size_t number_of_edges() const { return edges_.size(); }
-  Index valence(Index v) const { return first_[v + 1] - first_[v]; }
-  /// The `i`-th curve edge at `v`.
-  Index edge(Index v, Index i) const { return incident_[first_[v] + i]; }
-  const Curve_edge& ends(Index e) const { return edges_[e]; }
-  Index other(Index e, Index v) const { return edges_[e].first == v ? edges_[e].second : edges_[e].first; }
-
-private:
   std::vector<Curve_edge> edges_;
-  std::vector<Index> first_, incident_;
+  Vertex_incidence at_;
 };
 
 /// A vertex where curves end: one edge (an end), or three or more (a corner,

@@ -11,19 +11,20 @@
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/assign_roles.h>
+#include <CGAL/Surface_mesh_fairing/internal/face_graph_input.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
 #include <CGAL/Surface_mesh_fairing/internal/read_rigidity.h>
-#include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <iterator>
 #include <stdexcept>
 #include <utility>
@@ -32,28 +33,6 @@
 namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
-
-/// The halfedge structure is consistent: next/prev/opposite are inverse,
-/// targets and faces agree along next, every vertex's halfedge points to it.
-/// Unlike `CGAL::is_valid_polygon_mesh()`, isolated vertices are allowed:
-/// they are degenerate input the fairing leaves in place, not an error.
-template <typename TriangleMesh>
-bool is_consistent_face_graph(const TriangleMesh& tm)
-{
-  typedef boost::graph_traits<TriangleMesh> GT;
-  for(typename GT::halfedge_descriptor h : halfedges(tm))
-    if(next(prev(h, tm), tm) != h || opposite(opposite(h, tm), tm) != h || opposite(h, tm) == h ||
-       target(h, tm) != source(next(h, tm), tm) || face(h, tm) != face(next(h, tm), tm) ||
-       target(opposite(h, tm), tm) != source(h, tm))
-      return false;
-  for(typename GT::vertex_descriptor v : vertices(tm))
-    if(halfedge(v, tm) != GT::null_halfedge() && target(halfedge(v, tm), tm) != v)
-      return false;
-  for(typename GT::face_descriptor f : faces(tm))
-    if(halfedge(f, tm) == GT::null_halfedge() || face(halfedge(f, tm), tm) != f)
-      return false;
-  return true;
-}
 
 /// What the named parameters of `fair_mesh()` say about which vertices and
 /// edges are special, read once per call.
@@ -110,151 +89,186 @@ inline std::vector<std::vector<Ring_complex::Index> > split_into_holes(const std
   return holes;
 }
 
-/// Reads `tm` into a `Ring_complex`, numbering vertices in the order of
-/// `vertices(tm)` (kept in `vertex_of`), for fairing the faces of `region`.
-/// A vertex with a closed fan has its ring; the curves are the holes of the
-/// region's faces (next_around_hole(), split_into_holes()), the feature edges
-/// of the region and, if asked, the edges between the region and the rest;
-/// only vertices of the region's faces move, those of its border only if it
-/// is a curve.
-template <typename FaceRange, typename TriangleMesh, typename VertexPointMap, typename Constraints,
-          typename GeomTraits>
-Ring_complex extract_ring_complex(
-    const FaceRange& region, const TriangleMesh& tm, VertexPointMap vpm, const Constraints& constraints,
-    const GeomTraits& gt, std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
+/// Reads the faces `region` of `tm` into a `Ring_complex`, numbering vertices
+/// in the order of `vertices(tm)` (kept in `vertex_of`). A vertex with a
+/// closed fan has its ring; the curves are the holes of the region's faces
+/// (next_around_hole(), split_into_holes()), the feature edges of the region
+/// and, if asked, the edges between the region and the rest; only vertices of
+/// the region's faces move, those of its border only if it is a curve.
+template <typename TriangleMesh, typename Constraints>
+class Face_graph_reader
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef Ring_complex::Index Index;
 
-  Ring_complex rc;
-  vertex_of.assign(vertices(tm).begin(), vertices(tm).end());
-  const std::size_t nv = vertex_of.size();
-  if(nv >= std::size_t(UINT32_MAX))
-    throw std::length_error("Surface_mesh_fairing: more than 2^32 - 1 vertices");
-
-  // Dynamic maps are scratch space: they do not change the mesh's data.
-  TriangleMesh& scratch = const_cast<TriangleMesh&>(tm);
-  auto vid = get(CGAL::dynamic_vertex_property_t<Index>(), scratch);
-  auto in_region = get(CGAL::dynamic_face_property_t<bool>(), scratch);
-  rc.x.resize(nv);
-  for(Index i = 0; i < nv; ++i)
+public:
+  template <typename FaceRange, typename VertexPointMap, typename GeomTraits>
+  Face_graph_reader(const FaceRange& region, const TriangleMesh& tm, VertexPointMap vpm, const Constraints& constraints,
+                    const GeomTraits& gt, std::vector<vertex_descriptor>& vertex_of)
+    : tm_(tm), constraints_(constraints), vertex_of_(vertex_of),
+      // Dynamic maps are scratch space: they do not change the mesh's data.
+      vid_(get(CGAL::dynamic_vertex_property_t<Index>(), const_cast<TriangleMesh&>(tm))),
+      in_region_(get(CGAL::dynamic_face_property_t<bool>(), const_cast<TriangleMesh&>(tm)))
   {
-    put(vid, vertex_of[i], i);
-    rc.x[i] = to_vector_3d(get(vpm, vertex_of[i]), gt);
+    vertex_of_.assign(vertices(tm).begin(), vertices(tm).end());
+    if(vertex_of_.size() >= std::size_t(UINT32_MAX))
+      throw std::length_error("Surface_mesh_fairing: more than 2^32 - 1 vertices");
+    rc_.x.resize(vertex_of_.size());
+    for(Index i = 0; i < vertex_of_.size(); ++i)
+    {
+      put(vid_, vertex_of_[i], i);
+      rc_.x[i] = to_vector_3d(get(vpm, vertex_of_[i]), gt);
+    }
+    rc_.units.normalize(rc_.x);
+    for(auto f : faces(tm))
+      put(in_region_, f, false);
+    for(auto f : region)
+      put(in_region_, f, true);
   }
-  rc.units.normalize(rc.x);
-  for(auto f : faces(tm))
-    put(in_region, f, false);
-  for(auto f : region)
-    put(in_region, f, true);
-  auto inside = [&](halfedge_descriptor h) { return !CGAL::is_border(h, tm) && get(in_region, face(h, tm)); };
 
-  // Rings of closed fans; a region vertex may move unless constrained or, with
-  // a held border, next to a face out of the region.
-  rc.ring_begin.assign(nv + 1, 0);
-  rc.ring.reserve(num_halfedges(tm));  // at most: no reallocation
-  rc.has_ring.assign(nv, 0);
-  std::vector<std::uint8_t> movable(nv, 0);
-  std::vector<Index> fan;
-  for(Index i = 0; i < nv; ++i)
+  Ring_complex read()
   {
-    rc.ring_begin[i] = Index(rc.ring.size());
-    const halfedge_descriptor h = halfedge(vertex_of[i], tm);
-    if(h == GT::null_halfedge())
-      continue;
-    bool some_in = false, some_out = false;
-    fan.clear();
-    for(halfedge_descriptor g : halfedges_around_target(h, tm))
-    {
-      fan.push_back(get(vid, source(g, tm)));
-      if(!CGAL::is_border(g, tm))
-        (inside(g) ? some_in : some_out) = true;
-    }
-    movable[i] = some_in && !get(constraints.fixed, vertex_of[i]) && !is_rigid(constraints.rigidity, i) &&
-                 (!some_out || constraints.fair_region_border);
-    if(CGAL::is_border(vertex_of[i], tm))
-      continue;
-    canonical_rotation(fan);
-    rc.ring.insert(rc.ring.end(), fan.begin(), fan.end());
-    rc.has_ring[i] = 1;
+    std::vector<std::uint8_t> movable = read_rings();
+    std::vector<std::uint8_t> off_boundary_curve(rc_.number_of_vertices(), 0);
+    std::vector<Curve_edge> curve_edges = inner_curve_edges(off_boundary_curve);
+    std::vector<std::vector<Index> > loops = read_holes(off_boundary_curve, curve_edges);
+    assign_roles(rc_, loops, std::move(curve_edges), movable, triangles());
+    return std::move(rc_);
   }
-  rc.ring_begin[nv] = Index(rc.ring.size());
 
-  // Alg. 1 fairs the region's boundary edges, its feature edges and, if asked,
-  // its border with the rest of the mesh.
-  std::vector<Curve_edge> curve_edges;
-  std::vector<std::uint8_t> off_boundary_curve(nv, 0);  // a feature or faired border edge
-  double sum = 0.;
-  std::size_t region_edges = 0;
-  for(auto e : edges(tm))
+private:
+  bool inside(halfedge_descriptor h) const { return !CGAL::is_border(h, tm_) && get(in_region_, face(h, tm_)); }
+  Index id(vertex_descriptor v) const { return get(vid_, v); }
+
+  /// Rings of closed fans; returns the movable vertices: those of the region
+  /// unless constrained or, with a held border, next to a face out of it.
+  std::vector<std::uint8_t> read_rings()
   {
-    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
-    const bool in_h = inside(h), in_o = inside(o);
-    if(!in_h && !in_o)
-      continue;
-    const Curve_edge ends(get(vid, source(h, tm)), get(vid, target(h, tm)));
-    sum += (rc.x[ends.first] - rc.x[ends.second]).norm();
-    ++region_edges;
-    if(CGAL::is_border(h, tm) || CGAL::is_border(o, tm))
-      continue;  // with its hole, below
-    if((in_h != in_o && constraints.fair_region_border) || get(constraints.feature, e))
+    const std::size_t nv = rc_.number_of_vertices();
+    rc_.ring_begin.assign(nv + 1, 0);
+    rc_.ring.reserve(num_halfedges(tm_));  // at most: no reallocation
+    rc_.has_ring.assign(nv, 0);
+    std::vector<std::uint8_t> movable(nv, 0);
+    std::vector<Index> fan;
+    for(Index i = 0; i < nv; ++i)
     {
-      curve_edges.push_back(ends);
-      off_boundary_curve[ends.first] = off_boundary_curve[ends.second] = 1;
+      rc_.ring_begin[i] = Index(rc_.ring.size());
+      const halfedge_descriptor h = halfedge(vertex_of_[i], tm_);
+      if(h == GT::null_halfedge())
+        continue;
+      bool some_in = false, some_out = false;
+      fan.clear();
+      for(halfedge_descriptor g : halfedges_around_target(h, tm_))
+      {
+        fan.push_back(id(source(g, tm_)));
+        if(!CGAL::is_border(g, tm_))
+          (inside(g) ? some_in : some_out) = true;
+      }
+      movable[i] = some_in && !get(constraints_.fixed, vertex_of_[i]) && !is_rigid(constraints_.rigidity, i) &&
+                   (!some_out || constraints_.fair_region_border);
+      if(CGAL::is_border(vertex_of_[i], tm_))
+        continue;
+      canonical_rotation(fan);
+      rc_.ring.insert(rc_.ring.end(), fan.begin(), fan.end());
+      rc_.has_ring[i] = 1;
     }
+    rc_.ring_begin[nv] = Index(rc_.ring.size());
+    return movable;
   }
-  rc.mean_edge_length = region_edges == 0 ? 0. : sum / double(region_edges);
 
-  // A hole of the region that no other curve meets is a closed curve as it
-  // is, through the vertices where it touches another hole; the region's
-  // edges of the others are cut into curves with the rest.
-  std::vector<std::vector<Index> > loops;
-  std::vector<Index> loop;
-  std::vector<halfedge_descriptor> hole;
-  auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), scratch);
-  for(halfedge_descriptor h : halfedges(tm))
-    put(walked, h, false);
-  for(halfedge_descriptor h : halfedges(tm))
+  /// The curve edges off the boundary (Alg. 1 fairs the region's feature
+  /// edges and, if asked, its border with the rest of the mesh), marking
+  /// their vertices; E_avg of the region's edges on the way.
+  std::vector<Curve_edge> inner_curve_edges(std::vector<std::uint8_t>& off_boundary_curve)
   {
-    if(!CGAL::is_border(h, tm) || get(walked, h))
-      continue;
-    hole.clear();
-    for(halfedge_descriptor g = h; hole.empty() || g != h; g = next_around_hole(g, tm))
+    std::vector<Curve_edge> curve_edges;
+    Mean_edge_length mean;
+    for(auto e : edges(tm_))
     {
-      put(walked, g, true);
-      hole.push_back(g);
+      const halfedge_descriptor h = halfedge(e, tm_), o = opposite(h, tm_);
+      const bool in_h = inside(h), in_o = inside(o);
+      if(!in_h && !in_o)
+        continue;
+      const Curve_edge ends(id(source(h, tm_)), id(target(h, tm_)));
+      mean.add(rc_.x[ends.first], rc_.x[ends.second]);
+      if(CGAL::is_border(h, tm_) || CGAL::is_border(o, tm_))
+        continue;  // with its hole, read_holes()
+      if((in_h != in_o && constraints_.fair_region_border) || get(constraints_.feature, e))
+      {
+        curve_edges.push_back(ends);
+        off_boundary_curve[ends.first] = off_boundary_curve[ends.second] = 1;
+      }
     }
-    bool whole = true;
-    loop.clear();
-    for(halfedge_descriptor g : hole)
+    rc_.mean_edge_length = mean.value();
+    return curve_edges;
+  }
+
+  /// The holes of the region, as users see them. One that no other curve
+  /// meets is a closed curve as it is, through the vertices where it touches
+  /// another hole (returned); the region's edges of the others are cut into
+  /// curves with the rest (appended to `curve_edges`).
+  std::vector<std::vector<Index> > read_holes(const std::vector<std::uint8_t>& off_boundary_curve,
+                                              std::vector<Curve_edge>& curve_edges)
+  {
+    std::vector<std::vector<Index> > loops;
+    std::vector<Index> loop;
+    std::vector<halfedge_descriptor> hole;
+    auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), const_cast<TriangleMesh&>(tm_));
+    for(halfedge_descriptor h : halfedges(tm_))
+      put(walked, h, false);
+    for(halfedge_descriptor h : halfedges(tm_))
     {
-      loop.push_back(get(vid, target(g, tm)));
-      whole = whole && inside(opposite(g, tm)) && !off_boundary_curve[loop.back()];
-    }
-    std::vector<std::vector<Index> > holes = split_into_holes(loop);
-    rc.number_of_boundary_loops += holes.size();
-    if(whole)
-      loops.insert(loops.end(), std::make_move_iterator(holes.begin()), std::make_move_iterator(holes.end()));
-    else
+      if(!CGAL::is_border(h, tm_) || get(walked, h))
+        continue;
+      hole.clear();
+      for(halfedge_descriptor g = h; hole.empty() || g != h; g = next_around_hole(g, tm_))
+      {
+        put(walked, g, true);
+        hole.push_back(g);
+      }
+      bool whole = true;
+      loop.clear();
       for(halfedge_descriptor g : hole)
-        if(inside(opposite(g, tm)))
-          curve_edges.emplace_back(get(vid, source(g, tm)), get(vid, target(g, tm)));
+      {
+        loop.push_back(id(target(g, tm_)));
+        whole = whole && inside(opposite(g, tm_)) && !off_boundary_curve[loop.back()];
+      }
+      std::vector<std::vector<Index> > holes = split_into_holes(loop);
+      rc_.number_of_boundary_loops += holes.size();
+      if(whole)
+        loops.insert(loops.end(), std::make_move_iterator(holes.begin()), std::make_move_iterator(holes.end()));
+      else
+        for(halfedge_descriptor g : hole)
+          if(inside(opposite(g, tm_)))
+            curve_edges.emplace_back(id(source(g, tm_)), id(target(g, tm_)));
+    }
+    return loops;
   }
 
-  std::vector<std::array<Index, 3> > triangles;
-  triangles.reserve(num_faces(tm));
-  for(auto f : faces(tm))
+  std::vector<std::array<Index, 3> > triangles() const
   {
-    std::array<Index, 3> t;
-    std::size_t k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm))
-      t[k++] = get(vid, v);
-    triangles.push_back(t);
+    std::vector<std::array<Index, 3> > triangles;
+    triangles.reserve(num_faces(tm_));
+    for(auto f : faces(tm_))
+    {
+      std::array<Index, 3> t;
+      std::size_t k = 0;
+      for(auto v : vertices_around_face(halfedge(f, tm_), tm_))
+        t[k++] = id(v);
+      triangles.push_back(t);
+    }
+    return triangles;
   }
-  assign_roles(rc, loops, std::move(curve_edges), movable, std::move(triangles));
-  return rc;
-}
+
+  const TriangleMesh& tm_;
+  const Constraints& constraints_;
+  std::vector<vertex_descriptor>& vertex_of_;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Index> >::type vid_;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<bool> >::type in_region_;
+  Ring_complex rc_;
+};
 
 /// Checks `tm` and reads the faces `region` of it through the vertex point
 /// map, geometric traits, constrained vertices and edges of `np`.
@@ -267,22 +281,17 @@ Ring_complex read_face_graph(const FaceRange& region, const TriangleMesh& tm, co
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
   const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                     CGAL::Static_boolean_property_map<typename GT::vertex_descriptor, false>());
   const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
                                     CGAL::Static_boolean_property_map<typename GT::edge_descriptor, false>());
-  if(!is_consistent_face_graph(tm))
-    throw_precondition("consistent halfedge structure", "the halfedge structure of the mesh is invalid");
-  if(!CGAL::is_triangle_mesh(tm))
-    throw_precondition("is_triangle_mesh(tm)", "the mesh has a face that is not a triangle");
+  check_triangle_mesh(tm);
   Face_graph_constraints<decltype(vcm), decltype(ecm)> constraints{
       vcm, ecm, choose_parameter(get_parameter(np, fairing_np::fair_region_border), false),
       read_rigidity(np, vertices(tm))};
-  Ring_complex rc = extract_ring_complex(region, tm, vpm, constraints, gt, vertex_of);
+  Ring_complex rc = Face_graph_reader<TriangleMesh, decltype(constraints)>(
+                        region, tm, vertex_point_map_of(tm, np), constraints, geom_traits_of<TriangleMesh>(np), vertex_of)
+                        .read();
   rc.rigidity = std::move(constraints.rigidity);
   return rc;
 }
@@ -294,14 +303,10 @@ void write_back(const Ring_complex& rc,
                 const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of,
                 TriangleMesh& tm, const NamedParameters& np)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_property_map(CGAL::vertex_point, tm));
+  const auto vpm = vertex_point_map_of(tm, np);
   typedef typename boost::property_traits<std::decay_t<decltype(vpm)> >::value_type Point;
-  write_back_moved<Point>(rc, gt, [&](std::size_t i, const Point& p) { put(vpm, vertex_of[i], p); });
+  write_back_moved<Point>(rc, geom_traits_of<TriangleMesh>(np),
+                          [&](std::size_t i, const Point& p) { put(vpm, vertex_of[i], p); });
 }
 
 } // namespace internal

@@ -134,17 +134,7 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
   rc.units.normalize(rc.x);
   const std::size_t nv = rc.x.size();
 
-  // Incident triangles of each vertex, as CSR.
-  std::vector<Index> first(nv + 1, 0), incident(3 * triangles.size());
-  for(const auto& t : triangles)
-    for(Index v : t)
-      ++first[v + 1];
-  for(std::size_t v = 0; v < nv; ++v)
-    first[v + 1] += first[v];
-  std::vector<Index> fill(first.begin(), first.end() - 1);
-  for(Index t = 0; t < triangles.size(); ++t)
-    for(Index v : triangles[t])
-      incident[fill[v]++] = t;
+  const Vertex_incidence at(triangles, nv);
 
   rc.ring_begin.assign(nv + 1, 0);
   rc.ring.reserve(3 * triangles.size());  // at most: no reallocation
@@ -154,8 +144,8 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
   for(Index v = 0; v < nv; ++v)
   {
     rc.ring_begin[v] = Index(rc.ring.size());
-    movable[v] = first[v + 1] > first[v] && !constrained[v];
-    around.assign(incident.begin() + first[v], incident.begin() + first[v + 1]);
+    movable[v] = at.count(v) > 0 && !constrained[v];
+    around.assign(at.incident.begin() + at.first[v], at.incident.begin() + at.first[v + 1]);
     if(!ordered_link(v, triangles, around, ring))
       continue;
     canonical_rotation(ring);
@@ -165,14 +155,14 @@ inline Ring_complex ring_complex_from_soup(std::vector<Vector_3d> points,
   rc.ring_begin[nv] = Index(rc.ring.size());
 
   std::vector<Curve_edge> curve_edges;
-  double sum = 0.;
+  Mean_edge_length mean;
   for(std::size_t e = 0; e < edges.edge.size(); ++e)
   {
-    sum += (rc.x[edges.edge[e].first] - rc.x[edges.edge[e].second]).norm();
+    mean.add(rc.x[edges.edge[e].first], rc.x[edges.edge[e].second]);
     if(edges.count[e] == 1 || feature[e])
       curve_edges.push_back(edges.edge[e]);
   }
-  rc.mean_edge_length = edges.edge.empty() ? 0. : sum / double(edges.edge.size());
+  rc.mean_edge_length = mean.value();
   rc.number_of_boundary_loops = number_of_boundary_components(edges, nv);
   assign_roles(rc, {}, std::move(curve_edges), movable, triangles);
   return rc;
