@@ -259,6 +259,37 @@ void noisy_saddle_keeps_its_shape()
   SMF_CHECK(record.reports.back().U_avg < record.reports.front().U_avg);
 }
 
+// A report kept beyond the visitor's call, copied or assigned, holds its
+// numbers and no positions: the engine's are gone once fair_mesh() returns.
+void kept_reports_hold_no_positions()
+{
+  Mesh m = make_patch(10, [](double x, double y) { return 0.1 * x * y; });
+  add_noise(m, 0.2 * mean_edge_length(m), 3);
+  struct Record : SMF::Fairing_visitor_base
+  {
+    std::vector<SMF::Iteration_report> copies, assigned;
+    std::vector<double> H_avg;
+    std::vector<std::size_t> positions;
+    void after_iteration(const SMF::Iteration_report& r)
+    {
+      copies.push_back(r);
+      assigned.emplace_back();
+      assigned.back() = r;
+      H_avg.push_back(r.H_avg);
+      positions.push_back(r.number_of_positions());
+    }
+  } record;
+  SMF::fair_mesh(m, P::number_of_iterations(3).visitor(std::ref(record)));
+  SMF_CHECK(record.copies.size() == 3 && record.assigned.size() == 3);
+  for(std::size_t k = 0; k < 3; ++k)
+  {
+    SMF_CHECK(record.positions[k] == num_vertices(m));
+    SMF_CHECK(record.copies[k].number_of_positions() == 0 && record.assigned[k].number_of_positions() == 0);
+    SMF_CHECK(record.copies[k].iteration == k + 1 && record.assigned[k].iteration == k + 1);
+    SMF_CHECK(record.copies[k].H_avg == record.H_avg[k] && record.assigned[k].H_avg == record.H_avg[k]);
+  }
+}
+
 // The paper's surfaces need not be orientable (Sec. 3.3): a noisy Moebius strip
 // fairs through the soup entry, towards the clean strip.
 void moebius_strip()
@@ -535,6 +566,7 @@ int main()
                     {"boundary faired as curves, independent of the inner surface", boundary_is_faired_as_curves},
                     {"inflection points of a closed curve preserved", inflection_points_are_preserved},
                     {"noisy saddle keeps negative Gaussian curvature", noisy_saddle_keeps_its_shape},
+                    {"kept reports hold no positions", kept_reports_hold_no_positions},
                     {"Moebius strip", moebius_strip},
                     {"constrained vertices, zero iterations", constraints_and_zero_iterations},
                     {"every named parameter has an effect", every_parameter_has_an_effect},

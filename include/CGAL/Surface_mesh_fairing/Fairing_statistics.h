@@ -18,6 +18,24 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 struct Report_access;
+
+// The engine's positions behind Iteration_report::position(). A copy is
+// empty: the positions are only valid during the visitor's call, so a report
+// kept beyond it holds the numbers and no dangling pointer.
+class Report_positions
+{
+public:
+  Report_positions() = default;
+  Report_positions(const Report_positions&) {}
+  Report_positions& operator=(const Report_positions&)
+  {
+    x = nullptr;
+    units = nullptr;
+    return *this;
+  }
+  const std::vector<Vector_3d>* x = nullptr;  // the engine's positions
+  const Engine_units* units = nullptr;        // how they map to the mesh
+};
 } // namespace internal
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -50,31 +68,31 @@ enum class Stop_reason
 /// What the visitor is told after each iteration.
 struct Iteration_report
 {
-  /// The iteration just run, from 1.
-  std::size_t iteration = 0;
-  /// The criterion it diffused.
-  Fairing_criterion criterion = Fairing_criterion::CURVATURE;
+  std::size_t iteration = 0;                                   ///< The iteration just run, from 1.
+  Fairing_criterion criterion = Fairing_criterion::CURVATURE;  ///< The criterion it diffused.
   /// \f$ H_{avg} \f$: mean of the curvature magnitude \f$ H \f$ over the
   /// moving vertices (surface and boundary curves) at the start of the iteration.
   double H_avg = 0.;
   /// \f$ U_{avg} \f$: mean of the irregularity magnitude \f$ U \f$ over the
   /// moving vertices at the start of the iteration.
   double U_avg = 0.;
-  /// Mean distance moved by the moving vertices in this iteration.
-  double average_move = 0.;
+  double average_move = 0.;  ///< Mean distance moved by the moving vertices in this iteration.
   /// The position of vertex `i` after this iteration, in mesh units, `i` in
   /// the order of `vertices(tm)`, resp. of the soup's points. The mesh itself
   /// is only written when `fair_mesh()` returns; this is how a visitor
-  /// observes the iterations. Valid during the call to the visitor only
-  /// (also in a copy of the report).
-  Vector_3d position(std::size_t i) const { return units_->position_to_mesh((*x_)[units_->engine_index(i)]); }
-  /// The number of vertices `position()` takes (0 in a report the engine did not fill).
-  std::size_t number_of_positions() const { return units_ == nullptr ? 0 : units_->number_of_vertices(); }
+  /// observes the iterations. Valid in the report the visitor is given, during
+  /// its call only: a copy keeps the numbers above, not the positions.
+  /// \pre `i < number_of_positions()`
+  Vector_3d position(std::size_t i) const
+  {
+    return p_.units->position_to_mesh((*p_.x)[p_.units->engine_index(i)]);
+  }
+  /// The number of vertices `position()` takes: 0 in a copy or a report the engine did not fill.
+  std::size_t number_of_positions() const { return p_.units == nullptr ? 0 : p_.units->number_of_vertices(); }
 
 private:
   friend struct internal::Report_access;
-  const std::vector<Vector_3d>* x_ = nullptr;     // the engine's positions
-  const internal::Engine_units* units_ = nullptr;  // how they map to the mesh
+  internal::Report_positions p_;
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef

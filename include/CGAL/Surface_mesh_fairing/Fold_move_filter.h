@@ -9,6 +9,8 @@
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 
+#include <CGAL/number_type_config.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -70,15 +72,15 @@ private:
 /// - or whose smallest angle would fall below `minimal_angle()` degrees, and
 ///   below its smallest angle at \f$ x^k \f$, under the same condition: a face
 ///   may not become a sliver, and a sliver may only widen, but a folded face
-///   may thin out on its way back. Straightening a jagged boundary next to a
-///   thin face flattened it otherwise (`benchmark/.../results/loops.md`).
+///   may thin out on its way back. Without this test, straightening a jagged
+///   boundary flattens the thin faces next to it.
 struct Fold_move_filter
 {
   /// A filter that keeps faces from a smallest angle below `minimal_angle`
   /// degrees; 0 tests folds only.
   explicit Fold_move_filter(double minimal_angle = 1.)
     : minimal_angle_(minimal_angle),
-      sine2_(std::pow(std::sin(minimal_angle * 3.14159265358979323846 / 180.), 2))
+      sine2_(std::pow(std::sin(minimal_angle * CGAL_PI / 180.), 2))
   {}
 
   /// The smallest angle, in degrees, that a move may give a face.

@@ -105,11 +105,8 @@ public:
   /// Alg. 2 step 2 at `x` with ordered one-ring `ring`.
   Curvature surface_curvature(const Vector_3d& x, const Ring& ring) const
   {
-    Ring_batch<1> batch;
-    batch.add(x, ring);
-    batch.close();
     Curvature k;
-    surface_lanes(batch, &k);
+    surface_lanes(Ring_batch<1>(x, ring), &k);
     return k;
   }
 
@@ -160,10 +157,8 @@ public:
 
 private:
   // Eq. (10) at every lane of `batch`: the one estimate behind both members.
-  // One function, so that the sums are locals the compiler keeps in vector
-  // registers: split into helpers that take them by reference, GCC kept them
-  // in memory and 4 lanes took 0.93x the time of one instead of 0.75x
-  // (estimate_lanes, bunny00).
+  // One function, so that the sums stay locals the compiler can keep in
+  // vector registers (helpers taking them by reference keep them in memory).
   template <std::size_t L>
   static void surface_lanes(const Ring_batch<L>& batch, Curvature* out)
   {

@@ -62,8 +62,8 @@ enum class Laplacian_magnitude
 /// <b>Length</b> (`Laplacian_magnitude::LENGTH`): the flow is \f$ x - c \f$ itself, so that
 /// step 3 diffuses the length of the umbrella vector, as the iterated umbrella
 /// operator (bi-Laplacian) does, instead of a curvature. The normalisations above
-/// depend on the noisy ring of each vertex, and diffusing them left the result
-/// about 16 % farther from the clean bunny (accuracy study of issue 12). The moves
+/// depend on the noisy ring of each vertex, and diffusing them carries that
+/// noise into the targets (the manual's \ref SMF_usage_choosing measures it). The moves
 /// are the same; \f$ H_{avg} \f$ of the `Iteration_report` is then a length (in
 /// engine units) rather than a curvature.
 ///

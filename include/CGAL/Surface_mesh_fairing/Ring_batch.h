@@ -38,11 +38,14 @@ class Ring_batch
   static constexpr std::size_t inline_capacity = 16;
 
 public:
-  /// The number \f$ L \f$ of lanes.
-  static constexpr std::size_t lanes = L;
-
   /// An empty batch.
   Ring_batch() : data_(inline_), capacity_(inline_capacity) {}
+  /// The batch of the one ring `ring` around `x`, closed.
+  Ring_batch(const Vector_3d& x, const Ring& ring) : Ring_batch()
+  {
+    add(x, ring);
+    close();
+  }
   Ring_batch(const Ring_batch&) = delete;
   Ring_batch& operator=(const Ring_batch&) = delete;
 

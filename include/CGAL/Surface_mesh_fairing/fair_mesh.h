@@ -124,11 +124,9 @@ mesh only to rounding (the order in which sums over a ring add up).
       iteration, the moves of its inner vertices (of its boundary vertices if none of those moved) are
       halved, and a move halved three times (to an eighth) is undone, until no such face is left. Faces
       folded in the input (by noise) may flip back. Shortened and undone moves are counted in the
-      statistics. Shortening rather than undoing keeps noisy regions moving: on the quality benchmark the
-      result stays within a few percent of the paper's (`false`) under noise up to
-      \f$ \sigma = 2 E_{avg} \f$, with fewer flipped faces on real scans. It costs time: 20 iterations on
-      bunny00 took 13 to 23 % longer at \f$ \sigma = E_{avg}/5 \f$, 30 to 44 % at \f$ \sigma = E_{avg} \f$,
-      16 to 22 % on a raw range scan (`benchmark/Surface_mesh_fairing/speed/results/safety_cost.md`). Pass `false` for the paper's algorithm as printed.}
+      statistics. Shortening rather than undoing keeps noisy regions moving, so that the result stays close
+      to the paper's (`false`), with fewer flipped faces on real scans; the test costs time, more on noisier
+      input. Pass `false` for the paper's algorithm as printed.}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -33,6 +33,24 @@ struct Fairing_schedule
   std::size_t irregularity_iterations = 1;
 };
 
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ k_{max} \f$: the paper's real stereo data needed 20 iterations.
+constexpr std::size_t default_number_of_iterations = 20;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \lambda \f$, the paper's value for every experiment.
+constexpr double default_curvature_diffusion_rate = 0.1;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \lambda_u \f$, the paper's value for every experiment.
+constexpr double default_irregularity_diffusion_rate = 0.01;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default \f$ \theta_{mov} \f$ relative to \f$ E_{avg} \f$ (the paper sets no value).
+constexpr double default_relative_minimal_average_move = 1e-5;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// Default `minimal_move_decrease`: a run stops once the average move per
+/// iteration fell by less than 10 % over 10 cycles of the schedule, which
+/// ended every measured run near the iteration count with the smallest error.
+constexpr double default_minimal_move_decrease = 0.1;
+
 #ifndef DOXYGEN_RUNNING
 // Tags of the package's named parameters (not `internal_np`, which would
 // hide CGAL's tags of that name).

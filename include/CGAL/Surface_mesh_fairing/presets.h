@@ -11,8 +11,11 @@
 #include <CGAL/Surface_mesh_fairing/Laplacian_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
+#include <tuple>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
@@ -48,7 +51,7 @@ inline auto regularity()
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// Accuracy on noisy scans (issue 12): the curvature step of
+/// Accuracy on noisy scans: the curvature step of
 /// `Laplacian_curvature_traits` with uniform weights, normal-only moves and the
 /// umbrella length as the diffused magnitude (`Laplacian_magnitude::LENGTH`),
 /// \f$ \lambda = 0.5 \f$, \f$ \lambda_u = 0.1 \f$, 40 iterations (near its best count on
@@ -84,6 +87,13 @@ inline const std::array<const char*, 5>& names()
   return n;
 }
 
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+// The presets in the order of names().
+inline auto all() { return std::make_tuple(paper(), noise(), regularity(), accurate(), cad()); }
+} // namespace internal
+#endif
+
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Calls `f` with the preset named `name` (one of `names()`) and returns
 /// `true`, or returns `false` for an unknown name. The packs differ in type,
@@ -91,18 +101,14 @@ inline const std::array<const char*, 5>& names()
 template <typename F>
 bool with_preset(const std::string& name, F&& f)
 {
-  if(name == "paper")
-    f(paper());
-  else if(name == "noise")
-    f(noise());
-  else if(name == "regularity")
-    f(regularity());
-  else if(name == "accurate")
-    f(accurate());
-  else if(name == "cad")
-    f(cad());
-  else
+  const auto& n = names();
+  const std::size_t i = std::size_t(std::find(n.begin(), n.end(), name) - n.begin());
+  if(i == n.size())
     return false;
+  std::apply([&](const auto&... preset) {
+    std::size_t k = 0;
+    ((k++ == i ? void(f(preset)) : void()), ...);
+  }, internal::all());
   return true;
 }
 

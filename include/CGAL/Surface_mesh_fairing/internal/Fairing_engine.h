@@ -17,6 +17,8 @@
 #include <CGAL/Surface_mesh_fairing/internal/Stopping_rule.h>
 #include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
 
+#include <CGAL/number_type_config.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -34,11 +36,11 @@ namespace internal {
 
 struct Engine_settings
 {
-  std::size_t k_max = 0;
-  double lambda = 0.1;    // curvature diffusion rate, eq. (1), (8)
-  double lambda_u = 0.01; // irregularity diffusion rate, eq. (7), (13)
+  std::size_t k_max = default_number_of_iterations;
+  double lambda = default_curvature_diffusion_rate;      // eq. (1), (8)
+  double lambda_u = default_irregularity_diffusion_rate; // eq. (7), (13)
   double theta_mov = 0.;  // minimal average move, engine units
-  double move_decrease = 0.1;  // minimal decrease of the average move over the convergence window
+  double move_decrease = default_minimal_move_decrease;  // over the convergence window
   Fairing_schedule schedule;
   bool prevent_flips = true;
   bool preserve_curve_area = true;
@@ -68,9 +70,9 @@ struct declaring_class<R (C::*)(A...) const> { typedef C type; };
 /// derived from a model that redefines only `surface_curvature()` is then
 /// called one vertex at a time, with its own estimate.
 template <typename Traits, typename = void>
-struct surface_lanes : std::integral_constant<std::size_t, 1> {};
+struct batch_lanes : std::integral_constant<std::size_t, 1> {};
 template <typename Traits>
-struct surface_lanes<Traits, std::enable_if_t<std::is_same<
+struct batch_lanes<Traits, std::enable_if_t<std::is_same<
     typename declaring_class<decltype(&Traits::surface_curvature)>::type,
     typename declaring_class<decltype(&Traits::surface_curvatures)>::type>::value
     && (Traits::surface_batch_size > 1)> >
@@ -81,8 +83,8 @@ struct Report_access
 {
   static void set_positions(Iteration_report& r, const std::vector<Vector_3d>& x, const Engine_units& units)
   {
-    r.x_ = &x;
-    r.units_ = &units;
+    r.p_.x = &x;
+    r.p_.units = &units;
   }
 };
 
@@ -99,7 +101,7 @@ class Fairing_engine
 {
   typedef Ring_complex::Index Index;
   typedef typename CurvatureTraits::Curvature Curvature;
-  static constexpr std::size_t lanes = surface_lanes<CurvatureTraits>::value;
+  static constexpr std::size_t lanes = batch_lanes<CurvatureTraits>::value;
 
   static constexpr bool report_both = !skips_report<Visitor>::value;
 
@@ -109,7 +111,7 @@ public:
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
       S_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
       C_(rc.slot_vertex.size()),
-      binormal_(rc.slot_vertex.size()), y_(rc.x),
+      binormal_(rc.slot_vertex.size()), x_next_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
       halvings_(marked_.size()), changed_(marked_.size()),
       largest_coordinate_(rc.units.largest_coordinate()),
@@ -156,11 +158,11 @@ public:
       const bool both = report_both || (settings_.measure_criteria && k == 1);
       Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report, both)
                                                                        : irregularity_iteration(report, both);
-      const Sweep_tally moves = settle_moves(t.count);
+      const Sweep_tally moves = settle_moves(t.moved);
       t.reverted = moves.reverted;
       t.shortened = moves.shortened;
       const double average_move = mean(moves.move);
-      rc_.x.swap(y_);
+      rc_.x.swap(x_next_);
       report.average_move = units.length_to_mesh(average_move);
       report.H_avg = units.curvature_to_mesh(report.H_avg);
       report.U_avg = units.length_to_mesh(report.U_avg);
@@ -262,7 +264,7 @@ private:
   // them. One gather of each ring serves the estimate and, for moving
   // vertices, all that step 3 reads of them besides their neighbours' flows
   // (the estimate, kept for step 4, and the ring normal, which waits in
-  // y_[v] until step 4 overwrites it with x^{k+1}_v).
+  // x_next_[v] until step 4 overwrites it with x^{k+1}_v).
   template <bool moving>
   void estimate_surface_batch(const std::vector<Index>& vertices, std::size_t b)
   {
@@ -286,7 +288,7 @@ private:
       if(moving)
       {
         S_[first + l] = S[l];
-        y_[v] = normal[l];
+        stored_ring_normal(v) = normal[l];
       }
     }
   }
@@ -320,11 +322,8 @@ private:
   // Twice the area vector of the fan of x, oriented by its ring.
   static Vector_3d ring_normal(const Vector_3d& x, const Ring& ring)
   {
-    Ring_batch<1> batch;
-    batch.add(x, ring);
-    batch.close();
     Vector_3d normal;
-    ring_normals(batch, &normal);
+    ring_normals(Ring_batch<1>(x, ring), &normal);
     return normal;
   }
 
@@ -352,11 +351,11 @@ private:
   // neighbour's flow is transferred to x by comparing both flows with the
   // normal of x's own ring (a local orientation, valid on non-orientable
   // surfaces). Without such a neighbour H_bar = H, i.e. the target is the
-  // current curvature. Reads v's records (its flow, its ring normal in y_[v])
+  // current curvature. Reads v's records (its flow, its ring normal)
   // and its neighbours' flows, no position.
   double surface_target(Index v) const
   {
-    const Vector_3d& normal = y_[v];
+    const Vector_3d& normal = stored_ring_normal(v);
     const Index* ring = rc_.ring.data() + rc_.ring_begin[v];
     const std::size_t n = rc_.ring_begin[v + 1] - rc_.ring_begin[v];
     const double H = flow_[v].H();
@@ -420,14 +419,14 @@ private:
     switch(status)
     {
       case Move_status::MOVED:
-        y_[v] = position;
+        x_next_[v] = position;
         rc_.units.mark_moved(v);
-        ++t.count;  // here: the moves
+        ++t.moved;
         return;
       case Move_status::NO_ADMISSIBLE_ROOT: ++t.no_root; break;
       case Move_status::DEGENERATE: ++t.degenerate; break;
     }
-    y_[v] = rc_.x[v];
+    x_next_[v] = rc_.x[v];
   }
 
   // Beyond the paper, the vertex weighting its Sec. 6 proposes
@@ -504,8 +503,8 @@ private:
     if(closed_curves_.empty())
       return 0;
     return executor_.sum(closed_curves_.size(), [&](std::size_t i, Sweep_tally& s) {
-      s.count += keep_curve_area(closed_curves_[i], after_safety);
-    }).count;
+      s.rescaled_curves += keep_curve_area(closed_curves_[i], after_safety);
+    }).rescaled_curves;
   }
 
   // Scales the closed curve c (of 3 slots or more) back to its area; with
@@ -525,10 +524,9 @@ private:
     double perimeter = 0.;
     for(Index j = b; j < e; ++j)
       perimeter += (slot_x(rc_.slot_next[j]) - slot_x(j)).norm();
-    const Vector_3d c_new = centroid(b, e, y_);
-    const double a_old = enclosed_area(b, e, rc_.x, centroid(b, e, rc_.x)), a_new = enclosed_area(b, e, y_, c_new);
-    const double pi = 3.14159265358979323846;
-    if(!(a_old >= 0.01 * perimeter * perimeter / (4. * pi)))
+    const Vector_3d c_new = centroid(b, e, x_next_);
+    const double a_old = enclosed_area(b, e, rc_.x, centroid(b, e, rc_.x)), a_new = enclosed_area(b, e, x_next_, c_new);
+    if(!(a_old >= 0.01 * perimeter * perimeter / (4. * CGAL_PI)))
       return false;
     const bool collapse = !(a_new > 0.25 * a_old);
     const double f = collapse ? 1. : std::sqrt(a_old / a_new);
@@ -538,7 +536,7 @@ private:
     for(Index j = b; j < e; ++j)
       if(held(j))
       {
-        centre += y_[rc_.slot_vertex[j]];
+        centre += x_next_[rc_.slot_vertex[j]];
         ++n_held;
       }
     centre = n_held == 0 ? c_new : Vector_3d(centre / double(n_held));
@@ -547,7 +545,7 @@ private:
       if(held(j))
         continue;
       const Index v = rc_.slot_vertex[j];
-      y_[v] = collapse ? rc_.x[v] : Vector_3d(centre + f * (y_[v] - centre));
+      x_next_[v] = collapse ? rc_.x[v] : Vector_3d(centre + f * (x_next_[v] - centre));
       rc_.units.mark_moved(v);
       if(after_safety)
         changed_[v] = 1;
@@ -602,16 +600,16 @@ private:
     for(;;)
     {
       const std::size_t refused = executor_.sum(rc_.triangles.size(), [&](std::size_t f, Sweep_tally& s) {
-        s.count += mark_if_refused(rc_.triangles[f], first);
-      }).count;
+        s.refused_faces += mark_if_refused(rc_.triangles[f], first);
+      }).refused_faces;
       if(refused == 0)
         return tallied ? moves : tally_moves(!first);
       moves = executor_.sum(rc_.number_of_vertices(), [&](std::size_t v, Sweep_tally& s) {
-        s.count += shorten_if_marked(Index(v), first) && !rc_.on_surface[v];  // here: the curve vertices
+        s.shortened_curve_vertices += shorten_if_marked(Index(v), first) && !rc_.on_surface[v];
         tally_move(Index(v), true, s);
       });
       first = false;
-      tallied = !settings_.preserve_curve_area || moves.count == 0 || keep_curve_areas(true) == 0;
+      tallied = !settings_.preserve_curve_area || moves.shortened_curve_vertices == 0 || keep_curve_areas(true) == 0;
     }
   }
 
@@ -625,7 +623,7 @@ private:
     if(!changed_[v])
       return false;
     marked_[v].store(0, std::memory_order_relaxed);
-    y_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (y_[v] + rc_.x[v]));
+    x_next_[v] = ++halvings_[v] > max_move_halvings ? rc_.x[v] : Vector_3d(0.5 * (x_next_[v] + rc_.x[v]));
     return true;
   }
 
@@ -635,7 +633,7 @@ private:
   {
     if(!first && !changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
       return false;
-    const Face_move f(rc_.x.data(), y_.data(), v, this, &surface_normal_of);
+    const Face_move f(rc_.x.data(), x_next_.data(), v, this, &surface_normal_of);
     const bool moved[3] = {f.moves(0), f.moves(1), f.moves(2)};
     if((!moved[0] && !moved[1] && !moved[2]) || filter_.accept(f))
       return false;
@@ -658,7 +656,7 @@ private:
 
   void tally_move(Index v, bool halved, Sweep_tally& s) const
   {
-    s.move += (y_[v] - rc_.x[v]).norm();
+    s.move += (x_next_[v] - rc_.x[v]).norm();
     if(!halved || halvings_[v] == 0)
       return;
     if(halvings_[v] > max_move_halvings)
@@ -706,6 +704,9 @@ private:
                     .H);
   }
 
+  Vector_3d& stored_ring_normal(Index v) { return x_next_[v]; }
+  const Vector_3d& stored_ring_normal(Index v) const { return x_next_[v]; }
+
   Ring_complex& rc_;
   const CurvatureTraits& ct_;
   const IrregularityTraits& it_;
@@ -733,7 +734,10 @@ private:
   std::vector<Flow> flow_;            // by vertex: the moving surface vertices and their surface neighbours
   std::vector<Curvature> C_;    // step 2 at loop slots
   std::vector<Vector_3d> binormal_;   // of curve slots, |binormal| = sin of the angle at the slot
-  std::vector<Vector_3d> y_;          // x^{k+1}; before step 4, the ring normals of moving surface vertices
+  // x^{k+1} by vertex. Between steps 2 and 4 of a curvature iteration, a
+  // moving surface vertex's entry holds its ring normal instead (step 3 reads
+  // it, step 4 overwrites it with the move): one array of positions less.
+  std::vector<Vector_3d> x_next_;
   // sin^2 of the angle at a curve vertex under which its curve counts as straight
   static constexpr double straight_ = 1e-12;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's folding faces

@@ -35,12 +35,17 @@ struct Sweep_tally
   std::size_t degenerate = 0;   // vertices kept: degenerate neighbourhood
   std::size_t reverted = 0;     // moves undone: they would have folded a face
   std::size_t shortened = 0;    // moves shortened so as not to fold a face
-  std::size_t count = 0;        // what else a sweep counts (moves made, faces refused, curves changed)
+  std::size_t moved = 0;        // vertices moved by step 4 or 8
+  std::size_t refused_faces = 0;             // faces the move filter refused
+  std::size_t shortened_curve_vertices = 0;  // curve vertices whose move the safety shortened
+  std::size_t rescaled_curves = 0;           // closed curves scaled back to their area
 
   Sweep_tally& operator+=(const Sweep_tally& o)
   {
     move += o.move; H += o.H; U += o.U; no_root += o.no_root; degenerate += o.degenerate;
-    reverted += o.reverted; shortened += o.shortened; count += o.count;
+    reverted += o.reverted; shortened += o.shortened;
+    moved += o.moved; refused_faces += o.refused_faces; shortened_curve_vertices += o.shortened_curve_vertices;
+    rescaled_curves += o.rescaled_curves;
     return *this;
   }
 };

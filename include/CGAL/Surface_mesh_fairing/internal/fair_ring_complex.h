@@ -19,29 +19,10 @@
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
 #include <cmath>
-#include <limits>
 #include <type_traits>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
-
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ k_{max} \f$: the paper's real stereo data needed 20 iterations.
-constexpr std::size_t default_number_of_iterations = 20;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \lambda \f$, the paper's value for every experiment.
-constexpr double default_curvature_diffusion_rate = 0.1;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \lambda_u \f$, the paper's value for every experiment.
-constexpr double default_irregularity_diffusion_rate = 0.01;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default \f$ \theta_{mov} \f$ relative to \f$ E_{avg} \f$ (the paper sets no value).
-constexpr double default_relative_minimal_average_move = 1e-5;
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Default `minimal_move_decrease`: a run stops once the average move per
-/// iteration fell by less than 10 % over 10 cycles of the schedule, which
-/// ended every measured run near the iteration count with the smallest error.
-constexpr double default_minimal_move_decrease = 0.1;
 
 namespace internal {
 
@@ -74,27 +55,23 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Engine_settings s;
-  s.k_max = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                             default_number_of_iterations);
-  s.lambda = choose_parameter(get_parameter(np, fairing_np::curvature_diffusion_rate),
-                              default_curvature_diffusion_rate);
-  s.lambda_u = choose_parameter(get_parameter(np, fairing_np::irregularity_diffusion_rate),
-                                default_irregularity_diffusion_rate);
+  s.k_max = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), s.k_max);
+  s.lambda = choose_parameter(get_parameter(np, fairing_np::curvature_diffusion_rate), s.lambda);
+  s.lambda_u = choose_parameter(get_parameter(np, fairing_np::irregularity_diffusion_rate), s.lambda_u);
   // theta_mov in engine units: an absolute one is divided by the scale, a
   // relative one multiplies E_avg, which is in engine units already.
-  const double relative_theta = choose_parameter(
-      get_parameter(np, fairing_np::relative_minimal_average_move), default_relative_minimal_average_move);
-  s.theta_mov = relative_theta * mean_edge_length;
+  s.theta_mov = choose_parameter(get_parameter(np, fairing_np::relative_minimal_average_move),
+                                 default_relative_minimal_average_move) *
+                mean_edge_length;
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fairing_np::minimal_average_move_t>::value)
     s.theta_mov = units.length_to_engine(choose_parameter(get_parameter(np, fairing_np::minimal_average_move), 0.));
-  s.move_decrease = choose_parameter(get_parameter(np, fairing_np::minimal_move_decrease),
-                                     default_minimal_move_decrease);
-  s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), Fairing_schedule());
-  s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), true);
-  s.preserve_curve_area = choose_parameter(get_parameter(np, fairing_np::preserve_curve_area), true);
-  s.maximum_running_time = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time),
-                                            std::numeric_limits<double>::infinity());
-  s.measure_criteria = choose_parameter(get_parameter(np, fairing_np::measure_fairing_criteria), false);
+  s.move_decrease = choose_parameter(get_parameter(np, fairing_np::minimal_move_decrease), s.move_decrease);
+  s.schedule = choose_parameter(get_parameter(np, fairing_np::fairing_schedule), s.schedule);
+  s.prevent_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints), s.prevent_flips);
+  s.preserve_curve_area = choose_parameter(get_parameter(np, fairing_np::preserve_curve_area), s.preserve_curve_area);
+  s.maximum_running_time =
+      choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), s.maximum_running_time);
+  s.measure_criteria = choose_parameter(get_parameter(np, fairing_np::measure_fairing_criteria), s.measure_criteria);
   check_settings(s);
   return s;
 }

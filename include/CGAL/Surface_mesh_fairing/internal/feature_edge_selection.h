@@ -12,6 +12,8 @@
 
 #include <CGAL/Surface_mesh_fairing/internal/Feature_mesh.h>
 
+#include <CGAL/number_type_config.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -23,7 +25,7 @@ namespace internal {
 /// The angle in degrees between the normals of the two faces of each edge, 0 on the border.
 inline std::vector<double> dihedral_angles(const Feature_mesh& m, const std::vector<Vector_3d>& normal)
 {
-  const double to_degrees = 45. / std::atan(1.);
+  const double to_degrees = 180. / CGAL_PI;
   std::vector<double> a(m.edges.size(), 0.);
   for(Feature_mesh::Index e = 0; e < m.edges.size(); ++e)
     if(!m.is_border(e))
