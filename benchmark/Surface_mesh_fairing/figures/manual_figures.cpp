@@ -15,6 +15,9 @@
 //                   features driver of the quality benchmark), faired by
 //                   presets::noise() without features, with the curves of
 //                   detect_feature_curves(), and with the clean model's sharp edges
+//   rigidity_*.ply  bunny00 with noise sigma = E_avg/5 (seed 21) and a confidence
+//                   band across its middle (blue), faired without and with the
+//                   confidence as vertex_rigidity_map
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
 #include <smf_bench/evaluation.h>
@@ -30,6 +33,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -63,10 +67,20 @@ Mesh processed(const Mesh& input, Apply apply)
 
 // The mesh in grey and its boundary edges as red hexagonal tubes of the given
 // radius, with one colour per face (f3d shows it with --scalars=RGBA -c --comp=-2).
-void write_ply(const Mesh& m, const std::string& name, double tube_radius = 0.)
+// With `tint`, a face is drawn blue by the mean of its vertices' values in [0, 1].
+void write_ply(const Mesh& m, const std::string& name, double tube_radius = 0.,
+               const std::vector<double>* tint = nullptr)
 {
   Mesh out = m;
   auto colour = out.add_property_map<Mesh::Face_index, Color>("f:color", Color(200, 200, 200)).first;
+  if(tint)
+    for(Mesh::Face_index f : faces(m))
+    {
+      double t = 0.;
+      for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, m), m))
+        t += (*tint)[v] / 3.;
+      put(colour, f, Color((unsigned char)(200 - 140 * t), (unsigned char)(200 - 90 * t), (unsigned char)(200 + 40 * t)));
+    }
   const double pi = std::acos(-1.);
   for(Mesh::Halfedge_index h : halfedges(m))
   {
@@ -276,6 +290,47 @@ void fandisk()
             << ", clean model's features " << eval(known).normal_error_deg << "\n";
 }
 
+// A scan whose confidence is 1 in the band |y - y_mid| < h/10 (h the height)
+// and fades to 0 at h/4, faired 20 iterations without and with it as rigidity.
+void rigidity()
+{
+  Mesh clean;
+  if(!CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/bunny00.off"), clean))
+  {
+    std::cerr << "cannot read CGAL's bunny00.off\n";
+    std::exit(EXIT_FAILURE);
+  }
+  const Mesh noisy = noisy_copy(clean, 0.2, 21);
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(clean);
+  const double mid = (b.ymin() + b.ymax()) / 2, h = b.ymax() - b.ymin();
+  auto confidence = clean.add_property_map<Mesh::Vertex_index, double>("v:confidence", 0.).first;
+  std::vector<double> tint(num_vertices(clean));
+  for(Mesh::Vertex_index v : vertices(clean))
+    tint[v] = confidence[v] = std::clamp((0.25 * h - std::abs(clean.point(v).y() - mid)) / (0.15 * h), 0., 1.);
+  const Mesh plain = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m); });
+  const Mesh rigid = processed(noisy, [&](Mesh& m) { SMF::fair_mesh(m, SMF::parameters::vertex_rigidity_map(confidence)); });
+  double band_plain = 0., band_rigid = 0., largest_rigid = 0., free_plain = 0., free_rigid = 0.;
+  std::size_t band = 0, free = 0;
+  for(Mesh::Vertex_index v : vertices(clean))
+  {
+    const double dp = std::sqrt(CGAL::squared_distance(noisy.point(v), plain.point(v)));
+    const double dr = std::sqrt(CGAL::squared_distance(noisy.point(v), rigid.point(v)));
+    if(confidence[v] == 1.)
+      band_plain += dp, band_rigid += dr, largest_rigid = std::max(largest_rigid, dr), ++band;
+    else if(confidence[v] == 0.)
+      free_plain += dp, free_rigid += dr, ++free;
+  }
+  const double E = smf_test::mean_edge_length(clean);
+  write_view("rigidity", clean, Vector(0, 0, 1), Vector(0, 1, 0));
+  write_ply(noisy, "rigidity_0_noisy", 0., &tint);
+  write_ply(plain, "rigidity_1_fair_mesh_20", 0., &tint);
+  write_ply(rigid, "rigidity_2_rigidity_20", 0., &tint);
+  std::cout << "rigidity: " << band << " vertices of confidence 1, " << free << " of confidence 0; mean move / E"
+            << " in the band: without the map " << band_plain / band / E << ", with it " << band_rigid / band / E
+            << " (largest " << largest_rigid / E << "); at confidence 0: " << free_plain / free / E << " and "
+            << free_rigid / free / E << "\n";
+}
+
 int main(int argc, char* argv[])
 {
   if(argc != 3)
@@ -288,5 +343,6 @@ int main(int argc, char* argv[])
   open_scan(argv[2]);
   saddle();
   fandisk();
+  rigidity();
   return EXIT_SUCCESS;
 }

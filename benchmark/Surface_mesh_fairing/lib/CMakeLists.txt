@@ -13,6 +13,8 @@ if(TARGET OpenMeshCore AND TARGET OpenMeshTools)
   message(STATUS "smf_bench: OpenMesh peers enabled")
   target_compile_definitions(smf_bench INTERFACE SMF_BENCH_WITH_OPENMESH _USE_MATH_DEFINES)
   target_link_libraries(smf_bench INTERFACE OpenMeshCore OpenMeshTools)
+  # GCC 12 warns in OpenMesh's own PropertyT<T>::push_back() once inlined here.
+  target_compile_options(smf_bench INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 else()
   message(STATUS "smf_bench: OpenMesh not found, its peers are left out")
 endif()

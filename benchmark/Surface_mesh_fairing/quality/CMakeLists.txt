@@ -1,14 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Quality benchmark: one driver per experiment (JSON out), tables and plots by
 # run_quality_experiments.sh, and the metrics CLI.
-foreach(driver denoise raw_scan diagnosis history stability loops features stopping pinched_holes)
+foreach(driver denoise raw_scan loops features pinched_holes)
   add_executable(${driver} ${driver}.cpp)
   target_link_libraries(${driver} PRIVATE smf_bench)
 endforeach()
-
-# Issue 12: the accuracy study (accuracy_tables.py makes results/accuracy.md).
-add_executable(accuracy accuracy.cpp)
-target_link_libraries(accuracy PRIVATE smf_bench)
 
 add_executable(fairing_metrics fairing_metrics.cpp)
 target_link_libraries(fairing_metrics PRIVATE smf_bench)

@@ -4,9 +4,9 @@
 # -DSMF_BUILD_BENCHMARKS=ON), runs each on its sets, builds the tables with
 # quality_tables.py, the plots with gnuplot and the renders with f3d, into
 # results/ beside this script. Re-runnable; every input is generated or read.
-# Only summary.md, targets.md, diagnosis.md, loops.md, features.md and stopping.md are committed.
+# Only summary.md, targets.md, loops.md and features.md are rewritten here.
 #
-#   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,histograms,diagnosis,loops,features,stopping]
+#   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,histograms,loops,features]
 #
 # Environment: BUILD_DIR (default <repo>/build_quality), JOBS (build jobs, default 2),
 # SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped),
@@ -22,21 +22,20 @@ smf_setup "$here"
 only=""
 if [ "${1:-}" = "--only" ]; then only=",${2:?--only needs a list},"; fi
 start=$(date +%s)
-smf_build quality denoise raw_scan diagnosis history stability loops features stopping fairing_metrics
+smf_build quality denoise raw_scan loops features fairing_metrics
 meshes="$out/meshes"
 mkdir -p "$meshes"
 rm -f "$meshes/renders.txt"
 
 # experiment: driver set ...   (the experiments --only selects)
 plan=(
-  "saddle: denoise saddle; history saddle"
-  "vase: denoise vase; stability vase"
+  "saddle: denoise saddle"
+  "vase: denoise vase"
   "bunny: denoise bunny"
   "horse: denoise horse"
   "open_scan: denoise open_scan"
   "face_scan: raw_scan face_scan"
   "histograms: raw_scan rangescan; raw_scan nicolo_scan; raw_scan dragon50k"
-  "diagnosis: diagnosis vase; diagnosis bunny; diagnosis horse; diagnosis open_scan; diagnosis rangescan"
 )
 for entry in "${plan[@]}"; do
   experiment="${entry%%:*}"
@@ -45,14 +44,12 @@ for entry in "${plan[@]}"; do
   IFS=';' read -ra runs <<< "${entry#*:}"
   for run in "${runs[@]}"; do
     read -r driver set <<< "$run"
-    extra=()
-    [ "$driver" = diagnosis ] || [ "$driver" = history ] || extra=(--meshes "$meshes")
-    "$bin/$driver" --set "$set" --data "$data" --out "$out/${driver}_$set.json" "${extra[@]}"
+    "$bin/$driver" --set "$set" --data "$data" --out "$out/${driver}_$set.json" --meshes "$meshes"
   done
   echo "-- $experiment done in $(( $(date +%s) - t0 )) s"
 done | tee "$out/run.log"
-# issue 10: the loop, feature and stop drivers take no set
-for driver in loops features stopping; do
+# the loop and feature drivers take no set
+for driver in loops features; do
   [ -z "$only" ] || [[ "$only" == *",$driver,"* ]] || continue
   t0=$(date +%s)
   "$bin/$driver" --data "$data" --out "$out/$driver.json"
@@ -63,7 +60,6 @@ done | tee -a "$out/run.log"
 core="$(smf_core)"
 "$python" "$here/quality_tables.py" "$out" --core "$core"
 "$python" "$here/loops_features_tables.py" "$out" --core "$core"
-"$python" "$here/stopping_tables.py" "$out" --core "$core"
 
 # the CLI on one pair, as a usage example
 if [ -f "$meshes/bunny_0_clean.ply" ]; then

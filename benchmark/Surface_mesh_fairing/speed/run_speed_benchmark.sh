@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Speed benchmark of fair_mesh(): builds the drivers (Release,
-# -DSMF_BUILD_BENCHMARKS=ON), runs iteration_cost once per mesh and
-# safety_cost, and writes speed.md, speed.csv, speed_ns_per_vertex.png and
-# safety_cost.md into results/ beside this script (speed_tables.py, gnuplot).
-# Only speed.md and safety_cost.md are committed.
+# Speed benchmark of fair_mesh(): builds the driver (Release,
+# -DSMF_BUILD_BENCHMARKS=ON), runs iteration_cost once per mesh, and writes
+# speed.md, speed.csv and speed_ns_per_vertex.png into results/ beside this
+# script (speed_tables.py, gnuplot). Only speed.md is committed.
 #
 #   run_speed_benchmark.sh [--quick] [iteration_cost options, e.g. --reps 3]
 #   --quick: small meshes, 1 repetition (the smoke test of ctest -L benchmark)
@@ -20,21 +19,19 @@ source "$here/../scripts/run_common.sh"
 smf_setup "$here"
 quick=()
 if [ "${1:-}" = "--quick" ]; then quick=(--quick); shift; fi
-smf_build speed iteration_cost safety_cost
-rm -f "$out"/iteration_cost_*.json "$out/safety_cost.json"
+smf_build speed iteration_cost
+rm -f "$out"/iteration_cost_*.json
 
 # name spec [--series]: the generated size series (10k -> 1M vertices), then the other meshes.
 if [ ${#quick[@]} -gt 0 ]; then
   meshes=("patch_49 patch:49 --series" "patch_99 patch:99 --series" "bunny00 cgal:bunny00")
   reps=(--reps 1)
-  safety=(--repetitions 1 --iterations 2 cgal:bunny00 0.2)
 else
   meshes=("patch_99 patch:99 --series" "patch_172 patch:172 --series" "patch_315 patch:315 --series"
           "patch_547 patch:547 --series" "patch_707 patch:707 --series" "patch_999 patch:999 --series"
           "bunny00 cgal:bunny00" "horse_cyberware data:horse_cyberware" "igea_cyberware data:igea_cyberware"
           "patch_927_1.7M patch:927")
   reps=()
-  safety=(--repetitions 25 cgal:bunny00 0.2 cgal:bunny00 1 data:bunny_rangescan_bun000 0)
 fi
 order=""
 for m in "${meshes[@]}"; do
@@ -45,7 +42,6 @@ for m in "${meshes[@]}"; do
   "$bin/iteration_cost" --mesh "$spec" --name "$name" $series --data "$data" --out "$json" "${reps[@]}" "$@" \
     || printf '{"mesh": {"name": "%s", "failed": "iteration_cost exited with status %s"}}\n' "$name" "$?" > "$json"
 done
-"$bin/safety_cost" --data "$data" --out "$out/safety_cost.json" "${safety[@]}"
 
 core="$(smf_core)"
 status=0

@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The speed benchmark's tables, from the drivers' JSON in RESULTS_DIR
-(iteration_cost_<mesh>.json, safety_cost.json): speed.md, speed.csv, the
-plot's data and gnuplot script (speed_series.dat, speed_meshes.dat, speed.gp),
-safety_cost.md.
+(iteration_cost_<mesh>.json): speed.md, speed.csv, the plot's data and
+gnuplot script (speed_series.dat, speed_meshes.dat, speed.gp).
 
 usage: speed_tables.py RESULTS_DIR [--quick] [--core TEXT] [--order MESH,MESH,...]
   --order: the order of the meshes in the tables (the run's)."""
@@ -287,25 +286,6 @@ def plot_files(meshes, directory):
     write(os.path.join(directory, "speed.gp"), "".join(gp))
 
 
-def safety_md(path, core):
-    j = load(path)
-    rows = j["rows"]
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-    reps, k = rows[0]["repetitions"], rows[0]["iterations"]
-    return ("# Cost of the flip safety\n\n"
-            "Command (build with -DSMF_BUILD_BENCHMARKS=ON; meshes as specs of smf_bench/mesh_io.h: bunny00 of CGAL's "
-            "data set, the range scan of ../shared/data/meshes):\n\n"
-            f"    safety_cost --repetitions {reps} --iterations {k} --out safety_cost.json "
-            + " ".join(f"{r['mesh']} {r['sigma']:g}" for r in rows) + "\n\n"
-            f"Wall time of a whole fair_mesh() call, {k} iterations, minimum of {reps}; noise seed 7. {cpu_model()}, "
-            f"run {now}, core {core}. The ratio varies by a few hundredths between runs on a shared machine "
-            "(README.md beside the speed drivers).\n\n"
-            + md_table(["mesh", "σ / E:", "iterations:", "without (ms):", "with (ms):", "ratio:", "shortened:",
-                        "undone:"],
-                       [[r["mesh"], f"{r['sigma']:g}", r["iterations"], g6(r["without_ms"]), g6(r["with_ms"]),
-                         g6(r["with_ms"] / r["without_ms"]), r["shortened"], r["undone"]] for r in rows]))
-
-
 def main(argv):
     if len(argv) < 2:
         sys.exit(__doc__)
@@ -327,9 +307,6 @@ def main(argv):
         write(os.path.join(directory, "speed.md"), speed_md(meshes, skipped, failed, env, quick, core))
         write(os.path.join(directory, "speed.csv"), speed_csv(meshes))
         plot_files(meshes, directory)
-    safety = os.path.join(directory, "safety_cost.json")
-    if os.path.exists(safety):
-        write(os.path.join(directory, "safety_cost.md"), safety_md(safety, core))
     return 0 if meshes and not failed else 1
 
 

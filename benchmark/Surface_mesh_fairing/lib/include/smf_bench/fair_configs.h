@@ -9,7 +9,6 @@
 #ifndef SMF_BENCH_FAIR_CONFIGS_H
 #define SMF_BENCH_FAIR_CONFIGS_H
 
-#include <smf_bench/guarded_curvature_traits.h>
 #include <smf_bench/timing.h>
 
 #include <smf_test/meshes.h>
@@ -129,39 +128,6 @@ inline Fair_config regularity_option()
 /// besides package_defaults() at every count; the tables check the targets for each.
 inline std::vector<Fair_config> denoise_configs() { return {without_safety(), noise_option()}; }
 inline std::vector<Fair_config> raw_scan_configs() { return {without_safety(), regularity_option()}; }
-
-// ---------------------------------------------------------------- diagnosis
-
-/// The paper as printed (no flip safety) with another schedule {h,u}, λ or λu.
-inline Fair_config schedule_variant(const std::string& name, std::size_t h, std::size_t u,
-                                    double lambda = paper_lambda, double lambda_u = paper_lambda_u)
-{
-  const SMF::Fairing_schedule s{h, u};
-  return make_config(name, name, name, setting_label(lambda, lambda_u, &s, "use_safety_constraints false"),
-                     SMF::parameters::curvature_diffusion_rate(lambda)
-                         .irregularity_diffusion_rate(lambda_u)
-                         .fairing_schedule(s)
-                         .use_safety_constraints(false));
-}
-
-/// The paper as printed with step 4 changed by Guarded_curvature_traits.
-inline Fair_config guard_variant(const std::string& name, Guard g, double fraction)
-{
-  return make_config(name, name, name,
-                     setting_label(paper_lambda, paper_lambda_u, nullptr,
-                                   guard_name(g, fraction) + ", use_safety_constraints false"),
-                     paper_parameters().use_safety_constraints(false).curvature_traits(
-                         Guarded_curvature_traits(g, fraction)));
-}
-
-inline Fair_config safety_variant(bool on)
-{
-  const std::string name = std::string("use_safety_constraints(") + (on ? "true" : "false") + ")";
-  return make_config(name, name, name,
-                     setting_label(paper_lambda, paper_lambda_u, nullptr,
-                                   std::string("use_safety_constraints ") + (on ? "true" : "false")),
-                     paper_parameters().use_safety_constraints(on));
-}
 
 } // namespace smf_bench
 
