@@ -1,46 +1,42 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Feature curves on noisy CAD meshes (issue 10 item 6): CGAL's fandisk and the
-// shared block, casting, trim_star and rocker_arm, with noise sigma = 0.3 E
-// (seed 3), evaluated against the clean model. fair_mesh() with
-//  clean     the clean model's sharp edges (PMP::detect_sharp_edges, 60 deg)
-//  detected  the curves SMF::detect_feature_curves() finds on the noisy mesh
-//            at its defaults, with its precision and recall against clean
-//  none      no features
-// each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise()
-// (lambda = 0.3, lambda_u = 0.1), at the counts of `fair_grid` (one run each);
-// Taubin over its counts and bilateral normal filtering over its grid
-// (sigma_s, normal and vertex iterations), and also in repeated passes
-// (smf_bench/bilateral.h); presets::cad() with the detected curves, one run
-// to its own stop. Writes a JSON record per result;
-// loops_features_tables.py picks each method's best setting (smallest mean
-// normal error) for results/features.md.
+// Feature curves on noisy CAD meshes: CGAL's fandisk and the shared block,
+// casting, trim_star and rocker_arm, with noise sigma = 0.3 E (seed 3),
+// evaluated against the clean model. fair_mesh() with
+//  (a) the clean model's sharp edges (PMP::detect_sharp_edges, 60 deg)
+//  (b) the curves SMF::detect_feature_curves() finds on the noisy mesh at its
+//      defaults, with its precision and recall against (a)
+//  (c) no features
+// each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise(),
+// at the counts of `fair_grid` (one run each, read by a visitor);
+// presets::cad() with (b), one run to its own stop; Taubin over its counts
+// and bilateral normal filtering over its grid (sigma_s, normal and vertex
+// iterations), also in repeated passes (smf_bench/bilateral.h). Each method
+// at its best setting (smallest mean normal error). Prints results/features.md.
 //
 // With --organic, the organic sets (bunny, horse, open_scan and the raw scans
-// face_scan, rangescan, nicolo_scan) instead:
-// fair_mesh at its defaults and the set's primary count, with the curves
-// detect_feature_curves() finds at its defaults and without (fair-mesh with
-// and without --features auto).
+// face_scan, rangescan, nicolo_scan) instead: fair_mesh at its defaults and
+// the set's primary count, with the curves detect_feature_curves() finds and
+// without (fair-mesh with and without --features auto).
 //
-// usage: features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME] [--organic]
-//   --meshes: writes each noisy mesh and the best result of each fair_mesh
-//   configuration there (PLY, listed in renders.txt; the manual's figure is
-//   made by figures/manual_figures.cpp).
+// usage: features [--data DIR] [--only NAME] [--organic]
 #include <smf_bench/args.h>
 #include <smf_bench/bilateral.h>
 #include <smf_bench/evaluation.h>
-#include <smf_bench/fair_configs.h>
+#include <smf_bench/markdown.h>
 #include <smf_bench/mesh_io.h>
-#include <smf_bench/records.h>
 #include <smf_bench/sets.h>
 #include <smf_bench/snapshots.h>
 
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+#include <CGAL/Surface_mesh_fairing/presets.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 
 #include <iostream>
+#include <map>
 
 using namespace smf_bench;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -90,194 +86,174 @@ Features detect_curves(Mesh& m, const std::string& name, const Edge_flags& clean
   return Features{name, r.feature_edges, r.true_positives, r.precision(), r.recall()};
 }
 
+// The best result of one method over its settings.
+struct Best
+{
+  std::string setting;
+  Metrics at;                // at the smallest normal error
+  double distance = HUGE_VAL;  // the smallest mean distance, at any setting
+  bool empty = true;
+
+  void add(const std::string& what, const Metrics& m)
+  {
+    if(empty || m.normal_error_deg < at.normal_error_deg) setting = what, at = m;
+    distance = std::min(distance, m.mean_distance);
+    empty = false;
+  }
+};
+
 struct Cad_run
 {
-  const std::string name;
   const Mesh clean;
   const Evaluator eval;
   Mesh noisy;
-  std::vector<Record> records;
-  Json features;
+  std::vector<std::pair<std::string, Best>> methods;
 
-  Cad_run(const std::string& n, const Mesh& c) : name(n), clean(c), eval(c), noisy(c)
+  explicit Cad_run(const Mesh& c) : clean(c), eval(c), noisy(c)
   {
     smf_test::add_noise(noisy, 0.3 * smf_test::mean_edge_length(clean), 3u);
   }
 
-  Record& add(const std::string& kind, const std::string& method, const std::string& config,
-              const std::string& setting, unsigned int k, const Mesh& m)
+  Best& method(const std::string& name)
   {
-    records.push_back({kind, method, config, setting, k, 0., eval(m), Json()});
-    records.back().extra.set("mesh", name);
-    return records.back();
+    for(auto& m : methods)
+      if(m.first == name) return m.second;
+    methods.push_back({name, Best()});
+    return methods.back().second;
   }
 
   template <typename NP>
-  void fair(const Features& f, const std::string& config, const std::string& setting, const NP& np,
-            const std::string& meshes)
+  void fair(const std::string& name, const std::string& features, const std::string& setting, const NP& np)
   {
     const std::vector<Mesh> out = fair_at_counts(noisy, fair_grid, [&](Mesh& m, unsigned int k, auto& v) {
       const auto p = np.number_of_iterations(k).visitor(std::ref(v));
-      if(f.name.empty()) return SMF::fair_mesh(m, p);
-      return SMF::fair_mesh(m, p.edge_is_constrained_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(m, f.name)));
+      if(features.empty()) return SMF::fair_mesh(m, p);
+      return SMF::fair_mesh(m, p.edge_is_constrained_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(m, features)));
     });
-    const std::string method = "fair_mesh, features: " + (f.name.empty() ? std::string("none") : f.name.substr(2));
-    double best = HUGE_VAL;
-    std::size_t best_i = 0;
     for(std::size_t i = 0; i < out.size(); ++i)
-    {
-      const double e = add("fair", method, config, setting, fair_grid[i], out[i]).metrics.normal_error_deg;
-      if(e < best) best = e, best_i = i;
-    }
-    std::cout << "  " << method << ", " << config << ": best normal error " << best << " deg at " << fair_grid[best_i]
-              << std::endl;
-    save_for_render(meshes, out[best_i], name + "_" + (f.name.empty() ? "none" : f.name.substr(2)) + "_" + config);
+      method(name).add(setting + ", " + std::to_string(fair_grid[i]) + " it.", eval(out[i]));
   }
 
-  // A peer run afresh on the noisy input at each count; its smallest normal error.
-  double fresh_runs(const Peer& p, const std::vector<unsigned int>& counts)
+  // A peer run afresh on the noisy input at each count.
+  void fresh_runs(const std::string& name, const Peer& p, const std::vector<unsigned int>& counts)
   {
-    double best = HUGE_VAL;
     for(unsigned int k : counts)
     {
       Mesh m = noisy;
       p.apply(m, k);
-      best = std::min(best, add("peer", p.name, "", p.setting, k, m).metrics.normal_error_deg);
+      method(name).add(p.setting + ", " + std::to_string(k) + " it.", eval(m));
     }
-    return best;
   }
 
-  void peers()
+  void run()
   {
+    method("noisy input").add("—", eval(noisy));
+    Mesh clean_copy = clean;
+    const Features on_clean = mark_sharp_edges(clean_copy, noisy, "e:clean", clean_angle, nullptr);
+    const Edge_flags clean_flags = smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean");
+    const Features detected = detect_curves(noisy, "e:detected", clean_flags);
+    std::cout << num_vertices(clean) << " vertices, " << on_clean.edges << " sharp edges at " << clean_angle
+              << "° on the clean model; detect_feature_curves() finds " << detected.edges << ", " << detected.of_clean
+              << " of them sharp on the clean model (precision " << fixed(detected.precision, 3) << ", recall "
+              << fixed(detected.recall, 3) << ").\n\n";
+    const char* names[] = {"fair_mesh, the clean model's sharp edges (a)",
+                           "fair_mesh, curves of detect_feature_curves() (b)", "fair_mesh, no features (c)"};
+    int i = 0;
+    for(const Features& f : {on_clean, detected, Features{}})
+    {
+      fair(names[i], f.name, "λ = 0.1, λu = 0.01", SMF::presets::paper());
+      fair(names[i++], f.name, "presets::noise()", SMF::presets::noise());
+    }
     Mesh m = noisy;
+    const SMF::Fairing_statistics s = SMF::fair_mesh(m, SMF::presets::cad().edge_is_constrained_map(
+                                                            smf_test::existing_property_map<Mesh::Edge_index, bool>(m, detected.name)));
+    method("presets::cad(), curves (b), its own stop").add("stopped at " + std::to_string(s.number_of_iterations) + " it.", eval(m));
+    m = noisy;
     unsigned int done = 0;
     const Peer taubin = taubin_peer();
     for(unsigned int k : taubin_grid)
     {
       taubin.apply(m, k - done);
       done = k;
-      add("peer", taubin.name, "", taubin.setting, k, m);
+      method("Taubin").add(taubin.setting + ", " + std::to_string(k) + " it.", eval(m));
     }
-    double best = HUGE_VAL;
     for(double sigma_s : bilateral_sigma_s)
     {
       for(unsigned int vertex_iterations : bilateral_vertex_iterations)
-        best = std::min(best, fresh_runs(bilateral_peer(sigma_s, vertex_iterations), bilateral_normal_iterations));
-      best = std::min(best, fresh_runs(iterated_bilateral_peer(sigma_s), bilateral_passes));
+        fresh_runs("bilateral normal filtering", bilateral_peer(sigma_s, vertex_iterations), bilateral_normal_iterations);
+      fresh_runs("bilateral normal filtering, repeated passes", iterated_bilateral_peer(sigma_s), bilateral_passes);
     }
-    std::cout << "  bilateral: best normal error " << best << " deg" << std::endl;
-  }
-
-  void run(const std::string& meshes)
-  {
-    add("input", "noisy input", "", "", 0, noisy);
-    Mesh clean_copy = clean;
-    const Features on_clean = mark_sharp_edges(clean_copy, noisy, "e:clean", clean_angle, nullptr);
-    const Edge_flags clean_flags = smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean");
-    const Features detected = detect_curves(noisy, "e:detected", clean_flags);
-    features.set("mesh", name)
-        .set("vertices", num_vertices(clean))
-        .set("clean_angle", clean_angle)
-        .set("clean_sharp_edges", on_clean.edges)
-        .set("detected_angle", SMF::default_feature_angle)
-        .set("detected_sharp_edges", detected.edges)
-        .set("detected_of_clean", detected.of_clean)
-        .set("precision", detected.precision)
-        .set("recall", detected.recall);
-    std::cout << "== " << name << ": " << num_vertices(clean) << " vertices, " << on_clean.edges
-              << " sharp edges; detected " << detected.edges << ", " << detected.of_clean
-              << " of them sharp on the clean model (precision " << detected.precision << ", recall " << detected.recall
-              << ")" << std::endl;
-    save_for_render(meshes, noisy, name + "_noisy");
-    for(const Features& f : {on_clean, detected, Features{}})
-    {
-      fair(f, "paper", setting_label(paper_lambda, paper_lambda_u, nullptr), paper_parameters(), meshes);
-      fair(f, "noise", setting_label(0.3, 0.1, nullptr, "minimal_move_decrease 0.2"), SMF::presets::noise(), meshes);
-    }
-    cad(detected);
-    peers();
-  }
-
-  // presets::cad() with the detected curves, to its own stop.
-  void cad(const Features& f)
-  {
-    Mesh m = noisy;
-    const SMF::Fairing_statistics s = SMF::fair_mesh(
-        m, SMF::presets::cad().edge_is_constrained_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(m, f.name)));
-    const Record& r = add("fair_cad", "fair_mesh, presets::cad(), features: detected", "cad", "presets::cad()",
-                          unsigned(s.number_of_iterations), m);
-    std::cout << "  presets::cad(): stopped at " << s.number_of_iterations << ", normal error "
-              << r.metrics.normal_error_deg << " deg" << std::endl;
+    md_header({"method", "best setting", "normal err °", "d/E", "best d/E", "flipped"});
+    for(const auto& b : methods)
+      md_row({b.first, b.second.setting, fixed(b.second.at.normal_error_deg, 2), fixed(b.second.at.mean_distance, 4),
+              fixed(b.second.distance, 4), std::to_string(b.second.at.flipped_faces)});
+    std::cout << "\n";
   }
 };
 
 // fair_mesh at its defaults and the set's primary count, with and without the detected curves.
-Json organic_run(const Input_set& set)
+void organic_run(const Input_set& set)
 {
   const Evaluator eval(set.mesh);
-  Json j;
-  j.set("set", set.name).set("title", set.title).set("iterations", set.primary);
   Mesh with = set.noisy(), without = with;
   Edge_flags curves = with.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
   const SMF::Feature_curves_report r = SMF::detect_feature_curves(with, curves);
   SMF::fair_mesh(with, SMF::parameters::number_of_iterations(set.primary).edge_is_constrained_map(curves));
   SMF::fair_mesh(without, SMF::parameters::number_of_iterations(set.primary));
-  const Metrics a = eval(with), b = eval(without);
-  j.set("detected_edges", r.feature_edges).set("edges", num_edges(with));
-  j.set("mean_dist_features", a.mean_distance).set("mean_dist_none", b.mean_distance);
-  j.set("normal_error_features", a.normal_error_deg).set("normal_error_none", b.normal_error_deg);
-  std::cout << "== " << set.name << ": " << r.feature_edges << " edges detected; d/E " << a.mean_distance << " with, "
-            << b.mean_distance << " without (" << 100. * (a.mean_distance / b.mean_distance - 1.) << " %)" << std::endl;
-  return j;
+  const double a = eval(with).mean_distance, b = eval(without).mean_distance;
+  md_row({set.title, std::to_string(set.primary), std::to_string(r.feature_edges), fixed(b, 4), fixed(a, 4),
+          fixed(100. * (a / b - 1.), 2) + " %"});
 }
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "features --out FILE.json [--data DIR] [--meshes DIR] [--only NAME] [--organic]", {"--organic"});
-  const std::string out = args.get("--out"), data = args.get("--data", SMF_DEFAULT_MESH_DIR),
-                    meshes = args.get("--meshes", ""), only = args.get("--only", "");
+  Args args(argc, argv, "features [--data DIR] [--only NAME] [--organic]", {"--organic"});
+  const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR), only = args.get("--only", "");
   const bool organic = args.flag("--organic");
   args.done();
   if(organic)
   {
-    std::vector<Json> sets;
+    std::cout << "## Organic meshes: --features auto against no features\n\n"
+                 "Each set of `smf_bench/sets.h` (its noise and seed, a raw scan as it is), fair_mesh at its "
+                 "defaults and the set's primary count, with the curves detect_feature_curves() finds and "
+                 "without.\n\n";
+    md_header({"set", "iterations", "edges detected", "d/E, no features", "d/E, --features auto", "change"});
     for(const char* name : {"bunny", "horse", "open_scan", "face_scan", "rangescan", "nicolo_scan"})
     {
       const Input_set set = make_set(name, data);
-      if(set.missing.empty() && (only.empty() || only == name))
-        sets.push_back(organic_run(set));
+      if(set.missing.empty() && (only.empty() || only == name)) organic_run(set);
     }
-    Json().set("driver", "features --organic").set("sets", sets).write(out);
     return EXIT_SUCCESS;
   }
+  std::cout << "# Feature curves on noisy CAD meshes\n\n"
+               "Driver `features`. Noise σ = 0.3 E per coordinate (seed 3), every result against the clean model: "
+               "normal err = mean angle between the face normals, d/E = mean vertex-to-clean-surface distance over "
+               "the clean mean edge length. Each method at its best setting (smallest normal error) over its grid: "
+               "fair_mesh over 10, 20, 50, 100, 200, 400 iterations (the stop rule may end a run before) × {λ = 0.1, "
+               "presets::noise()}; Taubin (λ = 0.5, μ = −0.53) over 1 … 200 iterations; bilateral normal filtering "
+               "(`smf_bench/bilateral.h`, Zheng et al. 2011) over σ_s ∈ {0.2, 0.35, 0.5} × normal iterations ∈ {5, "
+               "10, 20} × vertex iterations ∈ {10, 20} (one pass, as published), and in 10, 20, 40, 80 repeated "
+               "passes of 1 normal and 10 vertex iterations × the same σ_s. *best d/E*: the smallest distance over "
+               "the same grid. (a): `PMP::detect_sharp_edges` on the clean model at 60°; (b): "
+               "`detect_feature_curves()` on the noisy mesh at its defaults (the tool's `--features auto`); "
+               "presets::cad() with (b) runs to its own stop (`fair-mesh --preset cad`).\n\n";
   const std::vector<std::pair<std::string, std::string> > models = {
       {"fandisk", cgal_mesh("fandisk.off")},           {"block", data_mesh(data, "block.off")},
       {"casting", data_mesh(data, "casting.off")},     {"trim_star", data_mesh(data, "trim_star.off")},
       {"rocker_arm", data_mesh(data, "rocker_arm.off")}};
-  std::vector<Json> records, features, missing;
   for(const auto& model : models)
   {
     if(!only.empty() && model.first != only) continue;
+    std::cout << "## " << model.first << "\n\n";
     Mesh clean;
     if(!read_triangle_mesh(model.second, clean))
     {
-      std::cout << "== " << model.first << " skipped: not found" << std::endl;
-      missing.push_back(Json().set("mesh", model.first));
+      std::cout << "Skipped: not found.\n\n";
       continue;
     }
-    Cad_run run(model.first, clean);
-    run.run(meshes);
-    for(const Json& r : to_json(run.records)) records.push_back(r);
-    features.push_back(run.features);
+    Cad_run(clean).run();
   }
-  Json()
-      .set("driver", "features")
-      .set("noise_sigma_over_E", 0.3)
-      .set("features", features)
-      .set("missing", missing)
-      .set("records", records)
-      .write(out);
   return EXIT_SUCCESS;
 }

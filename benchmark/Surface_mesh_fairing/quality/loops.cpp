@@ -1,106 +1,127 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Boundary loops keep their size (issue 10 item 4): fair_mesh() at the
-// package defaults, with preserve_curve_area (the default) and without it,
-// each boundary loop compared with its reference by smf_bench/loops.h:
+// Boundary loops keep their size: fair_mesh() at the paper's parameters, with
+// preserve_curve_area (the default) and without it, each hole a user sees
+// (traced through the faces, as fair_mesh() fairs them where holes touch)
+// compared with its reference by smf_bench/loops.h, grouped by loop size:
 //  rangescan  the raw range scan bun000 (the input is the reference),
 //             after 1, 5 and 20 iterations;
 //  open_bunny the open Stanford bunny (bun_zipper) with noise sigma = 0.2 E
 //             (seed 10) against the clean bunny, after 20 iterations; the
 //             noisy input itself too, for what the noise did.
-// Writes JSON; loops_features_tables.py builds results/loops.md.
+// After 20 iterations, also how many holes fall below 0.9 of their area, and
+// how many border cycles of the halfedge structure do. Prints results/loops.md.
 //
-// usage: loops --out FILE.json [--data DIR]
+// usage: loops [--data DIR]
 #include <smf_bench/args.h>
-#include <smf_bench/fair_configs.h>
-#include <smf_bench/json.h>
 #include <smf_bench/loops.h>
+#include <smf_bench/markdown.h>
 #include <smf_bench/mesh_io.h>
 #include <smf_bench/snapshots.h>
 
-#include <iostream>
+#include <CGAL/Surface_mesh_fairing/fair_mesh.h>
+#include <CGAL/Surface_mesh_fairing/presets.h>
+
+#include <algorithm>
 
 using namespace smf_bench;
 
 namespace {
 
-Json to_json(const Loops_quality& q)
+struct Bucket
 {
-  std::vector<Json> loops;
-  for(const Loop_quality& l : q.loops)
-    loops.push_back(Json()
-                        .set("vertices", l.vertices)
-                        .set("area_ratio", l.area_ratio)
-                        .set("radius_ratio", l.radius_ratio)
-                        .set("degenerate_created", l.degenerate_created));
-  std::vector<Json> created;
-  for(const auto& c : q.created)
-    created.push_back(Json()
-                          .set("min_angle_before", c[0])
-                          .set("area_before", c[1])
-                          .set("min_angle_after", c[2])
-                          .set("area_after", c[3]));
-  return Json().set("degenerate_created", q.degenerate_created).set("created", created).set("loops", loops);
+  const char* label;
+  std::size_t lo, hi;
+};
+const Bucket buckets[] = {{"3", 3, 3}, {"4–7", 4, 7}, {"8–19", 8, 19}, {"≥ 20", 20, std::size_t(-1)}};
+
+void rows(const std::string& mesh, const std::string& method, unsigned int k, const Loops_quality& q)
+{
+  for(const Bucket& b : buckets)
+  {
+    std::size_t n = 0, degenerate = 0;
+    double area = 0., radius = 0., area_min = HUGE_VAL, radius_min = HUGE_VAL;
+    for(const Loop_quality& l : q.loops)
+      if(l.vertices >= b.lo && l.vertices <= b.hi)
+      {
+        ++n, degenerate += l.degenerate_created;
+        area += l.area_ratio, radius += l.radius_ratio;
+        area_min = std::min(area_min, l.area_ratio), radius_min = std::min(radius_min, l.radius_ratio);
+      }
+    if(n > 0)
+      md_row({mesh, method, std::to_string(k), b.label, std::to_string(n), fixed(area / n, 3), fixed(area_min, 3),
+              fixed(radius / n, 3), fixed(radius_min, 3), std::to_string(degenerate)});
+  }
 }
 
+// "N loops, k below 0.9 of their enclosed area, smallest r".
+std::string below(const Loops_quality& q)
+{
+  std::size_t k = 0;
+  double smallest = HUGE_VAL;
+  for(const Loop_quality& l : q.loops) k += l.area_ratio < 0.9, smallest = std::min(smallest, l.area_ratio);
+  return std::to_string(q.loops.size()) + " loops, " + std::to_string(k) + " below 0.9 of their enclosed area, "
+         "smallest " + fixed(smallest, 3);
+}
+
+std::vector<std::string> notes;
+
 // The loops of `input` after `counts` iterations, against `reference`.
-std::vector<Json> fair_loops(const std::string& mesh, const Mesh& reference, const Mesh& input,
-                             const std::vector<unsigned int>& counts, bool preserve)
+void fair_loops(const std::string& mesh, const Mesh& reference, const Mesh& input,
+                const std::vector<unsigned int>& counts, bool preserve)
 {
   const std::vector<Mesh> out = fair_at_counts(input, counts, [preserve](Mesh& m, unsigned int k, auto& v) {
-    return SMF::fair_mesh(m, paper_parameters().preserve_curve_area(preserve).number_of_iterations(k).visitor(std::ref(v)));
+    return SMF::fair_mesh(
+        m, SMF::presets::paper().preserve_curve_area(preserve).number_of_iterations(k).visitor(std::ref(v)));
   });
   const Flat_mesh ref = flatten(reference);
-  const std::vector<Loop> loops = border_cycles(reference);
-  std::vector<Json> records;
+  const std::string method = preserve ? "default" : "preserve_curve_area(false)";
   for(std::size_t i = 0; i < counts.size(); ++i)
   {
-    const Loops_quality q = loop_quality(ref, with_positions(ref, smf_test::positions(out[i])), loops);
-    records.push_back(to_json(q)
-                          .set("mesh", mesh)
-                          .set("method", preserve ? "default" : "preserve_curve_area(false)")
-                          .set("iterations", counts[i]));
-    std::cout << "  " << mesh << (preserve ? " default " : " preserve_curve_area(false) ") << counts[i]
-              << " it.: " << q.loops.size() << " loops, " << q.degenerate_created << " degenerate created"
-              << std::endl;
+    const Flat_mesh faired = with_positions(ref, smf_test::positions(out[i]));
+    const Loops_quality q = loop_quality(ref, faired, traced_holes(reference));
+    rows(mesh, method, counts[i], q);
+    if(counts[i] == 20)
+      notes.push_back(mesh + ", " + method + ", 20 iterations: traced holes " + below(q) +
+                      "; border cycles of the halfedge structure " +
+                      below(loop_quality(ref, faired, border_cycles(reference))) + ".");
   }
-  return records;
 }
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "loops --out FILE.json [--data DIR]");
-  const std::string out = args.get("--out"), data = args.get("--data", SMF_DEFAULT_MESH_DIR);
+  Args args(argc, argv, "loops [--data DIR]");
+  const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   args.done();
-  Json json;
-  json.set("driver", "loops");
-  std::vector<Json> records;
-
+  std::cout << "# Boundary loops keep their size\n\n"
+               "Driver `loops`, metrics `smf_bench/loops.h`. fair_mesh() at the paper's parameters, with "
+               "`preserve_curve_area` (the default) and without. Each hole a user sees (traced by turning around "
+               "each vertex through the faces, as fair_mesh() fairs them where holes touch) against the same "
+               "vertices of the reference: enclosed vector area |½ Σ (p_i − c) × "
+               "(p_{i+1} − c)| and mean radius (mean distance to the centroid c), ratios; *degenerate*: triangles "
+               "at a loop of the bucket with an area below 1e-12 E² or a minimum angle below 1° that were not so "
+               "in the reference. `rangescan`: the raw range scan bun000 (reference: the input); `open_bunny`: the "
+               "open Stanford bunny bun_zipper, σ = 0.2 E (reference: the clean bunny).\n\n";
+  md_header({"mesh", "method", "iterations", "loop size (vertices)", "loops", "area mean", "area min", "radius mean",
+             "radius min", "degenerate created"});
   Mesh scan, bunny;
   if(read_triangle_mesh(data_mesh(data, "bunny_rangescan_bun000.off"), scan))
-    for(bool preserve : {true, false})
-      for(Json& r : fair_loops("rangescan", scan, scan, {1, 5, 20}, preserve)) records.push_back(r);
+    for(bool preserve : {true, false}) fair_loops("rangescan", scan, scan, {1, 5, 20}, preserve);
   else
-    json.set("rangescan_missing", data + "/bunny_rangescan_bun000.off");
-
+    std::cerr << "bunny_rangescan_bun000.off not found in " << data << "\n";
   if(read_triangle_mesh(data_mesh(data, "bunny_stanford_bun_zipper.off"), bunny))
   {
     Mesh noisy = bunny;
     smf_test::add_noise(noisy, 0.2 * smf_test::mean_edge_length(bunny), 10u);
-    const Flat_mesh ref = flatten(bunny);
-    records.push_back(to_json(loop_quality(ref, flatten(noisy), border_cycles(bunny)))
-                          .set("mesh", "open_bunny")
-                          .set("method", "noisy input")
-                          .set("iterations", 0));
-    for(bool preserve : {true, false})
-      for(Json& r : fair_loops("open_bunny", bunny, noisy, {20}, preserve)) records.push_back(r);
+    rows("open_bunny", "noisy input", 0, loop_quality(flatten(bunny), flatten(noisy), traced_holes(bunny)));
+    for(bool preserve : {true, false}) fair_loops("open_bunny", bunny, noisy, {20}, preserve);
   }
   else
-    json.set("open_bunny_missing", data + "/bunny_stanford_bun_zipper.off");
-
-  json.set("records", records).write(out);
+    std::cerr << "bunny_stanford_bun_zipper.off not found in " << data << "\n";
+  std::cout << "\n";
+  for(const std::string& n : notes) std::cout << "- " << n << "\n";
   return EXIT_SUCCESS;
 }

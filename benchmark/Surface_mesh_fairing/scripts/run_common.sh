@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Sourced by the run scripts of the harnesses.
-#   smf_setup HARNESS_DIR      sets root, data, out (made), python
-#   smf_build HARNESS TARGET.. installs python3 if missing, configures BUILD_DIR (default
+#   smf_setup HARNESS_DIR      sets root, data, out (made)
+#   smf_build HARNESS TARGET.. configures BUILD_DIR (default
 #                              <repo>/build_HARNESS), builds the targets, sets bin; with
 #                              SMF_BIN_DIR set, only sets bin
 #   smf_core                   prints the core commit the numbers are for: the last that changed include/
@@ -9,7 +9,6 @@ smf_setup() {
   root="$(cd "$1/../../.." && pwd)"
   data="${SMF_DATA:-$root/../shared/data/meshes}"
   out="${SMF_RESULTS:-$1/results}"
-  python="${PYTHON:-/usr/bin/python3}"
   mkdir -p "$out"
 }
 
@@ -20,7 +19,6 @@ smf_build() {
     bin="$SMF_BIN_DIR"
     return
   fi
-  bash "$root/.ci/install_dependencies.sh" python3
   local build="${BUILD_DIR:-$root/build_$harness}"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON > "$build.cmake.log" 2>&1 \
     || { cat "$build.cmake.log"; return 1; }

@@ -8,7 +8,6 @@
 #define SMF_BENCH_ITERATION_TIMERS_H
 
 #include <smf_bench/floor.h>
-#include <smf_bench/json.h>
 #include <smf_bench/parallel.h>
 #include <smf_bench/peers.h>
 #include <smf_bench/timing.h>
@@ -30,26 +29,15 @@ namespace smf_bench {
 /// The time of one iteration of a method on one mesh.
 struct Timed_row
 {
-  std::string id;      // short key (CSV, plot)
-  std::string method;  // what the table shows
-  std::string tag = "seq";
+  std::string method;
   unsigned threads = 1;
-  unsigned reps = 0;
-  double ms = std::numeric_limits<double>::quiet_NaN();       // median wall time
-  double cpu_ms = std::numeric_limits<double>::quiet_NaN();   // median CPU time (all threads)
-  double best_ms = std::numeric_limits<double>::quiet_NaN();  // fastest wall time
-  std::string note;
+  double ms = std::numeric_limits<double>::quiet_NaN();      // median wall time
+  double cpu_ms = std::numeric_limits<double>::quiet_NaN();  // median CPU time (all threads)
 
   void set(const Samples& s)
   {
     ms = median(s.wall);
     cpu_ms = median(s.cpu);
-    if(!s.wall.empty()) best_ms = *std::min_element(s.wall.begin(), s.wall.end());
-  }
-  Json json() const
-  {
-    return Json().set("id", id).set("method", method).set("tag", tag).set("threads", threads).set("reps", reps)
-        .set("ms", ms).set("cpu_ms", cpu_ms).set("best_ms", best_ms).set("note", note);
   }
 };
 
@@ -70,15 +58,11 @@ inline bool all_finite(const smf_test::Mesh& m)
   return true;
 }
 
-template <typename ConcurrencyTag>
-Timed_row row(const std::string& id, const std::string& method, unsigned reps, unsigned threads)
+inline Timed_row row(const std::string& method, unsigned threads)
 {
   Timed_row r;
-  r.id = id;
   r.method = method;
-  r.tag = tag_name<ConcurrencyTag>();
   r.threads = threads;
-  r.reps = reps;
   return r;
 }
 
@@ -95,11 +79,6 @@ Samples batched(unsigned reps, unsigned batch, const F& pass)
     t.add((t1.wall - t0.wall) / batch, (t1.cpu - t0.cpu) / batch);
   }
   return t;
-}
-
-inline std::string batch_note(unsigned batch, const char* what)
-{
-  return batch > 1 ? "; each sample averages " + std::to_string(batch) + " " + what : std::string();
 }
 
 inline const char* criterion_id(const CGAL::Surface_mesh_fairing::Fairing_schedule& s)
@@ -122,11 +101,9 @@ Timed_row time_floor(const smf_test::Mesh& m, unsigned reps, unsigned threads)
   Csr_mesh f = make_csr(m);
   floor_pass<ConcurrencyTag>(f);  // warm-up: first touch of y
   const unsigned batch = batch_size(f.x.size());
-  Timed_row r = internal::row<ConcurrencyTag>("floor", "floor: uniform Laplacian, CSR flat arrays", reps, threads);
+  Timed_row r = internal::row("floor: one uniform Laplacian pass over flat arrays", threads);
   r.set(internal::batched(reps, batch, [&] { floor_pass<ConcurrencyTag>(f); }));
   for(const auto& p : f.x) internal::check(std::isfinite(p[0] + p[1] + p[2]), "floor output finite");
-  r.note = "1 Jacobi pass, all vertices; CSR build not timed; warm-up pass first" +
-           internal::batch_note(batch, "passes");
   return r;
 }
 
@@ -138,11 +115,9 @@ Timed_row time_taubin(const smf_test::Mesh& original, unsigned reps, unsigned th
   Umbrella_smoother<ConcurrencyTag> taubin(m, false);
   taubin.iterate({0.5, -0.53}, 1);                            // warm-up
   const unsigned batch = batch_size(num_vertices(m) * 8);  // ~8 floor passes per iteration
-  Timed_row r = internal::row<ConcurrencyTag>("taubin", "Taubin lambda/mu on Surface_mesh", reps, threads);
+  Timed_row r = internal::row("Taubin λ/μ on Surface_mesh", threads);
   r.set(internal::batched(reps, batch, [&] { taubin.iterate({0.5, -0.53}, 1); }));
   internal::check(internal::all_finite(m), "Taubin output finite");
-  r.note = "lambda=0.5 then mu=-0.53 (uniform weights, halfedges_around_target, delta property map)" +
-           internal::batch_note(batch, "iterations");
   return r;
 }
 
@@ -171,13 +146,8 @@ Timed_row time_fair_visitor(const smf_test::Mesh& original,
   Samples dt;
   for(std::size_t i = 1; i < vis.stamps.size(); ++i) dt.add(vis.stamps[i - 1], vis.stamps[i]);
   const std::string crit = internal::criterion_id(schedule);
-  Timed_row r = internal::row<ConcurrencyTag>("fair_" + crit, "fair_mesh " + crit + " iteration (visitor-timed)",
-                                              reps, threads);
+  Timed_row r = internal::row("fair_mesh, " + crit + " iteration (timed by a visitor)", threads);
   r.set(dt);
-  r.note = "schedule {" + std::to_string(schedule.curvature_iterations) + "," +
-           std::to_string(schedule.irregularity_iterations) + "}, " + std::to_string(k) +
-           " iterations in one call, median of iterations 2.." + std::to_string(k) +
-           "; a non-default visitor also fills the report's other average";
   if(one_time_ms)
     *one_time_ms = (vis.stamps.front().wall - t0.wall) + (t_end.wall - vis.stamps.back().wall) - r.ms;
   return r;
@@ -214,18 +184,9 @@ Timed_row time_fair_difference(const smf_test::Mesh& original,
     d.add((tk.first - t1.first) / double(K), (tk.second - t1.second) / double(K));
   }
   const std::string crit = internal::criterion_id(schedule);
-  Timed_row r = internal::row<ConcurrencyTag>("fair_" + crit + "_nv",
-                                              "fair_mesh " + crit + " iteration (default visitor)", reps, threads);
+  Timed_row r = internal::row("fair_mesh, " + crit + " iteration (default visitor, difference of calls)", threads);
   r.set(d);
-  r.best_ms = std::numeric_limits<double>::quiet_NaN();  // the smallest difference means nothing
-  r.note = "(T(" + std::to_string(1 + K) + " it.) - T(1 it.)) / " + std::to_string(K) +
-           ", whole calls after a warm-up call, median of " + std::to_string(reps) + " pairs";
-  if(!(r.ms > 0.) || !(r.cpu_ms > 0.))
-  {
-    r.note += "; difference below the noise (" + std::to_string(r.ms) + " ms wall, " + std::to_string(r.cpu_ms) +
-              " ms CPU), not reported";
-    r.ms = r.cpu_ms = std::numeric_limits<double>::quiet_NaN();
-  }
+  if(!(r.ms > 0.) || !(r.cpu_ms > 0.)) r.ms = r.cpu_ms = std::numeric_limits<double>::quiet_NaN();  // below the noise
   return r;
 }
 
@@ -241,9 +202,8 @@ inline Timed_row time_peer(const Peer& p, const smf_test::Mesh& original, unsign
     t.add(t0, Stamp::now());
     internal::check(internal::all_finite(m), p.name + " output finite");
   }
-  Timed_row r = internal::row<CGAL::Sequential_tag>(p.id, p.name, reps, 1);
+  Timed_row r = internal::row(p.name, 1);
   r.set(t);
-  r.note = p.setting;
   return r;
 }
 

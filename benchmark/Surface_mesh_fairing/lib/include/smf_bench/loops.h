@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Per-loop quality of a faired mesh against its input (same connectivity),
-// issue 10 item 4. For each boundary loop p_0 ... p_{n-1}, c its centroid:
+// Per-loop quality of a faired mesh against its input (same connectivity).
+// For each boundary loop p_0 ... p_{n-1}, c its centroid:
 //  enclosed vector area  |1/2 sum (p_i - c) x (p_{i+1} - c)|, faired / input
 //  mean radius           mean |p_i - c|, faired / input
 //  degenerate created    triangles with a vertex on the loop whose area is
@@ -15,8 +15,8 @@
 // Where two loops touch (a vertex with four border edges, 51 of them on the
 // range scan bun000) the split into loops is not given by the faces alone:
 // border_cycles() takes the one of a halfedge graph; boundary_loops() of a
-// Flat_mesh picks one. fair_mesh() fairs the holes traced through the faces
-// around such a vertex (quality/pinched_holes.cpp measures those).
+// Flat_mesh picks one; traced_holes() follows the faces around the vertex, as
+// fair_mesh() does, so that each hole a user sees keeps its own edges.
 #ifndef SMF_BENCH_LOOPS_H
 #define SMF_BENCH_LOOPS_H
 
@@ -88,6 +88,32 @@ std::vector<Loop> border_cycles(const TriangleMesh& tm)
       }
       loops.push_back(std::move(loop));
     }
+  return loops;
+}
+
+/// The holes a user sees: from each border halfedge, the next is the first
+/// border halfedge met turning around its target through the faces.
+template <typename TriangleMesh>
+std::vector<Loop> traced_holes(const TriangleMesh& tm)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(tm)) id.emplace(v, id.size());
+  std::set<halfedge_descriptor> seen;
+  std::vector<Loop> loops;
+  for(halfedge_descriptor h : halfedges(tm))
+  {
+    if(!is_border(h, tm) || seen.count(h)) continue;
+    Loop loop;
+    for(halfedge_descriptor g = h; seen.insert(g).second;)
+    {
+      loop.push_back(id.at(target(g, tm)));
+      halfedge_descriptor o = opposite(g, tm);  // in the face on g's edge, leaving target(g)
+      while(!is_border(o, tm)) o = opposite(prev(o, tm), tm);
+      g = o;
+    }
+    loops.push_back(std::move(loop));
+  }
   return loops;
 }
 

@@ -107,18 +107,6 @@ inline Mesh mesh_from_spec_or_exit(const std::string& spec, const std::string& d
   return m;
 }
 
-/// Writes `m` as `dir/name.ply` and lists it in `dir/renders.txt` with the f3d
-/// options `view`, for the renders of the run scripts. Nothing if `dir` is empty.
-inline void save_for_render(const std::string& dir, const Mesh& m, const std::string& name,
-                            const std::string& view = std::string())
-{
-  if(dir.empty()) return;
-  const std::string ply = dir + "/" + name + ".ply";
-  if(!CGAL::IO::write_polygon_mesh(ply, m, CGAL::parameters::stream_precision(10)))
-    throw std::runtime_error("cannot write " + ply);
-  std::ofstream(dir + "/renders.txt", std::ios::app) << name << " " << ply << (view.empty() ? "" : " " + view) << "\n";
-}
-
 } // namespace smf_bench
 
 #endif // SMF_BENCH_MESH_IO_H

@@ -7,7 +7,6 @@
 #ifndef SMF_BENCH_SETS_H
 #define SMF_BENCH_SETS_H
 
-#include <smf_bench/json.h>
 #include <smf_bench/mesh_io.h>
 
 #include <smf_test/meshes.h>
@@ -26,7 +25,6 @@ struct Input_set
   std::string name;   // file stem of the results
   std::string title;
   std::string note;
-  std::string view;   // f3d options for the renders
   Mesh mesh;          // the reference: the clean mesh, or the raw scan
   double sigma = 0.;  // Gaussian noise / E_avg per vertex and coordinate; 0: a raw scan
   unsigned int seed = 0;
@@ -62,9 +60,9 @@ inline Mesh make_vase(unsigned int levels)
 
 namespace internal {
 
-/// Reads the first of the candidate files {path, label, view} that is there;
+/// Reads the first of the candidate files {path, label} that is there;
 /// the label replaces "{}" in the title. Notes `missing` if none is.
-inline void read_first(Input_set& s, const std::vector<std::array<std::string, 3>>& candidates,
+inline void read_first(Input_set& s, const std::vector<std::array<std::string, 2>>& candidates,
                        const std::string& missing)
 {
   const std::size_t at = s.title.find("{}");
@@ -72,7 +70,6 @@ inline void read_first(Input_set& s, const std::vector<std::array<std::string, 3
     if(!c[0].empty() && read_triangle_mesh(c[0], s.mesh))
     {
       if(at != std::string::npos) s.title.replace(at, 2, c[1]);
-      s.view = c[2];
       return;
     }
   if(at != std::string::npos) s.title.replace(at, 2, "(none found)");
@@ -87,7 +84,7 @@ inline Input_set raw_scan(const std::string& name, const std::string& dir, const
   s.title = title;
   s.counts = {20, 100};
   s.primary = 20;
-  read_first(s, {{data_mesh(dir, file), "", ""}}, file + " not found in " + dir);
+  read_first(s, {{data_mesh(dir, file), ""}}, file + " not found in " + dir);
   return s;
 }
 
@@ -108,7 +105,6 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   {
     s.title = "Saddle z = x² − y², σ = 2 E_avg (Fig. 5)";
     s.note = "Open 41×41 grid patch over [−1,1]², boundary faired as a curve by fair_mesh, fixed for the peers.";
-    s.view = "--up=+Z --camera-azimuth-angle=30 --camera-elevation-angle=35";
     s.mesh = smf_test::make_patch(40, [](double x, double y) { return x * x - y * y; });
     s.sigma = 2.;
     s.seed = 1;
@@ -120,7 +116,6 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   {
     s.title = "Vase (closed solid of revolution), σ = E_avg (Fig. 6)";
     s.note = "Icosphere (5 Loop levels) mapped onto a vase profile.";
-    s.view = "--up=+Z";
     s.mesh = make_vase(5);
     s.sigma = 1.;
     s.seed = 11;
@@ -130,7 +125,7 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   else if(name == "bunny")
   {
     s.title = "Bunny (CGAL bunny00), σ = E_avg / 5 (Fig. 7)";
-    internal::read_first(s, {{cgal_mesh("bunny00.off"), "", ""}}, "CGAL's bunny00.off not found");
+    internal::read_first(s, {{cgal_mesh("bunny00.off"), ""}}, "CGAL's bunny00.off not found");
     s.sigma = 0.2;
     s.seed = 21;
     s.counts = {10, 20, 1000};
@@ -140,7 +135,7 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   {
     s.title = "Horse (Cyberware), σ = E_avg / 4 (Fig. 9)";
     s.note = "The paper does not state the horse's iteration count; 20 (the package default) is checked.";
-    internal::read_first(s, {{data_mesh(dir, "horse_cyberware.off"), "", "--up=+Z --camera-azimuth-angle=90"}},
+    internal::read_first(s, {{data_mesh(dir, "horse_cyberware.off"), ""}},
                          "horse_cyberware.off not found in " + dir);
     s.sigma = 0.25;
     s.seed = 31;
@@ -152,9 +147,9 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
     s.title = "Open scan {}, σ = E_avg / 5, 20 iterations (Fig. 10 setting)";
     s.note = "Scan with one boundary loop.";
     internal::read_first(s,
-                         {{data_mesh(dir, "julius_scan.off"), "julius_scan (open bust)", "--camera-azimuth-angle=-60"},
-                          {data_mesh(dir, "face_scan_euclid.off"), "face_scan_euclid (open face)", ""},
-                          {cgal_mesh("nefertiti.off"), "CGAL nefertiti (open)", ""}},
+                         {{data_mesh(dir, "julius_scan.off"), "julius_scan (open bust)"},
+                          {data_mesh(dir, "face_scan_euclid.off"), "face_scan_euclid (open face)"},
+                          {cgal_mesh("nefertiti.off"), "CGAL nefertiti (open)"}},
                          "no open scan found");
     s.sigma = 0.2;
     s.seed = 41;
@@ -176,19 +171,6 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   else
     throw std::invalid_argument("unknown set " + name);
   return s;
-}
-
-/// What the tables need to know about a set.
-inline Json set_json(const Input_set& s)
-{
-  Json j;
-  j.set("name", s.name).set("title", s.title).set("note", s.note).set("missing", s.missing);
-  j.set("sigma", s.sigma).set("seed", s.seed).set("counts", s.counts).set("primary", s.primary);
-  j.set("region_radius", s.region_radius);
-  if(s.missing.empty())
-    j.set("vertices", num_vertices(s.mesh)).set("faces", num_faces(s.mesh))
-        .set("mean_edge_length", smf_test::mean_edge_length(s.mesh));
-  return j;
 }
 
 } // namespace smf_bench
