@@ -234,18 +234,22 @@ void saddle()
 
   const Mesh clean = smf_test::make_patch(40, [](double x, double y) { return x * x - y * y; });
   const Mesh noisy = noisy_copy(clean, 2., 1);
-  const Mesh faired = processed(noisy, [&recorder](Mesh& m) {
-    SMF::fair_mesh(m, SMF::parameters::number_of_iterations(150).visitor(std::ref(recorder)));
+  std::size_t iterations = 0;
+  const Mesh faired = processed(noisy, [&](Mesh& m) {
+    iterations = SMF::fair_mesh(m, SMF::parameters::number_of_iterations(150).visitor(std::ref(recorder)))
+                     .number_of_iterations;
   });
   write_view("saddle", clean, Vector(1, -1.7, 1.4), Vector(0, 0, 1));
   write_ply(clean, "saddle_0_clean");
   write_ply(noisy, "saddle_1_noisy");
   write_ply(faired, "saddle_2_fair_mesh_150");
-  write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(150)); }),
-            "saddle_3_noise_preset_150");
+  const Mesh noise = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(150)); });
+  write_ply(noise, "saddle_3_noise_preset_150");
   const SMF::Fairing_criteria before = SMF::fairing_criteria(noisy), after = SMF::fairing_criteria(faired);
+  const smf_bench::Evaluator eval(clean);
   std::cout << "saddle: H_avg " << before.H_avg << " -> " << after.H_avg << ", U_avg " << before.U_avg << " -> "
-            << after.U_avg << " after 150 iterations\n";
+            << after.U_avg << " after " << iterations << " of 150 iterations; mean distance / E "
+            << eval(faired).mean_distance << ", presets::noise() " << eval(noise).mean_distance << "\n";
 }
 
 // The sharp edges of `source` as the property "e:sharp" of `m`, a copy of it.

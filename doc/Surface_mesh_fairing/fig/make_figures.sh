@@ -41,7 +41,8 @@ rm -rf "$work" && mkdir -p "$work"
 render() {
   local name="$1" file
   shift
-  file="$(ls "$work/$name".*)"
+  file="$work/$name.ply"  # the mesh, not a render of it for an earlier figure
+  [ -f "$file" ] || file="$work/$name.off"
   xvfb-run -a f3d "$file" --bg-color=1,1,1 --roughness=0.9 -q -a -c --scalars=RGBA --comp=-2 \
     --resolution=800,600 --output="$work/$name.png" "$@" > /dev/null 2>&1
 }
@@ -84,8 +85,8 @@ figure "$fig/open_scan_boundary.png" 4 sRGB "$(cat "$work/scan_view.txt")" \
 
 # Fig. 3: the paper's Fig. 5, the noisy saddle and H_avg, U_avg per iteration.
 figure "$work/saddle_renders.png" 4 Gray "$(cat "$work/saddle_view.txt")" \
-  saddle_0_clean "clean" saddle_1_noisy "noisy, sigma = 2 E" saddle_2_fair_mesh_150 "fair_mesh, 150 iterations" \
-  saddle_3_noise_preset_150 "presets::noise(), 150 it."
+  saddle_0_clean "clean" saddle_1_noisy "noisy, sigma = 2 E" saddle_2_fair_mesh_150 "fair_mesh, at most 150 it." \
+  saddle_3_noise_preset_150 "presets::noise(), at most 150 it."
 gnuplot -e "set terminal pngcairo size 1000,330 font 'DejaVu Sans,11' noenhanced; set output '$work/saddle_plot.png';
   set xlabel 'iteration'; set ylabel 'H_avg'; set y2label 'U_avg'; set ytics nomirror; set y2tics;
   set logscale y; set logscale y2; set key top right; set grid;
@@ -99,6 +100,12 @@ figure "$fig/fandisk_features.png" 2 Gray "$(cat "$work/fandisk_view.txt")" \
   fandisk_0_noisy "noisy, sigma = 0.3 E" fandisk_1_no_features_50 "presets::noise(), no features, 50 it." \
   fandisk_2_detected_features_100 "curves of detect_feature_curves(), 100 it." \
   fandisk_3_clean_features_100 "the clean model's sharp edges, 100 it."
+
+# Rigidity: a confidence band (blue) kept in place by vertex_rigidity_map.
+figure "$fig/rigidity_band.png" 3 sRGB "$(cat "$work/rigidity_view.txt")" \
+  rigidity_0_noisy "noisy, confidence band (blue)" rigidity_1_fair_mesh_20 "fair_mesh, 20 it., no map" \
+  rigidity_2_rigidity_20 "fair_mesh, 20 it., vertex_rigidity_map"
+convert "$fig/rigidity_band.png" +dither -colors 96 "PNG8:$fig/rigidity_band.png"  # 96 colours, a quarter of the size
 
 # Fig. 4: the Moebius strip of the soup example.
 figure "$fig/moebius.png" 2 Gray "--up=+Z --camera-elevation-angle=35 --camera-azimuth-angle=30" \
