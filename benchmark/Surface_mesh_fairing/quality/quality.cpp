@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 
 using namespace smf_bench;
 namespace SMF = CGAL::Surface_mesh_fairing;
@@ -64,7 +65,8 @@ int main(int argc, char* argv[])
   Args args(argc, argv, "quality --set NAME [--data DIR]");
   const std::string name = args.get("--set"), data = args.get("--data", SMF_DEFAULT_MESH_DIR);
   args.done();
-  const Input_set set = make_set(name, data);
+  Input_set set;
+  try { set = make_set(name, data); } catch(const std::invalid_argument& e) { args.fail(2, e.what()); }
   std::cout << "### " << set.title << "\n\n";
   if(!set.missing.empty())
   {

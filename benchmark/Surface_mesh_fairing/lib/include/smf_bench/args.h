@@ -1,9 +1,9 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The drivers' command lines: `--name value` options, `--flag` switches and
-// positional arguments. An unknown option or a missing value prints the
-// usage and exits with status 2.
+// The drivers' command lines: `--name value` options and `--flag` switches.
+// An unknown option, a missing value or any other argument prints the usage
+// and exits with status 2.
 #ifndef SMF_BENCH_ARGS_H
 #define SMF_BENCH_ARGS_H
 
@@ -12,7 +12,6 @@
 #include <map>
 #include <set>
 #include <string>
-#include <vector>
 
 namespace smf_bench {
 
@@ -27,7 +26,7 @@ public:
     {
       const std::string a = argv[i];
       if(a == "--help" || a == "-h") fail(0);
-      if(a.rfind("--", 0) != 0) positional_.push_back(a);
+      if(a.rfind("--", 0) != 0) fail(2, "unexpected argument " + a);
       else if(flags_.count(a)) values_[a] = "1";
       else if(i + 1 < argc) values_[a] = argv[++i];
       else fail(2, a + " needs a value");
@@ -52,13 +51,7 @@ public:
     const std::string v = get(name, std::string());
     return v.empty() ? fallback : std::stoul(v);
   }
-  double get_double(const std::string& name, double fallback)
-  {
-    const std::string v = get(name, std::string());
-    return v.empty() ? fallback : std::stod(v);
-  }
   bool flag(const std::string& name) { return !get(name, std::string()).empty(); }
-  const std::vector<std::string>& positional() const { return positional_; }
 
   /// Call after reading every option: rejects the ones no one asked for.
   void done()
@@ -78,7 +71,6 @@ private:
   std::string usage_;
   std::set<std::string> flags_, known_;
   std::map<std::string, std::string> values_;
-  std::vector<std::string> positional_;
 };
 
 } // namespace smf_bench

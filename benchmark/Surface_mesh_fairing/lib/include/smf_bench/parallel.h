@@ -18,12 +18,6 @@
 
 namespace smf_bench {
 
-template <typename ConcurrencyTag>
-const char* tag_name()
-{
-  return std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value ? "par" : "seq";
-}
-
 /// Calls f(i) for i in [0, n), in parallel with CGAL::Parallel_tag.
 template <typename ConcurrencyTag, typename F>
 void for_each_index(std::size_t n, const F& f)
