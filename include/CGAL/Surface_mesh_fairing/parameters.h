@@ -47,8 +47,8 @@ constexpr double default_irregularity_diffusion_rate = 0.01;
 constexpr double default_relative_minimal_average_move = 1e-5;
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Default `minimal_move_decrease`: a run stops once the average move per
-/// iteration fell by less than 10 % over 10 cycles of the schedule, which
-/// ended every measured run near the iteration count with the smallest error.
+/// iteration fell by less than 10 % over 10 cycles of the schedule, near the
+/// iteration count with the smallest error on noisy meshes.
 constexpr double default_minimal_move_decrease = 0.1;
 
 #ifndef DOXYGEN_RUNNING

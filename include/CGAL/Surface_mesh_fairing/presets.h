@@ -55,7 +55,7 @@ inline auto regularity()
 /// `Laplacian_curvature_traits` with uniform weights, normal-only moves and the
 /// umbrella length as the diffused magnitude (`Laplacian_magnitude::LENGTH`),
 /// \f$ \lambda = 0.5 \f$, \f$ \lambda_u = 0.1 \f$, 40 iterations (near its best count on
-/// the quality benchmark's noisy scans). Not the paper's curvature estimate: see
+/// noisy scans). Not the paper's curvature estimate: see
 /// the manual's \ref SMF_usage_choosing for what it gains and what it costs.
 inline auto accurate()
 {

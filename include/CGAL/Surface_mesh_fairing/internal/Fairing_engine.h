@@ -588,9 +588,9 @@ private:
   // boundary curves as little as it can, Sec. 4); a move halved
   // max_move_halvings times is undone. Repeated until the filter accepts
   // every face. Halving, not undoing at once, keeps the vertices of a noisy
-  // region moving: undone moves left them where the noise had put them
-  // (benchmark/.../quality/results/diagnosis.md). After the first round only
-  // the faces of the vertices the last round changed can have changed.
+  // region moving: undone moves leave them where the noise put them. After
+  // the first round, only the faces of the vertices the last round changed
+  // can have changed.
   // Returns the tally of the moves: that of the last round's vertex sweep,
   // unless no round refused a face or a curve changed after it.
   Sweep_tally shorten_folding_moves()
