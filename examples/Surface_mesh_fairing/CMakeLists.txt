@@ -6,7 +6,7 @@ include(GNUInstallDirs)
 find_package(CLI11 2.1 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
-add_executable(fair-mesh fair_mesh_tool.cpp fair_mesh_tool_io.cpp)
+add_executable(fair-mesh fair_mesh_tool.cpp fair_mesh_tool_io.cpp fair_mesh_tool_memory.cpp)
 target_link_libraries(fair-mesh PRIVATE Surface_mesh_fairing CGAL::Data CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SMF_INSTALL)
   install(TARGETS fair-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
