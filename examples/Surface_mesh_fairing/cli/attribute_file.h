@@ -36,6 +36,11 @@ class Polygon_list
 {
 public:
   std::size_t size() const { return starts_.size() - 1; }
+  void reserve(std::size_t polygons, std::size_t corners)
+  {
+    starts_.reserve(polygons + 1);
+    corners_.reserve(corners);
+  }
   /// Appends a polygon of `n` corners and returns them, to be set before the next call.
   std::uint32_t* add(std::size_t n)
   {

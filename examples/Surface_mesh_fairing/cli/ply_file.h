@@ -177,6 +177,14 @@ private:
     if(indices_ == f.properties.size() || !f.properties[indices_].is_list || is_float(f.properties[indices_].type))
       throw bad("its faces have no integer list vertex_indices");
     fixed_vertex_size_ = !ascii() && !v.has_lists();
+    // Binary faces whose only list is the indices: each record is read in place, without its spans.
+    simple_faces_ = !ascii();
+    for(std::size_t p = 0; p < f.properties.size(); ++p)
+      if(p != indices_)
+      {
+        simple_faces_ = simple_faces_ && !f.properties[p].is_list;
+        (p < indices_ ? before_indices_ : after_indices_) += size_of(f.properties[p].type);
+      }
     for(std::size_t p = 0; p < v.properties.size(); ++p)
     {
       offsets_.push_back(stride_);
@@ -254,12 +262,32 @@ private:
     return at;
   }
 
+  /// The end of the face record at `at` when `simple_faces_`; `indices` gets where its `n` indices are.
+  std::size_t skip_simple_face(std::size_t at, std::size_t& indices, std::size_t& n) const
+  {
+    const Ply_element& f = face_element();
+    const Ply_property& list = f.properties[indices_];
+    at += before_indices_;
+    check_room(f, at, size_of(list.count_type));
+    n = std::size_t(Ply_binary(header_.encoding).get(&body_[at], list.count_type));
+    indices = at + size_of(list.count_type);
+    check_room(f, indices, n * size_of(list.type) + after_indices_);
+    return indices + n * size_of(list.type) + after_indices_;
+  }
+
   std::size_t skip_element(const Ply_element& e, std::size_t at) const
   {
     if(&e == &vertex_element() && fixed_vertex_size_)
     {
       check_room(e, at, e.count * stride_);
       return at + e.count * stride_;
+    }
+    if(&e == &face_element() && simple_faces_)
+    {
+      std::size_t indices = 0, n = 0;
+      for(std::size_t i = 0; i < e.count; ++i)
+        at = skip_simple_face(at, indices, n);
+      return at;
     }
     for(std::size_t i = 0; i < e.count; ++i)
       at = skip_record(e, at);
@@ -300,20 +328,33 @@ private:
     const Ply_element& f = face_element();
     const Ply_property& list = f.properties[indices_];
     const Ply_binary b(header_.encoding);
+    const std::size_t index_size = size_of(list.type);
+    polygons.reserve(f.count, 3 * f.count);
     std::vector<Span> spans(f.properties.size());
     std::size_t at = sections_[face_];
     for(std::size_t face = 0; face < f.count; ++face)
     {
-      at = skip_record(f, at, spans.data());
-      const char* p = &body_[spans[indices_].begin];
+      const char* p = nullptr;
       char* next = nullptr;
-      const std::size_t n = ascii() ? std::strtoull(p, &next, 10) : std::size_t(b.get(p, list.count_type));
+      std::size_t n = 0;
+      if(simple_faces_)
+      {
+        std::size_t indices = 0;
+        at = skip_simple_face(at, indices, n);
+        p = &body_[indices];
+      }
+      else
+      {
+        at = skip_record(f, at, spans.data());
+        p = &body_[spans[indices_].begin];
+        n = ascii() ? std::strtoull(p, &next, 10) : std::size_t(b.get(p, list.count_type));
+        p = ascii() ? next : p + size_of(list.count_type);
+      }
       std::uint32_t* polygon = polygons.add(n);
-      p = ascii() ? next : p + size_of(list.count_type);
       for(std::uint32_t& i : boost::make_iterator_range(polygon, polygon + n))
       {
         const double x = ascii() ? std::strtod(p, &next) : b.get(p, list.type);
-        p = ascii() ? next : p + size_of(list.type);
+        p = ascii() ? next : p + index_size;
         if(!(x >= 0. && x < double(vertices)))
           throw bad("a face refers to vertex " + std::to_string((long long)x) + " of " + std::to_string(vertices));
         i = std::uint32_t(x);
@@ -498,6 +539,8 @@ private:
   std::size_t normal_[3] = {none, none, none};
   std::size_t indices_ = 0;
   bool fixed_vertex_size_ = false;
+  bool simple_faces_ = false;
+  std::size_t before_indices_ = 0, after_indices_ = 0;  // bytes of a simple face record around its indices
   std::size_t stride_ = 0;
   std::vector<std::size_t> offsets_;  // of the vertex properties in a binary record without lists
 };
