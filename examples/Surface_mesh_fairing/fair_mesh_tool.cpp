@@ -90,7 +90,6 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
 {
   r.settings = smf_cli::settings_of(preset, o.requested, o.threads);
   const auto fixed = constrained_vertices(mesh, r.settings.constrain_boundary);
-  const std::vector<K::Point_3> input(mesh.points().begin(), mesh.points().end());
   try
   {
 #ifdef CGAL_LINKED_WITH_TBB
@@ -111,10 +110,6 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
     r.iterations = log.records();
     r.before = r.stats.criteria_before;
     r.after = r.stats.criteria_after;
-
-    const smf_cli::Stopwatch measuring;
-    r.moved = displacement(input, mesh);
-    r.time.measure = measuring.seconds();
   }
   catch(const CGAL::Precondition_exception& e)
   {
@@ -162,11 +157,19 @@ int fair_mesh_tool(int argc, char* argv[])
   r.rigidity.invert = o.rigidity_invert;
   if(!o.rigidity.empty())
     rigidity = read_rigidity(input, mesh, r.rigidity);
+  // The input positions, for the displacement, are read again from the
+  // file after the fairing; only a format read by CGAL keeps a copy.
+  std::vector<K::Point_3> start;
   if(input.file != nullptr)
     input.file->release();
+  else
+    start.assign(mesh.points().begin(), mesh.points().end());
   SMF::presets::with_preset(o.requested.preset,
                             [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
   smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));
+  const smf_cli::Stopwatch measuring;
+  r.moved = displacement(input.file != nullptr ? input_positions(input, mesh) : start, mesh);
+  r.time.measure = measuring.seconds();
 
   // Both files are written under temporary names and renamed only once
   // both are complete: a failure leaves neither.

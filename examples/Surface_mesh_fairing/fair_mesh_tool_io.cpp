@@ -98,6 +98,20 @@ Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& i
   return rigidity;
 }
 
+std::vector<K::Point_3> input_positions(const Tool_input& input, Mesh& mesh)
+{
+  CGAL_assertion(input.file != nullptr);
+  std::vector<K::Point_3> points = input.file->input_points();
+  if(!input.repairs.any())
+    return points;
+  const auto vertex_input = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:input").first;
+  std::vector<K::Point_3> moved;
+  moved.reserve(num_vertices(mesh));
+  for(Mesh::Vertex_index v : vertices(mesh))
+    moved.push_back(points[vertex_input[v]]);
+  return moved;
+}
+
 smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input)
 {
   if(input.file != nullptr && smf_cli::extension_of(file.path()) == smf_cli::extension_of(input.path))

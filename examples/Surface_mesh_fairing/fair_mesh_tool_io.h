@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -37,6 +38,9 @@ Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh);
 /// The map `v:fair_mesh_rigidity` of --rigidity, from the property `s.property` of the input; sets `s`.
 Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& input, Mesh& mesh,
                                                              smf_cli::Rigidity_source& s);
+
+/// The input position of each vertex of `mesh`, read again from the file (which `input.file` must hold).
+std::vector<K::Point_3> input_positions(const Tool_input& input, Mesh& mesh);
 
 /// Writes `mesh` with the attributes of `input` where the output is of the
 /// input's format; returns what was kept, recomputed and dropped.

@@ -119,6 +119,9 @@ public:
   }
   /// Frees what can be read again from the file when `write()` needs it.
   virtual void release() const {}
+  /// The positions of the input vertices as read, by input vertex: read again,
+  /// after `release()`, so that nobody keeps a copy while the mesh is faired.
+  virtual std::vector<File_point> input_points() const = 0;
   /// The names of the vertex properties, for messages.
   virtual std::string vertex_property_names() const { return ""; }
   /// Writes the mesh with every record of the input; throws `File_error`.

@@ -55,6 +55,19 @@ public:
 
   bool has_normals() const override { return false; }
 
+  std::vector<File_point> input_points() const override
+  {
+    std::vector<File_point> points;
+    points.reserve(points_.size());
+    for(std::size_t l : vertex_lines())
+    {
+      double xyz[3];
+      text_.numbers(text_.lines()[l], after_keyword(text_.lines()[l]), xyz, 3);
+      points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+    return points;
+  }
+
   Attribute_notes notes() const override
   {
     Attribute_notes n;

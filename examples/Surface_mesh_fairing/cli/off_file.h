@@ -35,6 +35,19 @@ public:
 
   bool has_normals() const override { return normals_; }
 
+  std::vector<File_point> input_points() const override
+  {
+    std::vector<File_point> points;
+    points.reserve(vertices_);
+    for(std::size_t v = 0; v < vertices_; ++v)
+    {
+      double xyz[3];
+      text_.numbers(text_.lines()[vertex_lines_[v]], text_.lines()[vertex_lines_[v]].begin, xyz, 3);
+      points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+    return points;
+  }
+
   Attribute_notes notes() const override
   {
     Attribute_notes n;
@@ -133,6 +146,7 @@ private:
     if(!parse_header(nv, nf))
       return false;
     std::size_t l = counts_line_;
+    vertices_ = nv;
     points.reserve(nv);
     for(std::size_t v = 0; v < nv; ++v)
     {
@@ -222,6 +236,7 @@ private:
   bool vertex_values_ = false;
   bool face_values_ = false;
   std::size_t counts_line_ = 0;
+  std::size_t vertices_ = 0;
   std::size_t end_ = 0;  // the line after the last face
   std::vector<std::size_t> vertex_lines_;
   std::vector<std::size_t> face_lines_;

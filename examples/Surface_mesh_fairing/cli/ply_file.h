@@ -60,6 +60,14 @@ public:
   /// Frees the records while the mesh is faired; `write()` reads them again.
   void release() const override { std::string().swap(body_); }
 
+  std::vector<File_point> input_points() const override
+  {
+    reload();
+    std::vector<File_point> points;
+    read_points(points);
+    return points;
+  }
+
   Attribute_notes notes() const override
   {
     Attribute_notes n;
@@ -108,10 +116,7 @@ public:
 
   void write(const std::string& path, const Output_mesh& m) const override
   {
-    std::ifstream input(path_, std::ios::binary);
-    input.seekg(0, std::ios::end);
-    if(body_.empty() && (!input || std::size_t(input.tellg() - body_start_) != body_size_ || !load_body(input)))
-      throw File_error("the input " + path_ + " changed while it was faired");
+    reload();
     std::ofstream os(path, std::ios::binary);
     std::string out;
     write_header(out, m);
@@ -137,6 +142,17 @@ private:
   };
 
   File_error bad(const std::string& why) const { return File_error("cannot read " + path_ + ": " + why); }
+
+  /// Reads the records again after `release()`.
+  void reload() const
+  {
+    if(!body_.empty())
+      return;
+    std::ifstream input(path_, std::ios::binary);
+    input.seekg(0, std::ios::end);
+    if(!input || std::size_t(input.tellg() - body_start_) != body_size_ || !load_body(input))
+      throw File_error("the input " + path_ + " changed while it was faired");
+  }
 
   bool load_body(std::ifstream& is) const
   {
