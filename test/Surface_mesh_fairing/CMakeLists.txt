@@ -31,7 +31,7 @@ if(TARGET CGAL::TBB_support)
   smf_add_test(test_parallel)
 endif()
 smf_add_test(test_robustness)
-# The quality benchmark's metrics, which users may reuse (fairing_metrics).
+# The quality benchmark's metrics.
 smf_add_test(test_quality_metrics)
 target_include_directories(test_quality_metrics PRIVATE
                            ${PROJECT_SOURCE_DIR}/benchmark/Surface_mesh_fairing/lib/include)

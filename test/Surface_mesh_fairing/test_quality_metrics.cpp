@@ -2,11 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The quality benchmark's metrics (benchmark/Surface_mesh_fairing/lib,
-// smf_bench/metrics.h, also the fairing_metrics CLI) on cases whose values
-// are known: a mesh against itself, a scaled copy, and a fold made by moving
-// one vertex of a flat patch, with the flipped faces counted independently
-// by CGAL's 2D orientation predicate; and the per-loop metrics
-// (smf_bench/loops.h) on an annulus whose inner loop is scaled or collapsed.
+// smf_bench/metrics.h) on cases whose values are known: a mesh against
+// itself, a scaled copy, and a fold made by moving one vertex of a flat
+// patch, with the flipped faces counted independently by CGAL's 2D
+// orientation predicate; and the per-loop metrics (smf_bench/loops.h) on an
+// annulus whose inner loop is scaled or collapsed.
 #include <smf_test/meshes.h>
 #include <smf_bench/loops.h>
 #include <smf_bench/metrics.h>
@@ -28,13 +28,13 @@ void a_mesh_against_itself()
 {
   const Q::Flat_mesh m = Q::flatten(make_sphere(2, 1.));
   const Q::Metrics r = Q::Reference(m).evaluate(m);
-  SMF_CHECK(r.closed && r.flipped_faces == 0 && r.new_folds == 0);
+  SMF_CHECK(r.closed && r.flipped_faces == 0);
   SMF_CHECK(r.mean_distance == 0. && r.max_distance == 0. && r.hausdorff == 0.);
   SMF_CHECK_NEAR(r.normal_error_deg, 0., 1e-12);
   SMF_CHECK_NEAR(r.volume_ratio, 1., 1e-14);
   SMF_CHECK_NEAR(r.area_ratio, 1., 1e-14);
-  SMF_CHECK(r.edge_cv == r.edge_cv_reference && r.edge_cv > 0.);
-  SMF_CHECK(r.shape_agreement == 1. && r.K_salient > 0);
+  SMF_CHECK(r.edge_cv > 0. && r.thin_share == 0. && std::isnan(r.boundary_length_ratio));
+  SMF_CHECK(r.K_agreement == 1. && r.H_agreement == 1.);
 }
 
 // Scaling by s about the centre: volume s^3, area s^2, the same normals and
@@ -46,11 +46,12 @@ void a_scaled_copy()
   const double s = 1.1;
   const Q::Flat_mesh m = Q::flatten(make_sphere(2, 1.));
   const Q::Metrics r = Q::Reference(m).evaluate(Q::with_positions(m, scaled(m.p, s)));
+  const double cv = Q::Reference(m).evaluate(m).edge_cv;
   SMF_CHECK_NEAR(r.volume_ratio, s * s * s, 1e-12);
   SMF_CHECK_NEAR(r.area_ratio, s * s, 1e-12);
   SMF_CHECK_NEAR(r.normal_error_deg, 0., 1e-5);
-  SMF_CHECK_NEAR(r.edge_cv, r.edge_cv_reference, 1e-12);
-  SMF_CHECK(r.flipped_faces == 0);
+  SMF_CHECK_NEAR(r.edge_cv, cv, 1e-12);
+  SMF_CHECK(r.flipped_faces == 0 && r.K_agreement == 1. && r.H_agreement == 1.);
   double d_min = 1.;
   for(std::size_t f = 0; f < m.f.size(); ++f)
     d_min = std::min(d_min, std::sqrt(CGAL::squared_distance(
@@ -72,10 +73,9 @@ std::size_t clockwise_faces(const Q::Flat_mesh& m, const std::vector<Point>& q)
   return n;
 }
 
-// A vertex of a flat patch pushed past a neighbour folds some of its faces.
-// Against the flat patch they are flipped faces, not at creases of the
-// reference; with the roles swapped (the folded patch as the reference) the
-// same faces are flipped, and all of them lie at a crease of the reference.
+// A vertex of a flat patch pushed past a neighbour folds some of its faces:
+// they are the flipped faces against the flat patch, and the same faces with
+// the roles swapped (the folded patch as the reference).
 void a_fold()
 {
   const Q::Flat_mesh flat = Q::flatten(make_patch(8, [](double, double) { return 0.; }));
@@ -87,31 +87,27 @@ void a_fold()
   SMF_CHECK(clockwise_faces(flat, flat.p) == 0 && expected > 0);
 
   const Q::Metrics r = Q::Reference(flat).evaluate(folded);
-  std::cout << "  " << r.flipped_faces << " flipped, expected " << expected << "; " << r.flipped_creased_faces
-            << " at creases; " << r.new_folds << " new folds" << std::endl;
-  SMF_CHECK(r.flipped_faces == expected && r.flipped_boundary_faces == 0 && r.flipped_creased_faces == 0);
-  SMF_CHECK(r.new_folds > 0);
-
-  const Q::Metrics back = Q::Reference(folded).evaluate(flat);
-  SMF_CHECK(back.flipped_faces == expected && back.flipped_creased_faces == expected && back.new_folds == 0);
+  std::cout << "  " << r.flipped_faces << " flipped, expected " << expected << std::endl;
+  SMF_CHECK(r.flipped_faces == expected && r.normal_error_deg > 0.);
+  SMF_CHECK(Q::Reference(folded).evaluate(flat).flipped_faces == expected);
 }
 
 // A flat annulus: a regular n-gon of radius 1 inside one of radius 2,
 // vertices 0..n-1 inside, n..2n-1 outside, two triangles per sector.
-Q::Flat_mesh annulus(std::size_t n)
+Mesh annulus(std::size_t n)
 {
-  Q::Flat_mesh m;
+  std::vector<Point> p;
+  std::vector<Triangle> t;
   for(double r : {1., 2.})
     for(std::size_t k = 0; k < n; ++k)
-      m.p.emplace_back(r * std::cos(2 * Q::pi * k / n), r * std::sin(2 * Q::pi * k / n), 0.);
+      p.emplace_back(r * std::cos(2 * CGAL_PI * k / n), r * std::sin(2 * CGAL_PI * k / n), 0.);
   for(std::size_t k = 0; k < n; ++k)
   {
     const std::size_t l = (k + 1) % n;
-    m.f.push_back({k, n + k, n + l});
-    m.f.push_back({k, n + l, l});
+    t.push_back({k, n + k, n + l});
+    t.push_back({k, n + l, l});
   }
-  m.build();
-  return m;
+  return make_mesh(p, t);
 }
 
 // The inner n-gon scaled by s about its centre: area ratio s^2, radius ratio
@@ -120,23 +116,25 @@ void loops_of_a_scaled_hole()
 {
   const std::size_t n = 9;
   const double s = 0.7;
-  const Q::Flat_mesh m = annulus(n);
+  const Mesh a = annulus(n);
+  const Q::Flat_mesh m = Q::flatten(a);
   std::vector<Point> q = m.p;
   for(std::size_t k = 0; k < n; ++k) q[k] = CGAL::ORIGIN + s * (q[k] - CGAL::ORIGIN);
-  const std::vector<Q::Loop> loops = Q::boundary_loops(m);
+  const std::vector<Q::Loop> loops = Q::boundary_loops(a, true);
   SMF_CHECK(loops.size() == 2 && loops[0].size() == n && loops[1].size() == n);
-  SMF_CHECK_NEAR(Q::enclosed_area(m.p, loops[0]), 0.5 * n * std::sin(2 * Q::pi / n) * (loops[0][0] < n ? 1. : 4.),
+  SMF_CHECK(Q::boundary_loops(a, false) == loops);  // no two loops touch: the same split
+  SMF_CHECK_NEAR(Q::enclosed_area(m.p, loops[0]), 0.5 * n * std::sin(2 * CGAL_PI / n) * (loops[0][0] < n ? 1. : 4.),
                  1e-12);
-  const Q::Loops_quality r = Q::loop_quality(m, Q::with_positions(m, q));
-  SMF_CHECK(r.loops.size() == 2 && r.degenerate_created == 0);
+  const std::vector<Q::Loop_quality> r = Q::loop_quality(m, Q::with_positions(m, q), loops);
+  SMF_CHECK(r.size() == 2);
   for(std::size_t i = 0; i < 2; ++i)
   {
     const bool inner = loops[i][0] < n;
-    std::cout << "  loop " << i << (inner ? " (inner)" : " (outer)") << ": area ratio " << r.loops[i].area_ratio
-              << ", radius ratio " << r.loops[i].radius_ratio << std::endl;
-    SMF_CHECK(r.loops[i].vertices == n && r.loops[i].degenerate_created == 0);
-    SMF_CHECK_NEAR(r.loops[i].area_ratio, inner ? s * s : 1., 1e-12);
-    SMF_CHECK_NEAR(r.loops[i].radius_ratio, inner ? s : 1., 1e-12);
+    std::cout << "  loop " << i << (inner ? " (inner)" : " (outer)") << ": area ratio " << r[i].area_ratio
+              << ", radius ratio " << r[i].radius_ratio << std::endl;
+    SMF_CHECK(r[i].vertices == n && r[i].degenerate_created == 0);
+    SMF_CHECK_NEAR(r[i].area_ratio, inner ? s * s : 1., 1e-12);
+    SMF_CHECK_NEAR(r[i].radius_ratio, inner ? s : 1., 1e-12);
   }
 }
 
@@ -145,14 +143,16 @@ void loops_of_a_scaled_hole()
 void a_degenerate_triangle_near_a_loop()
 {
   const std::size_t n = 8;
-  const Q::Flat_mesh m = annulus(n);
+  const Mesh a = annulus(n);
+  const Q::Flat_mesh m = Q::flatten(a);
+  const std::vector<Q::Loop> loops = Q::boundary_loops(a, true);
   std::vector<Point> q = m.p;
   q[0] = q[1];
-  const Q::Loops_quality r = Q::loop_quality(m, Q::with_positions(m, q));
-  SMF_CHECK(r.degenerate_created == 1);
-  SMF_CHECK(r.loops.size() == 2 && r.loops[0].degenerate_created == 1 && r.loops[1].degenerate_created == 1);
+  const std::vector<Q::Loop_quality> r = Q::loop_quality(m, Q::with_positions(m, q), loops);
+  SMF_CHECK(r.size() == 2 && r[0].degenerate_created == 1 && r[1].degenerate_created == 1);
   // against itself, nothing is created
-  SMF_CHECK(Q::loop_quality(Q::with_positions(m, q), Q::with_positions(m, q)).degenerate_created == 0);
+  for(const Q::Loop_quality& l : Q::loop_quality(Q::with_positions(m, q), Q::with_positions(m, q), loops))
+    SMF_CHECK(l.degenerate_created == 0);
 }
 
 int main()

@@ -20,7 +20,8 @@
 //                   confidence as vertex_rigidity_map
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
-#include <smf_bench/evaluation.h>
+#include <smf_bench/mesh_io.h>
+#include <smf_bench/metrics.h>
 #include <smf_bench/peers.h>
 #include <smf_test/meshes.h>
 
@@ -31,7 +32,6 @@
 #include <CGAL/IO/Color.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +49,18 @@ typedef smf_test::Vector Vector;
 typedef CGAL::IO::Color Color;
 
 std::string out_dir;
+
+// The mesh of `path`, or the end of the program.
+Mesh read(const std::string& path)
+{
+  Mesh m;
+  if(!smf_bench::read_triangle_mesh(path, m))
+  {
+    std::cerr << "cannot read " << path << "\n";
+    std::exit(EXIT_FAILURE);
+  }
+  return m;
+}
 
 Mesh noisy_copy(const Mesh& clean, double sigma_rel, unsigned int seed)
 {
@@ -77,15 +89,13 @@ void write_ply(const Mesh& m, const std::string& name, double tube_radius = 0.,
     for(Mesh::Face_index f : faces(m))
     {
       double t = 0.;
-      for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, m), m))
-        t += (*tint)[v] / 3.;
+      for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, m), m)) t += (*tint)[v] / 3.;
       put(colour, f, Color((unsigned char)(200 - 140 * t), (unsigned char)(200 - 90 * t), (unsigned char)(200 + 40 * t)));
     }
   const double pi = std::acos(-1.);
   for(Mesh::Halfedge_index h : halfedges(m))
   {
-    if(!(tube_radius > 0.) || !is_border(h, m))
-      continue;
+    if(!(tube_radius > 0.) || !is_border(h, m)) continue;
     const Point p = m.point(source(h, m)), q = m.point(target(h, m));
     const Vector d = q - p;
     Vector u = CGAL::cross_product(d, std::abs(d.x()) < std::abs(d.y()) ? Vector(1, 0, 0) : Vector(0, 1, 0));
@@ -115,8 +125,7 @@ double boundary_length(const Mesh& m)
 {
   double length = 0.;
   for(Mesh::Halfedge_index h : halfedges(m))
-    if(is_border(h, m))
-      length += std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+    if(is_border(h, m)) length += std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
   return length;
 }
 
@@ -157,16 +166,13 @@ void write_boundary_view(const std::string& name, const Mesh& m)
       centre = centre + (p - CGAL::ORIGIN);
       loop.push_back(p);
     }
-  for(Mesh::Vertex_index v : vertices(m))
-    mesh_centre = mesh_centre + (m.point(v) - CGAL::ORIGIN);
+  for(Mesh::Vertex_index v : vertices(m)) mesh_centre = mesh_centre + (m.point(v) - CGAL::ORIGIN);
   centre = centre / double(loop.size());
   mesh_centre = mesh_centre / double(num_vertices(m));
-  if(normal * (centre - mesh_centre) < 0)
-    normal = -normal;
+  if(normal * (centre - mesh_centre) < 0) normal = -normal;
   normal = normal / std::sqrt(normal.squared_length());
   double radius = 0.;
-  for(const Point& p : loop)
-    radius = std::max(radius, std::sqrt((p - CGAL::ORIGIN - centre).squared_length()));
+  for(const Point& p : loop) radius = std::max(radius, std::sqrt((p - CGAL::ORIGIN - centre).squared_length()));
   Vector front = Vector(0, 0, 1) - (Vector(0, 0, 1) * normal) * normal;
   front = front / std::sqrt(front.squared_length());
   const double angle = 50. * std::acos(-1.) / 180.;
@@ -175,12 +181,7 @@ void write_boundary_view(const std::string& name, const Mesh& m)
 
 void bunny()
 {
-  Mesh clean;
-  if(!CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/bunny00.off"), clean))
-  {
-    std::cerr << "cannot read CGAL's bunny00.off\n";
-    std::exit(EXIT_FAILURE);
-  }
+  Mesh clean = read(CGAL::data_file_path("meshes/bunny00.off"));
   const Mesh noisy = noisy_copy(clean, 0.2, 21);
   write_view("bunny", clean, Vector(0, 0, 1), Vector(0, 1, 0));
   write_ply(clean, "bunny_0_clean");
@@ -197,12 +198,7 @@ void bunny()
 
 void open_scan(const std::string& path)
 {
-  Mesh clean;
-  if(!CGAL::IO::read_polygon_mesh(path, clean))
-  {
-    std::cerr << "cannot read " << path << "\n";
-    std::exit(EXIT_FAILURE);
-  }
+  const Mesh clean = read(path);
   const double E = smf_test::mean_edge_length(clean);
   const Mesh noisy = noisy_copy(clean, 0.2, 41);
   const Mesh faired = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m); });
@@ -246,7 +242,7 @@ void saddle()
   const Mesh noise = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(150)); });
   write_ply(noise, "saddle_3_noise_preset_150");
   const SMF::Fairing_criteria before = SMF::fairing_criteria(noisy), after = SMF::fairing_criteria(faired);
-  const smf_bench::Evaluator eval(clean);
+  const smf_bench::Reference eval(clean);
   std::cout << "saddle: H_avg " << before.H_avg << " -> " << after.H_avg << ", U_avg " << before.U_avg << " -> "
             << after.U_avg << " after " << iterations << " of 150 iterations; mean distance / E "
             << eval(faired).mean_distance << ", presets::noise() " << eval(noise).mean_distance << "\n";
@@ -259,22 +255,16 @@ Mesh::Property_map<Mesh::Edge_index, bool> sharp_edges(const Mesh& source, Mesh&
   auto found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
   CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, angle, found);
   auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-  for(Mesh::Edge_index e : edges(m))
-    sharp[e] = found[e];
+  for(Mesh::Edge_index e : edges(m)) sharp[e] = found[e];
   return sharp;
 }
 
 // The settings of results/features.md at their best counts there.
 void fandisk()
 {
-  Mesh clean;
-  if(!CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean))
-  {
-    std::cerr << "cannot read CGAL's fandisk.off\n";
-    std::exit(EXIT_FAILURE);
-  }
+  Mesh clean = read(CGAL::data_file_path("meshes/fandisk.off"));
   const Mesh noisy = noisy_copy(clean, 0.3, 3);
-  const smf_bench::Evaluator eval(clean);
+  const smf_bench::Reference eval(clean);
   const Mesh none = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(50)); });
   const Mesh detected = processed(noisy, [](Mesh& m) {
     auto curves = m.add_property_map<Mesh::Edge_index, bool>("e:curves", false).first;
@@ -298,12 +288,7 @@ void fandisk()
 // and fades to 0 at h/4, faired 20 iterations without and with it as rigidity.
 void rigidity()
 {
-  Mesh clean;
-  if(!CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/bunny00.off"), clean))
-  {
-    std::cerr << "cannot read CGAL's bunny00.off\n";
-    std::exit(EXIT_FAILURE);
-  }
+  Mesh clean = read(CGAL::data_file_path("meshes/bunny00.off"));
   const Mesh noisy = noisy_copy(clean, 0.2, 21);
   const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(clean);
   const double mid = (b.ymin() + b.ymax()) / 2, h = b.ymax() - b.ymin();

@@ -11,9 +11,9 @@
 // each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise(),
 // at the counts of `fair_grid` (one run each, read by a visitor);
 // presets::cad() with (b), one run to its own stop; Taubin over its counts
-// and bilateral normal filtering over its grid (sigma_s, normal and vertex
-// iterations), also in repeated passes (smf_bench/bilateral.h). Each method
-// at its best setting (smallest mean normal error). Prints results/features.md.
+// and bilateral normal filtering over sigma_s and its passes
+// (smf_bench/bilateral.h). Each method at its best setting (smallest mean
+// normal error). Prints results/features.md.
 //
 // With --organic, the organic sets (bunny, horse, open_scan and the raw scans
 // face_scan, rangescan, nicolo_scan) instead: fair_mesh at its defaults and
@@ -21,9 +21,8 @@
 // without (fair-mesh with and without --features auto).
 //
 // usage: features [--data DIR] [--only NAME] [--organic]
-#include <smf_bench/args.h>
 #include <smf_bench/bilateral.h>
-#include <smf_bench/evaluation.h>
+#include <smf_bench/metrics.h>
 #include <smf_bench/markdown.h>
 #include <smf_bench/mesh_io.h>
 #include <smf_bench/sets.h>
@@ -48,42 +47,19 @@ typedef Mesh::Property_map<Mesh::Edge_index, bool> Edge_flags;
 const std::vector<unsigned int> fair_grid = {10, 20, 50, 100, 200, 400};
 const std::vector<unsigned int> taubin_grid = {1, 2, 5, 10, 20, 50, 100, 200};
 const std::vector<double> bilateral_sigma_s = {0.2, 0.35, 0.5};
-const std::vector<unsigned int> bilateral_normal_iterations = {5, 10, 20};
-const std::vector<unsigned int> bilateral_vertex_iterations = {10, 20};
 const std::vector<unsigned int> bilateral_passes = {10, 20, 40, 80};
 constexpr double clean_angle = 60.;
 
-struct Features
+// The sharp edges of `clean` as property "e:clean" of `noisy` (a copy of it: same edge indices); their number.
+std::size_t mark_clean_edges(const Mesh& clean, Mesh& noisy)
 {
-  std::string name;  // the property of the noisy mesh, "" for none
-  std::size_t edges = 0, of_clean = 0;
-  double precision = 0., recall = 0.;
-};
-
-// Marks the sharp edges of `source` as property `name` of `m` (a copy of it: same edge indices).
-Features mark_sharp_edges(Mesh& source, Mesh& m, const std::string& name, double angle, const Edge_flags* clean)
-{
-  Edge_flags found = source.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
-  PMP::detect_sharp_edges(source, angle, found);
-  Edge_flags flags = m.add_property_map<Mesh::Edge_index, bool>(name, false).first;
-  Features f{name};
-  for(Mesh::Edge_index e : edges(m))
-  {
-    flags[e] = found[e];
-    f.edges += found[e];
-    f.of_clean += found[e] && clean && (*clean)[e];
-  }
-  source.remove_property_map(found);
-  return f;
-}
-
-// The curves detect_feature_curves() finds on `m` at its defaults, as property `name`.
-Features detect_curves(Mesh& m, const std::string& name, const Edge_flags& clean)
-{
-  Edge_flags flags = m.add_property_map<Mesh::Edge_index, bool>(name, false).first;
-  const SMF::Feature_curves_report r =
-      SMF::detect_feature_curves(m, flags, SMF::parameters::reference_feature_map(clean));
-  return Features{name, r.feature_edges, r.true_positives, r.precision(), r.recall()};
+  Mesh copy = clean;
+  const Edge_flags found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  PMP::detect_sharp_edges(copy, clean_angle, found);
+  Edge_flags flags = noisy.add_property_map<Mesh::Edge_index, bool>("e:clean", false).first;
+  std::size_t n = 0;
+  for(Mesh::Edge_index e : edges(noisy)) n += flags[e] = found[e];
+  return n;
 }
 
 // The best result of one method over its settings.
@@ -105,7 +81,7 @@ struct Best
 struct Cad_run
 {
   const Mesh clean;
-  const Evaluator eval;
+  const Reference eval;
   Mesh noisy;
   std::vector<std::pair<std::string, Best>> methods;
 
@@ -134,55 +110,35 @@ struct Cad_run
       method(name).add(setting + ", " + std::to_string(fair_grid[i]) + " it.", eval(out[i]));
   }
 
-  // A peer run afresh on the noisy input at each count.
-  void fresh_runs(const std::string& name, const Peer& p, const std::vector<unsigned int>& counts)
-  {
-    for(unsigned int k : counts)
-    {
-      Mesh m = noisy;
-      p.apply(m, k);
-      method(name).add(p.setting + ", " + std::to_string(k) + " it.", eval(m));
-    }
-  }
-
   void run()
   {
     method("noisy input").add("—", eval(noisy));
-    Mesh clean_copy = clean;
-    const Features on_clean = mark_sharp_edges(clean_copy, noisy, "e:clean", clean_angle, nullptr);
-    const Edge_flags clean_flags = smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean");
-    const Features detected = detect_curves(noisy, "e:detected", clean_flags);
-    std::cout << num_vertices(clean) << " vertices, " << on_clean.edges << " sharp edges at " << clean_angle
-              << "° on the clean model; detect_feature_curves() finds " << detected.edges << ", " << detected.of_clean
-              << " of them sharp on the clean model (precision " << fixed(detected.precision, 3) << ", recall "
-              << fixed(detected.recall, 3) << ").\n\n";
+    const std::size_t sharp = mark_clean_edges(clean, noisy);
+    const Edge_flags detected = noisy.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
+    const SMF::Feature_curves_report r = SMF::detect_feature_curves(
+        noisy, detected, SMF::parameters::reference_feature_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean")));
+    std::cout << num_vertices(clean) << " vertices, " << sharp << " sharp edges at " << clean_angle
+              << "° on the clean model; detect_feature_curves() finds " << r.feature_edges << ", " << r.true_positives
+              << " of them sharp on the clean model (precision " << fixed(r.precision(), 3) << ", recall "
+              << fixed(r.recall(), 3) << ").\n\n";
     const char* names[] = {"fair_mesh, the clean model's sharp edges (a)",
                            "fair_mesh, curves of detect_feature_curves() (b)", "fair_mesh, no features (c)"};
-    int i = 0;
-    for(const Features& f : {on_clean, detected, Features{}})
+    const char* properties[] = {"e:clean", "e:detected", ""};
+    for(int i = 0; i < 3; ++i)
     {
-      fair(names[i], f.name, "λ = 0.1, λu = 0.01", SMF::presets::paper());
-      fair(names[i++], f.name, "presets::noise()", SMF::presets::noise());
+      fair(names[i], properties[i], "λ = 0.1, λu = 0.01", SMF::presets::paper());
+      fair(names[i], properties[i], "presets::noise()", SMF::presets::noise());
     }
     Mesh m = noisy;
     const SMF::Fairing_statistics s = SMF::fair_mesh(m, SMF::presets::cad().edge_is_constrained_map(
-                                                            smf_test::existing_property_map<Mesh::Edge_index, bool>(m, detected.name)));
+                                                            smf_test::existing_property_map<Mesh::Edge_index, bool>(m, "e:detected")));
     method("presets::cad(), curves (b), its own stop").add("stopped at " + std::to_string(s.number_of_iterations) + " it.", eval(m));
-    m = noisy;
-    unsigned int done = 0;
-    const Peer taubin = taubin_peer();
-    for(unsigned int k : taubin_grid)
-    {
-      taubin.apply(m, k - done);
-      done = k;
-      method("Taubin").add(taubin.setting + ", " + std::to_string(k) + " it.", eval(m));
-    }
-    for(double sigma_s : bilateral_sigma_s)
-    {
-      for(unsigned int vertex_iterations : bilateral_vertex_iterations)
-        fresh_runs("bilateral normal filtering", bilateral_peer(sigma_s, vertex_iterations), bilateral_normal_iterations);
-      fresh_runs("bilateral normal filtering, repeated passes", iterated_bilateral_peer(sigma_s), bilateral_passes);
-    }
+    std::vector<Peer> peers = {taubin_peer()};
+    for(double sigma_s : bilateral_sigma_s) peers.push_back(bilateral_peer(sigma_s));
+    for(const Peer& p : peers)
+      run_peer_grid(p, noisy, p.restart ? bilateral_passes : taubin_grid, [&](unsigned int k, const Mesh& faired) {
+        method(p.name).add(p.setting + ", " + std::to_string(k) + " it.", eval(faired));
+      });
     md_header({"method", "best setting", "normal err °", "d/E", "best d/E", "flipped"});
     for(const auto& b : methods)
       md_row({b.first, b.second.setting, fixed(b.second.at.normal_error_deg, 2), fixed(b.second.at.mean_distance, 4),
@@ -194,7 +150,7 @@ struct Cad_run
 // fair_mesh at its defaults and the set's primary count, with and without the detected curves.
 void organic_run(const Input_set& set)
 {
-  const Evaluator eval(set.mesh);
+  const Reference eval(set.mesh);
   Mesh with = set.noisy(), without = with;
   Edge_flags curves = with.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
   const SMF::Feature_curves_report r = SMF::detect_feature_curves(with, curves);
@@ -209,10 +165,11 @@ void organic_run(const Input_set& set)
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "features [--data DIR] [--only NAME] [--organic]", {"--organic"});
-  const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR), only = args.get("--only", "");
-  const bool organic = args.flag("--organic");
-  args.done();
+  CLI::App app("Feature curves on noisy CAD meshes, or --features auto on organic meshes");
+  std::string data = SMF_DEFAULT_MESH_DIR, only;
+  bool organic = false;
+  app.add_option("--data", data), app.add_option("--only", only), app.add_flag("--organic", organic);
+  CLI11_PARSE(app, argc, argv);
   if(organic)
   {
     std::cout << "## Organic meshes: --features auto against no features\n\n"
@@ -233,9 +190,9 @@ int main(int argc, char* argv[])
                "the clean mean edge length. Each method at its best setting (smallest normal error) over its grid: "
                "fair_mesh over 10, 20, 50, 100, 200, 400 iterations (the stop rule may end a run before) × {λ = 0.1, "
                "presets::noise()}; Taubin (λ = 0.5, μ = −0.53) over 1 … 200 iterations; bilateral normal filtering "
-               "(`smf_bench/bilateral.h`, Zheng et al. 2011) over σ_s ∈ {0.2, 0.35, 0.5} × normal iterations ∈ {5, "
-               "10, 20} × vertex iterations ∈ {10, 20} (one pass, as published), and in 10, 20, 40, 80 repeated "
-               "passes of 1 normal and 10 vertex iterations × the same σ_s. *best d/E*: the smallest distance over "
+               "(`smf_bench/bilateral.h`, Zheng et al. 2011) in 10, 20, 40, 80 passes of 1 normal and 10 vertex "
+               "iterations × σ_s ∈ {0.2, 0.35, 0.5} (one pass of many normal iterations, as published, keeps "
+               "much of the noise). *best d/E*: the smallest distance over "
                "the same grid. (a): `PMP::detect_sharp_edges` on the clean model at 60°; (b): "
                "`detect_feature_curves()` on the noisy mesh at its defaults (the tool's `--features auto`); "
                "presets::cad() with (b) runs to its own stop (`fair-mesh --preset cad`).\n\n";

@@ -14,7 +14,6 @@
 // how many border cycles of the halfedge structure do. Prints results/loops.md.
 //
 // usage: loops [--data DIR]
-#include <smf_bench/args.h>
 #include <smf_bench/loops.h>
 #include <smf_bench/markdown.h>
 #include <smf_bench/mesh_io.h>
@@ -36,13 +35,13 @@ struct Bucket
 };
 const Bucket buckets[] = {{"3", 3, 3}, {"4–7", 4, 7}, {"8–19", 8, 19}, {"≥ 20", 20, std::size_t(-1)}};
 
-void rows(const std::string& mesh, const std::string& method, unsigned int k, const Loops_quality& q)
+void rows(const std::string& mesh, const std::string& method, unsigned int k, const std::vector<Loop_quality>& q)
 {
   for(const Bucket& b : buckets)
   {
     std::size_t n = 0, degenerate = 0;
     double area = 0., radius = 0., area_min = HUGE_VAL, radius_min = HUGE_VAL;
-    for(const Loop_quality& l : q.loops)
+    for(const Loop_quality& l : q)
       if(l.vertices >= b.lo && l.vertices <= b.hi)
       {
         ++n, degenerate += l.degenerate_created;
@@ -56,12 +55,12 @@ void rows(const std::string& mesh, const std::string& method, unsigned int k, co
 }
 
 // "N loops, k below 0.9 of their enclosed area, smallest r".
-std::string below(const Loops_quality& q)
+std::string below(const std::vector<Loop_quality>& q)
 {
   std::size_t k = 0;
   double smallest = HUGE_VAL;
-  for(const Loop_quality& l : q.loops) k += l.area_ratio < 0.9, smallest = std::min(smallest, l.area_ratio);
-  return std::to_string(q.loops.size()) + " loops, " + std::to_string(k) + " below 0.9 of their enclosed area, "
+  for(const Loop_quality& l : q) k += l.area_ratio < 0.9, smallest = std::min(smallest, l.area_ratio);
+  return std::to_string(q.size()) + " loops, " + std::to_string(k) + " below 0.9 of their enclosed area, "
          "smallest " + fixed(smallest, 3);
 }
 
@@ -80,12 +79,12 @@ void fair_loops(const std::string& mesh, const Mesh& reference, const Mesh& inpu
   for(std::size_t i = 0; i < counts.size(); ++i)
   {
     const Flat_mesh faired = with_positions(ref, smf_test::positions(out[i]));
-    const Loops_quality q = loop_quality(ref, faired, traced_holes(reference));
+    const std::vector<Loop_quality> q = loop_quality(ref, faired, boundary_loops(reference, true));
     rows(mesh, method, counts[i], q);
     if(counts[i] == 20)
       notes.push_back(mesh + ", " + method + ", 20 iterations: traced holes " + below(q) +
                       "; border cycles of the halfedge structure " +
-                      below(loop_quality(ref, faired, border_cycles(reference))) + ".");
+                      below(loop_quality(ref, faired, boundary_loops(reference, false))) + ".");
   }
 }
 
@@ -93,9 +92,10 @@ void fair_loops(const std::string& mesh, const Mesh& reference, const Mesh& inpu
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "loops [--data DIR]");
-  const std::string data = args.get("--data", SMF_DEFAULT_MESH_DIR);
-  args.done();
+  CLI::App app("Boundary loops keep their size");
+  std::string data = SMF_DEFAULT_MESH_DIR;
+  app.add_option("--data", data);
+  CLI11_PARSE(app, argc, argv);
   std::cout << "# Boundary loops keep their size\n\n"
                "Driver `loops`, metrics `smf_bench/loops.h`. fair_mesh() at the paper's parameters, with "
                "`preserve_curve_area` (the default) and without. Each hole a user sees (traced by turning around "
@@ -116,7 +116,7 @@ int main(int argc, char* argv[])
   {
     Mesh noisy = bunny;
     smf_test::add_noise(noisy, 0.2 * smf_test::mean_edge_length(bunny), 10u);
-    rows("open_bunny", "noisy input", 0, loop_quality(flatten(bunny), flatten(noisy), traced_holes(bunny)));
+    rows("open_bunny", "noisy input", 0, loop_quality(flatten(bunny), flatten(noisy), boundary_loops(bunny, true)));
     for(bool preserve : {true, false}) fair_loops("open_bunny", bunny, noisy, {20}, preserve);
   }
   else

@@ -10,8 +10,7 @@
 // presets::regularity()) and measured against itself.
 //
 // usage: quality --set NAME [--data DIR]
-#include <smf_bench/args.h>
-#include <smf_bench/evaluation.h>
+#include <smf_bench/metrics.h>
 #include <smf_bench/markdown.h>
 #include <smf_bench/peers.h>
 #include <smf_bench/sets.h>
@@ -62,11 +61,11 @@ Mesh faired(const Mesh& input, unsigned int k, const NP& np)
 
 int main(int argc, char* argv[])
 {
-  Args args(argc, argv, "quality --set NAME [--data DIR]");
-  const std::string name = args.get("--set"), data = args.get("--data", SMF_DEFAULT_MESH_DIR);
-  args.done();
-  Input_set set;
-  try { set = make_set(name, data); } catch(const std::invalid_argument& e) { args.fail(2, e.what()); }
+  CLI::App app("One input set of the quality benchmark, as Markdown");
+  std::string name, data = SMF_DEFAULT_MESH_DIR;
+  app.add_option("--set", name)->required()->check(CLI::IsMember(set_names())), app.add_option("--data", data);
+  CLI11_PARSE(app, argc, argv);
+  const Input_set set = make_set(name, data);
   std::cout << "### " << set.title << "\n\n";
   if(!set.missing.empty())
   {
@@ -74,7 +73,7 @@ int main(int argc, char* argv[])
     return EXIT_SUCCESS;
   }
   const Mesh input = set.noisy();
-  const Evaluator eval(set.mesh);
+  const Reference eval(set.mesh);
   const std::string k = std::to_string(set.primary);
   const auto paper = SMF::presets::paper();
   std::cout << set.note << (set.note.empty() ? "" : " ") << num_vertices(set.mesh) << " vertices. "
@@ -122,20 +121,22 @@ int main(int argc, char* argv[])
     const std::vector<unsigned int>& g = p.restart && num_vertices(input) > big_mesh ? short_peer_grid : peer_grid;
     Metrics peer_best;
     unsigned int peer_n = 0;
-    run_peer_grid(p, input, g, [&](unsigned int n, double, const Mesh& m) {
+    run_peer_grid(p, input, g, [&](unsigned int n, const Mesh& m) {
       const Metrics r = eval(m);
       if(peer_n == 0 || r.mean_distance < peer_best.mean_distance) peer_best = r, peer_n = n;
-      return r.mean_distance;
     });
     row(p.name, std::to_string(peer_n) + " (of " + grid_text(g) + ")", peer_best);
   }
   if(set.region_radius > 0.)
   {
-    const std::vector<std::size_t> centre = eval.disc(set.region_radius);
+    std::vector<std::size_t> centre;
+    for(std::size_t v = 0; v < eval.mesh().p.size(); ++v)
+      if(CGAL::square(eval.mesh().p[v].x()) + CGAL::square(eval.mesh().p[v].y()) < CGAL::square(set.region_radius))
+        centre.push_back(v);
+    const auto defect = [&](const Mesh& m) { return fixed(total_angle_defect(eval.flat(m), centre), 3); };
     std::cout << "\nTotal angle defect (rad) of the " << centre.size() << " vertices with x² + y² < "
-              << set.region_radius << "²: clean " << fixed(eval.angle_defect(set.mesh, centre), 3) << ", noisy "
-              << fixed(eval.angle_defect(input, centre), 3) << ", fair_mesh " << k << " it. "
-              << fixed(eval.angle_defect(faired(input, set.primary, paper), centre), 3) << ".\n";
+              << set.region_radius << "²: clean " << defect(set.mesh) << ", noisy " << defect(input) << ", fair_mesh "
+              << k << " it. " << defect(faired(input, set.primary, paper)) << ".\n";
   }
   std::cout << "\n";
   return EXIT_SUCCESS;

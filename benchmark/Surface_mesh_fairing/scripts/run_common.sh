@@ -13,13 +13,9 @@ smf_setup() {
 }
 
 smf_build() {
-  local harness="$1"
+  local harness="$1" build="${BUILD_DIR:-$root/build_$1}"
   shift
-  if [ -n "${SMF_BIN_DIR:-}" ]; then
-    bin="$SMF_BIN_DIR"
-    return
-  fi
-  local build="${BUILD_DIR:-$root/build_$harness}"
+  if [ -n "${SMF_BIN_DIR:-}" ]; then bin="$SMF_BIN_DIR"; return; fi
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_BUILD_BENCHMARKS=ON > "$build.cmake.log" 2>&1 \
     || { cat "$build.cmake.log"; return 1; }
   cmake --build "$build" --target "$@" -j "${JOBS:-2}"
@@ -27,10 +23,7 @@ smf_build() {
 }
 
 smf_core() {
-  local core changed
-  core="$(git -C "$root" log -1 --format=%h -- include 2>/dev/null || true)"
-  [ -n "$core" ] || core=unknown
+  local changed
   changed="$(git -C "$root" status --short -- include 2>/dev/null | wc -l)"
-  [ "$changed" -eq 0 ] || core="$core + $changed uncommitted files in include/"
-  echo "$core"
+  echo "$(git -C "$root" log -1 --format=%h -- include 2>/dev/null || echo unknown)$([ "$changed" -eq 0 ] || echo " + $changed uncommitted files in include/")"
 }

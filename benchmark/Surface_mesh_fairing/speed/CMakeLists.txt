@@ -1,20 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Speed benchmark: one iteration of fair_mesh() against a flat-array floor,
-# Taubin, CGAL's and OpenMesh's smoothers, one mesh per run of iteration_cost.
-# Full run: run_speed_benchmark.sh
-if(TARGET CGAL::TBB_support)
-  set(_smf_parallel_default ON)
-else()
-  set(_smf_parallel_default OFF)
-endif()
-option(SMF_SPEED_BENCHMARK_PARALLEL "Also time CGAL::Parallel_tag rows (needs TBB)" ${_smf_parallel_default})
-
+# Taubin and CGAL's smoothers, one mesh per run of iteration_cost,
+# with CGAL::Parallel_tag rows too when TBB is there. Full run: run_speed_benchmark.sh
 add_executable(iteration_cost iteration_cost.cpp)
 target_link_libraries(iteration_cost PRIVATE smf_bench)
-if(SMF_SPEED_BENCHMARK_PARALLEL)
-  if(NOT TARGET CGAL::TBB_support)
-    message(FATAL_ERROR "SMF_SPEED_BENCHMARK_PARALLEL needs TBB")
-  endif()
+if(TARGET CGAL::TBB_support)
   target_compile_definitions(iteration_cost PRIVATE SMF_SPEED_BENCHMARK_PARALLEL=1)
 endif()
 

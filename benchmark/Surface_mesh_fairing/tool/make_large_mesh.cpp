@@ -54,7 +54,12 @@ int main(int argc, char* argv[])
     std::cerr << "usage: make_large_mesh SPEC OUT.ply [MESH_DIR]" << std::endl;
     return 2;
   }
-  const smf_bench::Mesh m = smf_bench::mesh_from_spec_or_exit(argv[1], argc > 3 ? argv[3] : SMF_DEFAULT_MESH_DIR);
+  smf_bench::Mesh m;
+  if(smf_bench::mesh_from_spec(argv[1], argc > 3 ? argv[3] : SMF_DEFAULT_MESH_DIR, m).empty())
+  {
+    std::cerr << argv[1] << " not found" << std::endl;
+    return 1;
+  }
   if(!write_float_ply(argv[2], m))
   {
     std::cerr << "cannot write " << argv[2] << std::endl;

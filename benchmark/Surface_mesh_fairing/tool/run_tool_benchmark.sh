@@ -28,7 +28,7 @@ sizes="2"
     [ -f "$in" ] || "$bin/make_large_mesh" "data:igea_cyberware+loop$k" "$in" "$data" > /dev/null
     /usr/bin/time -v "$tool_bin" --threads 2 --quiet --report "$work/report$k.json" "$in" "$work/faired$k.ply" \
       2> "$work/time$k.txt"
-    "$python" - "$work/report$k.json" "igea+loop$k" <<'PY'
+    python3 - "$work/report$k.json" "igea+loop$k" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 t = r["timings"]

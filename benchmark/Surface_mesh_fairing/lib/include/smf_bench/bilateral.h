@@ -3,21 +3,20 @@
 //
 // A feature-preserving peer: bilateral normal filtering (Zheng, Fu, Au, Tai,
 // "Bilateral normal filtering for mesh denoising", IEEE TVCG 2011), its local
-// iterative scheme.
-//  1. Face normals, `normal_iterations` times (their Eq. 5):
-//       n_i <- normalise( sum_{j in N(i)} A_j W_c(|c_i - c_j|) W_s(|n_i - n_j|) n_j )
-//     N(i) the faces sharing a vertex with face i, A_j areas, c_j centroids,
-//     W(x) = exp(-x^2 / (2 sigma^2)); sigma_c the mean centroid distance of
-//     neighbouring faces, sigma_s given (normal differences, 0 to 2).
-//  2. Vertices, `vertex_iterations` times (their Eq. 9, Sun et al. 2007):
-//       x_i += 1/|F_i| sum_{f in F_i} n_f (n_f . (c_f - x_i)),
-//     c_f from the current positions, n_f the filtered normals.
-// That is one pass, the scheme as published. With `passes` > 1 the two steps
-// are repeated, the normals taken from the mesh of the previous pass: on
-// fandisk with noise 0.3 E a single pass keeps much of the noise (the noisy
-// normals differ from their neighbours by more than sigma_s, so they are kept
-// like features), repeated passes of one normal iteration do better.
-// Border vertices stay, as with every peer of smf_bench/peers.h.
+// iterative scheme in repeated passes. A pass filters the face normals once
+// (their Eq. 5),
+//   n_i <- normalise( sum_{j in N(i)} A_j W_c(|c_i - c_j|) W_s(|n_i - n_j|) n_j ),
+// N(i) the faces sharing a vertex with face i (itself excluded), A_j areas,
+// c_j centroids, W(x) = exp(-x^2 / (2 sigma^2)), sigma_c the mean centroid
+// distance of neighbouring faces, sigma_s given; then fits the vertices to the
+// filtered normals 10 times (their Eq. 9, Sun et al. 2007),
+//   x_i += 1/|F_i| sum_{f in F_i} n_f (n_f . (c_f - x_i)).
+// One pass of many normal iterations, as published, keeps much of the noise
+// of fandisk at 0.3 E: noisy normals differ from their neighbours by more than
+// sigma_s and are kept like features. Border vertices stay, as with every peer
+// of smf_bench/peers.h. The package's detector filters its normals alike
+// (internal/bilateral_normal_filter.h, with the face itself in the sum) but
+// keeps its points private.
 #ifndef SMF_BENCH_BILATERAL_H
 #define SMF_BENCH_BILATERAL_H
 
@@ -27,20 +26,12 @@
 
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
 namespace smf_bench {
-
-struct Bilateral_settings
-{
-  double sigma_s = 0.35;
-  unsigned int normal_iterations = 10;
-  unsigned int vertex_iterations = 20;
-  unsigned int passes = 1;
-};
-
 namespace bilateral {
 
 typedef smf_test::Mesh Mesh;
@@ -54,48 +45,29 @@ inline Vector unit(const Vector& v)
   return l > 0. ? v / l : v;
 }
 
-inline Point centroid(const Mesh& m, Face f)
-{
-  Vector s(0, 0, 0);
-  for(auto v : vertices_around_face(halfedge(f, m), m)) s = s + (m.point(v) - CGAL::ORIGIN);
-  return CGAL::ORIGIN + s / 3.;
-}
-
-inline Vector area_normal(const Mesh& m, Face f)  // twice the area, along the normal
-{
-  const auto h = halfedge(f, m);
-  const Point& a = m.point(source(h, m));
-  const Point& b = m.point(target(h, m));
-  const Point& c = m.point(target(next(h, m), m));
-  return CGAL::cross_product(b - a, c - a);
-}
-
-/// The faces sharing a vertex with each face, itself excluded.
-inline std::vector<std::vector<Face> > vertex_neighbours(const Mesh& m)
-{
-  std::vector<std::vector<Face> > n(num_faces(m));
-  for(Face f : faces(m))
-  {
-    for(auto v : vertices_around_face(halfedge(f, m), m))
-      for(Face g : faces_around_target(halfedge(v, m), m))
-        if(g != Mesh::null_face() && g != f) n[f].push_back(g);
-    std::sort(n[f].begin(), n[f].end());
-    n[f].erase(std::unique(n[f].begin(), n[f].end()), n[f].end());
-  }
-  return n;
-}
-
-/// Step 1: the filtered unit normal of every face.
-inline std::vector<Vector> filtered_normals(const Mesh& m, const std::vector<std::vector<Face> >& N,
-                                            const Bilateral_settings& s)
+inline std::vector<Point> centroids(const Mesh& m)
 {
   std::vector<Point> c(num_faces(m));
-  std::vector<Vector> n(num_faces(m));
+  for(Face f : faces(m))
+  {
+    Vector s(0, 0, 0);
+    for(auto v : vertices_around_face(halfedge(f, m), m)) s = s + (m.point(v) - CGAL::ORIGIN);
+    c[f] = CGAL::ORIGIN + s / 3.;
+  }
+  return c;
+}
+
+/// One normal iteration from the face normals of the current points.
+inline std::vector<Vector> filtered_normals(const Mesh& m, const std::vector<std::vector<Face> >& N, double sigma_s)
+{
+  const std::vector<Point> c = centroids(m);
+  std::vector<Vector> n(num_faces(m)), filtered(num_faces(m));
   std::vector<double> A(num_faces(m));
   for(Face f : faces(m))
   {
-    c[f] = centroid(m, f);
-    const Vector an = area_normal(m, f);
+    const auto h = halfedge(f, m);
+    const Point& a = m.point(source(h, m));
+    const Vector an = CGAL::cross_product(m.point(target(h, m)) - a, m.point(target(next(h, m), m)) - a);
     A[f] = 0.5 * std::sqrt(an.squared_length());
     n[f] = unit(an);
   }
@@ -104,80 +76,61 @@ inline std::vector<Vector> filtered_normals(const Mesh& m, const std::vector<std
   for(Face f : faces(m))
     for(Face g : N[f]) sigma_c += std::sqrt(CGAL::squared_distance(c[f], c[g])), ++pairs;
   sigma_c /= double(std::max<std::size_t>(1, pairs));
-  for(unsigned int it = 0; it < s.normal_iterations; ++it)
+  for(Face f : faces(m))
   {
-    std::vector<Vector> filtered(n.size());
-    for(Face f : faces(m))
+    Vector sum(0, 0, 0);
+    for(Face g : N[f])
     {
-      Vector sum(0, 0, 0);
-      for(Face g : N[f])
-      {
-        const double wc = std::exp(-CGAL::squared_distance(c[f], c[g]) / (2. * sigma_c * sigma_c));
-        const double ws = std::exp(-(n[f] - n[g]).squared_length() / (2. * s.sigma_s * s.sigma_s));
-        sum = sum + A[g] * wc * ws * n[g];
-      }
-      filtered[f] = sum.squared_length() > 0. ? unit(sum) : n[f];
+      const double wc = std::exp(-CGAL::squared_distance(c[f], c[g]) / (2. * sigma_c * sigma_c));
+      const double ws = std::exp(-(n[f] - n[g]).squared_length() / (2. * sigma_s * sigma_s));
+      sum = sum + A[g] * wc * ws * n[g];
     }
-    n.swap(filtered);
+    filtered[f] = sum.squared_length() > 0. ? unit(sum) : n[f];
   }
-  return n;
+  return filtered;
 }
 
-/// Step 2: the vertices fitted to the filtered normals.
-inline void fit_vertices(Mesh& m, const std::vector<Vector>& n, unsigned int iterations)
+/// `passes` passes of one normal iteration and 10 vertex iterations.
+inline void filter(Mesh& m, double sigma_s, unsigned int passes)
 {
-  for(unsigned int it = 0; it < iterations; ++it)
+  std::vector<std::vector<Face> > N(num_faces(m));  // the faces sharing a vertex with each face
+  for(Face f : faces(m))
   {
-    std::vector<Point> c(num_faces(m));
-    for(Face f : faces(m)) c[f] = centroid(m, f);
-    std::vector<Point> x(num_vertices(m));
-    for(auto v : vertices(m))
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      for(Face g : faces_around_target(halfedge(v, m), m))
+        if(g != Mesh::null_face() && g != f) N[f].push_back(g);
+    std::sort(N[f].begin(), N[f].end());
+    N[f].erase(std::unique(N[f].begin(), N[f].end()), N[f].end());
+  }
+  for(unsigned int pass = 0; pass < passes; ++pass)
+  {
+    const std::vector<Vector> n = filtered_normals(m, N, sigma_s);
+    for(int it = 0; it < 10; ++it)
     {
-      x[v] = m.point(v);
-      if(CGAL::is_border(v, m)) continue;
-      Vector d(0, 0, 0);
-      std::size_t k = 0;
-      for(Face f : faces_around_target(halfedge(v, m), m))
-        d = d + (n[f] * (c[f] - m.point(v))) * n[f], ++k;
-      if(k) x[v] = m.point(v) + d / double(k);
+      const std::vector<Point> c = centroids(m);
+      std::vector<Point> x(num_vertices(m));
+      for(auto v : vertices(m))
+      {
+        x[v] = m.point(v);
+        if(CGAL::is_border(v, m)) continue;
+        Vector d(0, 0, 0);
+        std::size_t k = 0;
+        for(Face f : faces_around_target(halfedge(v, m), m)) d = d + (n[f] * (c[f] - m.point(v))) * n[f], ++k;
+        if(k) x[v] = m.point(v) + d / double(k);
+      }
+      for(auto v : vertices(m)) m.point(v) = x[v];
     }
-    for(auto v : vertices(m)) m.point(v) = x[v];
   }
 }
 
 } // namespace bilateral
 
-inline void bilateral_normal_filtering(smf_test::Mesh& m, const Bilateral_settings& s)
-{
-  const auto N = bilateral::vertex_neighbours(m);
-  for(unsigned int pass = 0; pass < s.passes; ++pass)
-    bilateral::fit_vertices(m, bilateral::filtered_normals(m, N, s), s.vertex_iterations);
-}
-
-/// The peer at one sigma_s and vertex iteration count; its count is the
-/// number of normal iterations (a fresh run on the input for each).
-inline Peer bilateral_peer(double sigma_s, unsigned int vertex_iterations)
-{
-  std::ostringstream setting;
-  setting << "sigma_s=" << sigma_s << " vertex iterations=" << vertex_iterations << ", border fixed";
-  Peer p{"bilateral", "bilateral normal filtering", setting.str(),
-         [sigma_s, vertex_iterations](smf_test::Mesh& m, unsigned int n) {
-           bilateral_normal_filtering(m, Bilateral_settings{sigma_s, n, vertex_iterations});
-         }};
-  p.restart = true;
-  return p;
-}
-
-/// Repeated passes of one normal iteration and 10 vertex iterations; its count
-/// is the number of passes (a fresh run on the input for each).
-inline Peer iterated_bilateral_peer(double sigma_s)
+/// The peer at one sigma_s; its count is the number of passes (a fresh run on the input for each).
+inline Peer bilateral_peer(double sigma_s)
 {
   std::ostringstream setting;
   setting << "sigma_s=" << sigma_s << ", passes of 1 normal and 10 vertex iterations, border fixed";
-  Peer p{"bilateral_passes", "bilateral normal filtering, repeated passes", setting.str(),
-         [sigma_s](smf_test::Mesh& m, unsigned int n) {
-           bilateral_normal_filtering(m, Bilateral_settings{sigma_s, 1, 10, n});
-         }};
+  Peer p{"bilateral", "bilateral normal filtering, repeated passes", setting.str(), [sigma_s](smf_test::Mesh& m, unsigned int n) { bilateral::filter(m, sigma_s, n); }};
   p.restart = true;
   return p;
 }

@@ -1,10 +1,13 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The drivers print their tables as Markdown: a header row, then one row per
-// result, numbers at a fixed number of decimals.
+// The drivers read their command line with CLI11 and print their tables as
+// Markdown: a header row, then one row per result, numbers at a fixed number
+// of decimals.
 #ifndef SMF_BENCH_MARKDOWN_H
 #define SMF_BENCH_MARKDOWN_H
+
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <iostream>

@@ -54,18 +54,9 @@ inline std::string cgal_mesh(const std::string& name)
   return file_exists(p) ? p : std::string();
 }
 
-/// The open grid patch of smf_test::make_patch (n x n quads over [-1,1]^2,
-/// (n+1)^2 vertices, 2n^2 triangles) lifted by a smooth bump, with Gaussian
-/// noise of 0.1 mean edge length on every coordinate (fixed seed).
-inline Mesh make_noisy_patch(std::size_t n)
-{
-  const double pi = std::acos(-1.);
-  Mesh m = smf_test::make_patch(n, [pi](double x, double y) { return 0.25 * std::sin(pi * x) * std::sin(pi * y); });
-  smf_test::add_noise(m, 0.1 * smf_test::mean_edge_length(m), 12345u);
-  return m;
-}
-
-/// The mesh a command line names: patch:N (make_noisy_patch(N)), cgal:NAME
+/// The mesh a command line names: patch:N (the open grid patch of
+/// smf_test::make_patch, N x N quads over [-1,1]^2, lifted by a smooth bump,
+/// with Gaussian noise of 0.1 mean edge length, fixed seed), cgal:NAME
 /// (CGAL's meshes/NAME.off), data:NAME (dir/NAME.off) or a file, each
 /// optionally followed by +loopK: Loop-subdivided K times by CGAL (new
 /// vertices numbered after the old ones, an order without locality).
@@ -85,26 +76,15 @@ inline std::string mesh_from_spec(const std::string& spec, const std::string& di
   const std::string kind = colon == std::string::npos ? "" : spec.substr(0, colon), what = spec.substr(colon + 1);
   if(kind == "patch")
   {
-    m = make_noisy_patch(std::stoul(what));
+    const double pi = std::acos(-1.);
+    m = smf_test::make_patch(std::stoul(what), [pi](double x, double y) { return 0.25 * std::sin(pi * x) * std::sin(pi * y); });
+    smf_test::add_noise(m, 0.1 * smf_test::mean_edge_length(m), 12345u);
     return "generated open grid patch " + what + "x" + what + " (bump + noise 0.1 mean edge)";
   }
   const std::string file =
       kind == "cgal" ? cgal_mesh(what + ".off") : kind == "data" ? data_mesh(dir, what + ".off") : spec;
   if(!read_triangle_mesh(file, m)) return "";
   return kind == "cgal" ? "CGAL data meshes/" + what + ".off" : kind == "data" ? "scan " + what + ".off" : file;
-}
-
-/// The mesh `spec` names (mesh_from_spec()); if it is not there, says so and
-/// exits with status 1, as a driver that measures that mesh only must.
-inline Mesh mesh_from_spec_or_exit(const std::string& spec, const std::string& dir)
-{
-  Mesh m;
-  if(mesh_from_spec(spec, dir, m).empty())
-  {
-    std::cerr << spec << " not found" << std::endl;
-    std::exit(EXIT_FAILURE);
-  }
-  return m;
 }
 
 } // namespace smf_bench

@@ -9,7 +9,6 @@
 #ifndef SMF_BENCH_PEERS_H
 #define SMF_BENCH_PEERS_H
 
-#include <smf_bench/timing.h>
 #include <smf_bench/umbrella.h>
 
 #include <smf_test/meshes.h>
@@ -151,27 +150,19 @@ inline std::vector<Peer> quality_peers(double E)
 
 /// Runs `p` over the iteration counts of `grid` (increasing) on a copy of
 /// `noisy`, continuing from one count to the next unless `p.restart`, and
-/// hands `record(n, seconds, mesh)` each result, the seconds counted from the
-/// input. Returns the mesh of the result for which `record` returned the
-/// smallest value.
+/// hands `record(n, mesh)` each result.
 template <typename Record>
-smf_test::Mesh run_peer_grid(const Peer& p, const smf_test::Mesh& noisy, const std::vector<unsigned int>& grid,
-                             Record record)
+void run_peer_grid(const Peer& p, const smf_test::Mesh& noisy, const std::vector<unsigned int>& grid, Record record)
 {
-  smf_test::Mesh m = noisy, best;
+  smf_test::Mesh m = noisy;
   unsigned int done = 0;
-  double elapsed = 0., smallest = HUGE_VAL;
   for(unsigned int n : grid)
   {
-    if(p.restart) m = noisy, done = 0, elapsed = 0.;
-    const Clock::time_point t0 = Clock::now();
+    if(p.restart) m = noisy, done = 0;
     p.apply(m, n - done);
-    elapsed += seconds_since(t0);
     done = n;
-    const double value = record(n, elapsed, m);
-    if(value < smallest) smallest = value, best = m;
+    record(n, m);
   }
-  return best;
 }
 
 } // namespace smf_bench

@@ -12,24 +12,22 @@
 #include <smf_test/meshes.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace smf_bench {
 
 struct Input_set
 {
-  std::string name;   // file stem of the results
-  std::string title;
-  std::string note;
+  std::string title, note;
   Mesh mesh;          // the reference: the clean mesh, or the raw scan
   double sigma = 0.;  // Gaussian noise / E_avg per vertex and coordinate; 0: a raw scan
   unsigned int seed = 0;
   std::vector<unsigned int> counts;  // the paper's iteration counts (and a few more)
-  unsigned int primary = 20;         // the count the targets are checked at
+  unsigned int primary = 20;         // the count the presets are run at
   double region_radius = 0.;         // > 0: the angle defect of the disc x² + y² < r² is reported
   std::string missing;               // not empty: the mesh was not found, why
 
@@ -58,38 +56,6 @@ inline Mesh make_vase(unsigned int levels)
   return m;
 }
 
-namespace internal {
-
-/// Reads the first of the candidate files {path, label} that is there;
-/// the label replaces "{}" in the title. Notes `missing` if none is.
-inline void read_first(Input_set& s, const std::vector<std::array<std::string, 2>>& candidates,
-                       const std::string& missing)
-{
-  const std::size_t at = s.title.find("{}");
-  for(const auto& c : candidates)
-    if(!c[0].empty() && read_triangle_mesh(c[0], s.mesh))
-    {
-      if(at != std::string::npos) s.title.replace(at, 2, c[1]);
-      return;
-    }
-  if(at != std::string::npos) s.title.replace(at, 2, "(none found)");
-  s.missing = missing;
-}
-
-inline Input_set raw_scan(const std::string& name, const std::string& dir, const std::string& file,
-                          const std::string& title)
-{
-  Input_set s;
-  s.name = name;
-  s.title = title;
-  s.counts = {20, 100};
-  s.primary = 20;
-  read_first(s, {{data_mesh(dir, file), ""}}, file + " not found in " + dir);
-  return s;
-}
-
-} // namespace internal
-
 /// The names make_set() knows, in the order of the tables.
 inline std::vector<std::string> set_names()
 {
@@ -100,74 +66,73 @@ inline std::vector<std::string> set_names()
 inline Input_set make_set(const std::string& name, const std::string& dir)
 {
   Input_set s;
-  s.name = name;
+  auto noisy = [&s](const std::string& title, const std::string& note, double sigma, unsigned int seed,
+                    std::vector<unsigned int> counts) {
+    s.title = title, s.note = note, s.sigma = sigma, s.seed = seed, s.counts = std::move(counts);
+    s.primary = s.counts.front();
+  };
+  // Reads the first of the files {path, label} that is there, the label in place of "{}" in the title.
+  auto read = [&s](const std::vector<std::pair<std::string, std::string> >& files, const std::string& missing) {
+    const std::size_t at = s.title.find("{}");
+    std::string label = "(none found)";
+    for(const auto& f : files)
+      if(!f.first.empty() && read_triangle_mesh(f.first, s.mesh))
+      {
+        label = f.second;
+        break;
+      }
+    if(label == "(none found)") s.missing = missing;
+    if(at != std::string::npos) s.title.replace(at, 2, label);
+  };
+  auto raw_scan = [&](const std::string& file, const std::string& title) {
+    noisy(title, "", 0., 0, {20, 100});
+    read({{data_mesh(dir, file), ""}}, file + " not found in " + dir);
+  };
   if(name == "saddle")
   {
-    s.title = "Saddle z = x² − y², σ = 2 E_avg (Fig. 5)";
-    s.note = "Open 41×41 grid patch over [−1,1]², boundary faired as a curve by fair_mesh, fixed for the peers.";
+    noisy("Saddle z = x² − y², σ = 2 E_avg (Fig. 5)",
+          "Open 41×41 grid patch over [−1,1]², boundary faired as a curve by fair_mesh, fixed for the peers.", 2., 1,
+          {150, 600});
     s.mesh = smf_test::make_patch(40, [](double x, double y) { return x * x - y * y; });
-    s.sigma = 2.;
-    s.seed = 1;
-    s.counts = {150, 600};
-    s.primary = 150;
     s.region_radius = 0.3;
   }
   else if(name == "vase")
   {
-    s.title = "Vase (closed solid of revolution), σ = E_avg (Fig. 6)";
-    s.note = "Icosphere (5 Loop levels) mapped onto a vase profile.";
+    noisy("Vase (closed solid of revolution), σ = E_avg (Fig. 6)", "Icosphere (5 Loop levels) mapped onto a vase profile.",
+          1., 11, {100});
     s.mesh = make_vase(5);
-    s.sigma = 1.;
-    s.seed = 11;
-    s.counts = {100};
-    s.primary = 100;
   }
   else if(name == "bunny")
   {
-    s.title = "Bunny (CGAL bunny00), σ = E_avg / 5 (Fig. 7)";
-    internal::read_first(s, {{cgal_mesh("bunny00.off"), ""}}, "CGAL's bunny00.off not found");
-    s.sigma = 0.2;
-    s.seed = 21;
-    s.counts = {10, 20, 1000};
+    noisy("Bunny (CGAL bunny00), σ = E_avg / 5 (Fig. 7)", "", 0.2, 21, {10, 20, 1000});
     s.primary = 20;
+    read({{cgal_mesh("bunny00.off"), ""}}, "CGAL's bunny00.off not found");
   }
   else if(name == "horse")
   {
-    s.title = "Horse (Cyberware), σ = E_avg / 4 (Fig. 9)";
-    s.note = "The paper does not state the horse's iteration count; 20 (the package default) is checked.";
-    internal::read_first(s, {{data_mesh(dir, "horse_cyberware.off"), ""}},
-                         "horse_cyberware.off not found in " + dir);
-    s.sigma = 0.25;
-    s.seed = 31;
-    s.counts = {20, 50};
-    s.primary = 20;
+    noisy("Horse (Cyberware), σ = E_avg / 4 (Fig. 9)",
+          "The paper does not state the horse's iteration count; 20 (the package default) is checked.", 0.25, 31,
+          {20, 50});
+    read({{data_mesh(dir, "horse_cyberware.off"), ""}}, "horse_cyberware.off not found in " + dir);
   }
   else if(name == "open_scan")
   {
-    s.title = "Open scan {}, σ = E_avg / 5, 20 iterations (Fig. 10 setting)";
-    s.note = "Scan with one boundary loop.";
-    internal::read_first(s,
-                         {{data_mesh(dir, "julius_scan.off"), "julius_scan (open bust)"},
-                          {data_mesh(dir, "face_scan_euclid.off"), "face_scan_euclid (open face)"},
-                          {cgal_mesh("nefertiti.off"), "CGAL nefertiti (open)"}},
-                         "no open scan found");
-    s.sigma = 0.2;
-    s.seed = 41;
-    s.counts = {20};
-    s.primary = 20;
+    noisy("Open scan {}, σ = E_avg / 5, 20 iterations (Fig. 10 setting)", "Scan with one boundary loop.", 0.2, 41, {20});
+    read({{data_mesh(dir, "julius_scan.off"), "julius_scan (open bust)"},
+          {data_mesh(dir, "face_scan_euclid.off"), "face_scan_euclid (open face)"},
+          {cgal_mesh("nefertiti.off"), "CGAL nefertiti (open)"}},
+         "no open scan found");
   }
   else if(name == "face_scan")
-    s = internal::raw_scan(name, dir, "face_scan_euclid.off",
-                           "Real open face scan face_scan_euclid, 20 iterations (Fig. 10)");
+    raw_scan("face_scan_euclid.off", "Real open face scan face_scan_euclid, 20 iterations (Fig. 10)");
   else if(name == "rangescan")
-    s = internal::raw_scan(name, dir, "bunny_rangescan_bun000.off",
-                           "Raw range scan bunny_rangescan_bun000 (one range image), 20 iterations (Fig. 1)");
+    raw_scan("bunny_rangescan_bun000.off",
+             "Raw range scan bunny_rangescan_bun000 (one range image), 20 iterations (Fig. 1)");
   // the most irregular meshes of the data set (edge-length CV 0.40 and 0.74)
   else if(name == "nicolo_scan")
-    s = internal::raw_scan(name, dir, "nicolo_scan.off", "Irregular open scan nicolo_scan, 20 iterations (Fig. 1)");
+    raw_scan("nicolo_scan.off", "Irregular open scan nicolo_scan, 20 iterations (Fig. 1)");
   else if(name == "dragon50k")
-    s = internal::raw_scan(name, dir, "dragon_stanford_50k.off",
-                           "Irregular decimated dragon_stanford_50k, 20 iterations (Fig. 1)");
+    raw_scan("dragon_stanford_50k.off", "Irregular decimated dragon_stanford_50k, 20 iterations (Fig. 1)");
   else
     throw std::invalid_argument("unknown set " + name);
   return s;

@@ -10,7 +10,6 @@
 
 #include <smf_test/meshes.h>
 
-#include <CGAL/Surface_mesh_fairing/Fairing_statistics.h>
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 
 #include <functional>
@@ -24,9 +23,7 @@ namespace SMF = CGAL::Surface_mesh_fairing;
 class Snapshot_visitor : public SMF::Fairing_visitor_base
 {
 public:
-  Snapshot_visitor(const smf_test::Mesh& input, const std::vector<unsigned int>& counts)
-    : input_(input), counts_(counts)
-  {}
+  Snapshot_visitor(const smf_test::Mesh& input, const std::vector<unsigned int>& counts) : input_(input), counts_(counts) {}
 
   void after_iteration(const SMF::Iteration_report& r)
   {
@@ -49,15 +46,13 @@ private:
 
 /// The meshes after each of `counts` (ascending) iterations: `run(mesh, k_max,
 /// visitor)` must call fair_mesh() on `mesh` with number_of_iterations(k_max)
-/// and visitor(std::ref(visitor)). `stats`, if given, receives its statistics.
+/// and visitor(std::ref(visitor)).
 template <typename Run>
-std::vector<smf_test::Mesh> fair_at_counts(const smf_test::Mesh& input, const std::vector<unsigned int>& counts,
-                                           Run run, SMF::Fairing_statistics* stats = nullptr)
+std::vector<smf_test::Mesh> fair_at_counts(const smf_test::Mesh& input, const std::vector<unsigned int>& counts, Run run)
 {
   Snapshot_visitor visitor(input, counts);
   smf_test::Mesh m = input;
-  const SMF::Fairing_statistics s = run(m, counts.back(), visitor);
-  if(stats) *stats = s;
+  run(m, counts.back(), visitor);
   while(visitor.meshes.size() < counts.size()) visitor.meshes.push_back(m);
   return visitor.meshes;
 }

@@ -3,21 +3,40 @@
 //
 // Uniform-weight (umbrella) Laplacian steps on a Surface_mesh, as a user would
 // write them with its property maps: x <- x + f (mean of the 1-ring - x), every
-// delta from the same positions (Jacobi). One step with f = 0.5 is the
-// uniform Laplacian; a step with lambda then one with mu is a Taubin iteration.
+// delta from the same positions (Jacobi), in parallel with CGAL::Parallel_tag.
+// One step with f = 0.5 is the uniform Laplacian; a step with lambda then one
+// with mu is a Taubin iteration.
 #ifndef SMF_BENCH_UMBRELLA_H
 #define SMF_BENCH_UMBRELLA_H
-
-#include <smf_bench/parallel.h>
 
 #include <smf_test/meshes.h>
 
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace smf_bench {
+
+/// Calls f(i) for i in [0, n), in parallel (TBB) with CGAL::Parallel_tag.
+template <typename ConcurrencyTag, typename F>
+void for_each_index(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value)
+    return tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+#endif
+  for(std::size_t i = 0; i < n; ++i) f(i);
+}
 
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 class Umbrella_smoother
