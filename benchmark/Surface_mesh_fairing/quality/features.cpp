@@ -22,8 +22,8 @@
 //
 // usage: features [--data DIR] [--only NAME] [--organic]
 #include <smf_bench/bilateral.h>
-#include <smf_bench/metrics.h>
 #include <smf_bench/markdown.h>
+#include <smf_bench/metrics.h>
 #include <smf_bench/mesh_io.h>
 #include <smf_bench/sets.h>
 #include <smf_bench/snapshots.h>

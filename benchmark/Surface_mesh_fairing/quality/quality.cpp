@@ -10,8 +10,8 @@
 // presets::regularity()) and measured against itself.
 //
 // usage: quality --set NAME [--data DIR]
-#include <smf_bench/metrics.h>
 #include <smf_bench/markdown.h>
+#include <smf_bench/metrics.h>
 #include <smf_bench/peers.h>
 #include <smf_bench/sets.h>
 #include <smf_bench/snapshots.h>
