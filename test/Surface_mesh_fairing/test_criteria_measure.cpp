@@ -12,13 +12,6 @@ using namespace smf_test;
 namespace SMF = CGAL::Surface_mesh_fairing;
 namespace P = SMF::parameters;
 
-Mesh noisy_patch()
-{
-  Mesh m = make_patch(14, [](double x, double y) { return 0.3 * x * y; });
-  add_noise(m, 0.2 * mean_edge_length(m), 3);
-  return m;
-}
-
 bool same_relative(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
 
 void check_equal(const SMF::Fairing_criteria& a, const SMF::Fairing_criteria& b)
@@ -39,7 +32,7 @@ struct Counter
 template <typename NP>
 void measured_as_fairing_criteria(const NP& np)
 {
-  Mesh m = noisy_patch();
+  Mesh m = noisy_patch(14, 3);
   auto fixed = m.add_property_map<Mesh::Vertex_index, bool>("v:fixed", false).first;
   for(auto v : vertices(m))
     fixed[v] = std::size_t(v) % 5 == 0;
@@ -54,7 +47,7 @@ void measured_as_fairing_criteria(const NP& np)
 // Without an iteration, both are the criteria of the input.
 void measured_without_iterations()
 {
-  Mesh m = noisy_patch();
+  Mesh m = noisy_patch(14, 3);
   const auto np = P::number_of_iterations(0).measure_fairing_criteria(true);
   const SMF::Fairing_statistics s = SMF::fair_mesh(m, np);
   SMF_CHECK(s.number_of_iterations == 0);
@@ -64,7 +57,7 @@ void measured_without_iterations()
 
 void not_measured_by_default()
 {
-  Mesh m = noisy_patch();
+  Mesh m = noisy_patch(14, 3);
   const SMF::Fairing_statistics s = SMF::fair_mesh(m);
   SMF_CHECK(s.criteria_before.H_avg == 0. && s.criteria_before.U_avg == 0. &&
             s.criteria_before.number_of_moving_vertices == 0);

@@ -14,13 +14,6 @@ using namespace smf_test;
 namespace SMF = CGAL::Surface_mesh_fairing;
 namespace P = SMF::parameters;
 
-Mesh noisy_patch()
-{
-  Mesh m = make_patch(12, [](double x, double y) { return 0.3 * x * y; });
-  add_noise(m, 0.2 * mean_edge_length(m), 9);
-  return m;
-}
-
 // Asks to stop after iteration `last`.
 struct Stop_after
 {
@@ -42,7 +35,7 @@ struct Counter
 
 void visitor_stops_the_run()
 {
-  Mesh a = noisy_patch(), b = a;
+  Mesh a = noisy_patch(12, 9), b = a;
   Stop_after stop{3};
   const SMF::Fairing_statistics s = SMF::fair_mesh(a, P::visitor(std::ref(stop)).number_of_iterations(20));
   SMF_CHECK(s.number_of_iterations == 3 && stop.calls == 3);
@@ -53,7 +46,7 @@ void visitor_stops_the_run()
   os << s;
   SMF_CHECK(os.str().find("stopped because: the visitor asked to stop") != std::string::npos);
 
-  Mesh c = noisy_patch();
+  Mesh c = noisy_patch(12, 9);
   Counter counter;
   const SMF::Fairing_statistics t = SMF::fair_mesh(c, P::visitor(std::ref(counter)).number_of_iterations(7)
                                                           .minimal_move_decrease(0.));
@@ -73,7 +66,7 @@ void visitor_stops_a_polyline()
 
 void running_time_stops_the_run()
 {
-  Mesh a = noisy_patch(), b = a;
+  Mesh a = noisy_patch(12, 9), b = a;
   const SMF::Fairing_statistics s = SMF::fair_mesh(a, P::maximum_running_time(0.).number_of_iterations(20));
   SMF_CHECK(s.number_of_iterations == 1 && s.stop_reason == SMF::Stop_reason::MAXIMUM_RUNNING_TIME);
   SMF::fair_mesh(b, P::number_of_iterations(1));

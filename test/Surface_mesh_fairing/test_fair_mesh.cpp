@@ -263,8 +263,7 @@ void noisy_saddle_keeps_its_shape()
 // numbers and no positions: the engine's are gone once fair_mesh() returns.
 void kept_reports_hold_no_positions()
 {
-  Mesh m = make_patch(10, [](double x, double y) { return 0.1 * x * y; });
-  add_noise(m, 0.2 * mean_edge_length(m), 3);
+  Mesh m = noisy_patch(10, 3);
   struct Record : SMF::Fairing_visitor_base
   {
     std::vector<SMF::Iteration_report> copies, assigned;

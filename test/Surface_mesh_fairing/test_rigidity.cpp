@@ -21,12 +21,7 @@ namespace P = SMF::parameters;
 typedef Mesh::Vertex_index Vertex;
 
 // A noisy saddle with a boundary loop: surface and curve vertices move.
-Mesh noisy_patch()
-{
-  Mesh m = make_patch(12, [](double x, double y) { return 0.3 * x * y; });
-  add_noise(m, 0.2 * mean_edge_length(m), 5);
-  return m;
-}
+Mesh noisy_saddle() { return noisy_patch(12, 5); }
 
 // The rigidity map `r(v)` of `m`, as a new property.
 template <typename T, typename F>
@@ -40,7 +35,7 @@ Mesh::Property_map<Vertex, T> rigidity(Mesh& m, const F& r)
 
 void all_zero_is_no_map()
 {
-  Mesh a = noisy_patch(), b = a;
+  Mesh a = noisy_saddle(), b = a;
   const auto r = rigidity<double>(b, [](Vertex) { return 0.; });
   SMF::fair_mesh(a);
   SMF::fair_mesh(b, P::vertex_rigidity_map(r));
@@ -50,7 +45,7 @@ void all_zero_is_no_map()
 // r in {0, 1} fairs as vertex_is_constrained_map(r == 1); all 1 moves nothing.
 void one_is_constrained()
 {
-  Mesh a = noisy_patch(), b = a;
+  Mesh a = noisy_saddle(), b = a;
   const auto r = rigidity<float>(b, [](Vertex v) { return std::size_t(v) % 3 == 0 ? 1. : 0.; });
   auto fixed = a.add_property_map<Vertex, bool>("v:fixed", false).first;
   for(Vertex v : vertices(a))
@@ -59,7 +54,7 @@ void one_is_constrained()
   SMF::fair_mesh(b, P::vertex_rigidity_map(r));
   SMF_CHECK(positions(a) == positions(b));
 
-  Mesh c = noisy_patch();
+  Mesh c = noisy_saddle();
   const std::vector<Point> before = positions(c);
   const auto one = rigidity<double>(c, [](Vertex) { return 1.; });
   const SMF::Fairing_statistics s = SMF::fair_mesh(c, P::vertex_rigidity_map(one));
@@ -74,7 +69,7 @@ void half_scales_the_moves()
 {
   for(const SMF::Fairing_schedule schedule : {SMF::Fairing_schedule{1, 0}, SMF::Fairing_schedule{0, 1}})
   {
-    Mesh a = noisy_patch(), b = a;
+    Mesh a = noisy_saddle(), b = a;
     const std::vector<Point> x0 = positions(a);
     const auto r = rigidity<double>(b, [](Vertex v) { return std::size_t(v) % 2 == 0 ? 0.5 : 0.; });
     const auto np = P::number_of_iterations(1).fairing_schedule(schedule).use_safety_constraints(false)
@@ -119,7 +114,7 @@ void polyline_and_soup()
   }
   SMF_CHECK(moved > 30);
 
-  const Mesh m = noisy_patch();
+  const Mesh m = noisy_saddle();
   std::vector<Point> p = positions(m);
   const std::vector<Point> p0 = p;
   const std::vector<double> one(p.size(), 1.);
@@ -146,7 +141,7 @@ void out_of_range_is_refused()
 {
   for(const double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
   {
-    Mesh m = noisy_patch();
+    Mesh m = noisy_saddle();
     const std::vector<Point> before = positions(m);
     const auto r = rigidity<double>(m, [&](Vertex v) { return std::size_t(v) == 7 ? bad : 0.2; });
     check_refused([&] { SMF::fair_mesh(m, P::vertex_rigidity_map(r)); });

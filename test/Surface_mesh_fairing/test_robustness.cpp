@@ -36,7 +36,7 @@ bool all_finite(const Mesh& m)
   return true;
 }
 
-Mesh noisy_patch()
+Mesh small_noisy_patch()
 {
   Mesh m = make_patch(6, [](double x, double y) { return 0.2 * x * y; });
   add_noise(m, 0.05, 1);
@@ -101,7 +101,7 @@ std::vector<Case> cases()
        Outcome::RUNS, unchanged},
       {"isolated vertex beside a patch",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          m.add_vertex(Point(5, 5, 5));
          return m;
        },
@@ -139,28 +139,28 @@ std::vector<Case> cases()
          return m;
        }, Outcome::THROWS, nullptr},
       {"triangles and a quad", [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          CGAL::make_quad(Point(3, 0, 0), Point(4, 0, 0), Point(4, 1, 0), Point(3, 1, 0), m);
          return m;
        }, Outcome::THROWS, nullptr},
       {"invalid halfedge structure", [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          const Mesh::Halfedge_index h = *halfedges(m).begin();
          m.set_next(h, h);
          return m;
        }, Outcome::THROWS, nullptr},
-      {"NaN coordinate", [=] { return with_point(noisy_patch(), 10, Point(nan, 0, 0)); }, Outcome::THROWS, nullptr},
-      {"infinite coordinate", [=] { return with_point(noisy_patch(), 3, Point(0, inf, 0)); }, Outcome::THROWS,
+      {"NaN coordinate", [=] { return with_point(small_noisy_patch(), 10, Point(nan, 0, 0)); }, Outcome::THROWS, nullptr},
+      {"infinite coordinate", [=] { return with_point(small_noisy_patch(), 3, Point(0, inf, 0)); }, Outcome::THROWS,
        nullptr},
       {"duplicate points (zero-length edge)",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          return with_point(m, grid(3, 3), m.point(Mesh::Vertex_index(grid(4, 3))));
        },
        Outcome::RUNS, moved},
       {"all neighbours of a vertex at one point",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          for(std::size_t i = 2; i <= 4; ++i)
            for(std::size_t j = 2; j <= 4; ++j)
              m = with_point(m, grid(i, j), Point(0.1, 0.1, 0.1));
@@ -185,7 +185,7 @@ std::vector<Case> cases()
        }},
       {"needle triangles",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          return with_point(m, grid(3, 3), m.point(Mesh::Vertex_index(grid(4, 3))) + Vector(1e-9, 1e-12, 0));
        },
        Outcome::RUNS, moved},
@@ -197,10 +197,10 @@ std::vector<Case> cases()
          return m;
        },
        Outcome::RUNS, nullptr},
-      {"every vertex constrained", noisy_patch, Outcome::RUNS, unchanged},
+      {"every vertex constrained", small_noisy_patch, Outcome::RUNS, unchanged},
       {"coordinates near 1e-300",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          for(auto v : vertices(m))
            m.point(v) = CGAL::ORIGIN + (m.point(v) - CGAL::ORIGIN) * 1e-300;
          return m;
@@ -208,7 +208,7 @@ std::vector<Case> cases()
        Outcome::RUNS, nullptr},
       {"coordinates near 1e300",
        [] {
-         Mesh m = noisy_patch();
+         Mesh m = small_noisy_patch();
          for(auto v : vertices(m))
            m.point(v) = CGAL::ORIGIN + (m.point(v) - CGAL::ORIGIN) * 1e300;
          return m;

@@ -404,6 +404,14 @@ std::vector<Point> positions(const TM& tm)
 }
 
 // RMS distance of the vertices to the sphere of radius r about the origin.
+/// The saddle z = 0.3 x y on an n x n grid with noise of 0.2 E_avg (seed `seed`).
+inline Mesh noisy_patch(std::size_t n, unsigned int seed)
+{
+  Mesh m = make_patch(n, [](double x, double y) { return 0.3 * x * y; });
+  add_noise(m, 0.2 * mean_edge_length(m), seed);
+  return m;
+}
+
 inline double rms_sphere_distance(const Mesh& m, double r)
 {
   double sum = 0.;
