@@ -14,7 +14,7 @@ bash "$repo/.ci/install_dependencies.sh"
 echo "example.sh: configuring build/ (a few seconds; the first time it unpacks CGAL's data set)"
 cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release --log-level=WARNING
 
-echo "example.sh: building fair-mesh only (2 C++ files with CGAL, Eigen and TBB: about a minute on 2 idle" \
+echo "example.sh: building fair-mesh only (3 C++ files with CGAL, Eigen and TBB: about a minute on 2 idle" \
      "cores the first time, seconds afterwards)"
 start=$SECONDS
 cmake --build "$repo/build" --target fair-mesh -j"$(nproc)" &
