@@ -16,18 +16,26 @@
 using namespace smf_test;
 namespace Q = smf_bench;
 
-std::vector<Point> scaled(const std::vector<Point>& p, double s)
+// `m` with the positions `p`.
+Mesh moved(Mesh m, const std::vector<Point>& p)
+{
+  for(auto v : vertices(m))
+    m.point(v) = p[v];
+  return m;
+}
+
+Mesh scaled(const Mesh& m, double s)
 {
   std::vector<Point> q;
-  for(const Point& x : p)
+  for(const Point& x : positions(m))
     q.push_back(CGAL::ORIGIN + s * (x - CGAL::ORIGIN));
-  return q;
+  return moved(m, q);
 }
 
 void a_mesh_against_itself()
 {
-  const Q::Flat_mesh m = Q::flatten(make_sphere(2, 1.));
-  const Q::Metrics r = Q::Reference(m).evaluate(m);
+  const Mesh m = make_sphere(2, 1.);
+  const Q::Metrics r = Q::Reference(m)(m);
   SMF_CHECK(r.closed && r.flipped_faces == 0);
   SMF_CHECK(r.mean_distance == 0. && r.max_distance == 0. && r.hausdorff == 0.);
   SMF_CHECK_NEAR(r.normal_error_deg, 0., 1e-12);
@@ -44,28 +52,28 @@ void a_mesh_against_itself()
 void a_scaled_copy()
 {
   const double s = 1.1;
-  const Q::Flat_mesh m = Q::flatten(make_sphere(2, 1.));
-  const Q::Metrics r = Q::Reference(m).evaluate(Q::with_positions(m, scaled(m.p, s)));
-  const double cv = Q::Reference(m).evaluate(m).edge_cv;
+  const Mesh m = make_sphere(2, 1.);
+  const Q::Metrics r = Q::Reference(m)(scaled(m, s));
+  const double cv = Q::Reference(m)(m).edge_cv;
   SMF_CHECK_NEAR(r.volume_ratio, s * s * s, 1e-12);
   SMF_CHECK_NEAR(r.area_ratio, s * s, 1e-12);
   SMF_CHECK_NEAR(r.normal_error_deg, 0., 1e-5);
   SMF_CHECK_NEAR(r.edge_cv, cv, 1e-12);
   SMF_CHECK(r.flipped_faces == 0 && r.K_agreement == 1. && r.H_agreement == 1.);
   double d_min = 1.;
-  for(std::size_t f = 0; f < m.f.size(); ++f)
-    d_min = std::min(d_min, std::sqrt(CGAL::squared_distance(
-                                Point(CGAL::ORIGIN), Q::Triangle_3(m.p[m.f[f][0]], m.p[m.f[f][1]], m.p[m.f[f][2]]))));
-  const double E = m.mean_edge_length();
+  const std::vector<Point> p = positions(m);
+  for(const Triangle& t : triangles_of(m))
+    d_min = std::min(d_min, std::sqrt(CGAL::squared_distance(Point(CGAL::ORIGIN), K::Triangle_3(p[t[0]], p[t[1]], p[t[2]]))));
+  const double E = mean_edge_length(m);
   std::cout << "  mean distance " << r.mean_distance * E << " in [" << s - 1. << ", " << s - d_min << "]" << std::endl;
   SMF_CHECK(r.mean_distance * E >= s - 1. - 1e-12 && r.max_distance * E <= s - d_min + 1e-12);
 }
 
 // Faces (of m, positions q) whose projection on z = 0 turns clockwise.
-std::size_t clockwise_faces(const Q::Flat_mesh& m, const std::vector<Point>& q)
+std::size_t clockwise_faces(const Mesh& m, const std::vector<Point>& q)
 {
   std::size_t n = 0;
-  for(const auto& t : m.f)
+  for(const Triangle& t : triangles_of(m))
   {
     const K::Point_2 a(q[t[0]].x(), q[t[0]].y()), b(q[t[1]].x(), q[t[1]].y()), c(q[t[2]].x(), q[t[2]].y());
     n += CGAL::orientation(a, b, c) == CGAL::CLOCKWISE;
@@ -78,18 +86,18 @@ std::size_t clockwise_faces(const Q::Flat_mesh& m, const std::vector<Point>& q)
 // the roles swapped (the folded patch as the reference).
 void a_fold()
 {
-  const Q::Flat_mesh flat = Q::flatten(make_patch(8, [](double, double) { return 0.; }));
+  const Mesh flat = make_patch(8, [](double, double) { return 0.; });
   const std::size_t v = 4 * 9 + 4, u = v + 1;  // the centre and its right-hand neighbour
-  std::vector<Point> q = flat.p;
+  std::vector<Point> q = positions(flat);
   q[v] = q[v] + 1.5 * (q[u] - q[v]);
-  const Q::Flat_mesh folded = Q::with_positions(flat, q);
+  const Mesh folded = moved(flat, q);
   const std::size_t expected = clockwise_faces(flat, q);
-  SMF_CHECK(clockwise_faces(flat, flat.p) == 0 && expected > 0);
+  SMF_CHECK(clockwise_faces(flat, positions(flat)) == 0 && expected > 0);
 
-  const Q::Metrics r = Q::Reference(flat).evaluate(folded);
+  const Q::Metrics r = Q::Reference(flat)(folded);
   std::cout << "  " << r.flipped_faces << " flipped, expected " << expected << std::endl;
   SMF_CHECK(r.flipped_faces == expected && r.normal_error_deg > 0.);
-  SMF_CHECK(Q::Reference(folded).evaluate(flat).flipped_faces == expected);
+  SMF_CHECK(Q::Reference(folded)(flat).flipped_faces == expected);
 }
 
 // A flat annulus: a regular n-gon of radius 1 inside one of radius 2,
@@ -117,19 +125,18 @@ void loops_of_a_scaled_hole()
   const std::size_t n = 9;
   const double s = 0.7;
   const Mesh a = annulus(n);
-  const Q::Flat_mesh m = Q::flatten(a);
-  std::vector<Point> q = m.p;
+  std::vector<Point> q = positions(a);
   for(std::size_t k = 0; k < n; ++k) q[k] = CGAL::ORIGIN + s * (q[k] - CGAL::ORIGIN);
   const std::vector<Q::Loop> loops = Q::boundary_loops(a, true);
   SMF_CHECK(loops.size() == 2 && loops[0].size() == n && loops[1].size() == n);
   SMF_CHECK(Q::boundary_loops(a, false) == loops);  // no two loops touch: the same split
-  SMF_CHECK_NEAR(Q::enclosed_area(m.p, loops[0]), 0.5 * n * std::sin(2 * CGAL_PI / n) * (loops[0][0] < n ? 1. : 4.),
+  SMF_CHECK_NEAR(Q::enclosed_area(a, loops[0]), 0.5 * n * std::sin(2 * CGAL_PI / n) * (std::size_t(loops[0][0]) < n ? 1. : 4.),
                  1e-12);
-  const std::vector<Q::Loop_quality> r = Q::loop_quality(m, Q::with_positions(m, q), loops);
+  const std::vector<Q::Loop_quality> r = Q::loop_quality(a, moved(a, q), loops);
   SMF_CHECK(r.size() == 2);
   for(std::size_t i = 0; i < 2; ++i)
   {
-    const bool inner = loops[i][0] < n;
+    const bool inner = std::size_t(loops[i][0]) < n;
     std::cout << "  loop " << i << (inner ? " (inner)" : " (outer)") << ": area ratio " << r[i].area_ratio
               << ", radius ratio " << r[i].radius_ratio << std::endl;
     SMF_CHECK(r[i].vertices == n && r[i].degenerate_created == 0);
@@ -144,14 +151,13 @@ void a_degenerate_triangle_near_a_loop()
 {
   const std::size_t n = 8;
   const Mesh a = annulus(n);
-  const Q::Flat_mesh m = Q::flatten(a);
   const std::vector<Q::Loop> loops = Q::boundary_loops(a, true);
-  std::vector<Point> q = m.p;
+  std::vector<Point> q = positions(a);
   q[0] = q[1];
-  const std::vector<Q::Loop_quality> r = Q::loop_quality(m, Q::with_positions(m, q), loops);
+  const std::vector<Q::Loop_quality> r = Q::loop_quality(a, moved(a, q), loops);
   SMF_CHECK(r.size() == 2 && r[0].degenerate_created == 1 && r[1].degenerate_created == 1);
   // against itself, nothing is created
-  for(const Q::Loop_quality& l : Q::loop_quality(Q::with_positions(m, q), Q::with_positions(m, q), loops))
+  for(const Q::Loop_quality& l : Q::loop_quality(moved(a, q), moved(a, q), loops))
     SMF_CHECK(l.degenerate_created == 0);
 }
 

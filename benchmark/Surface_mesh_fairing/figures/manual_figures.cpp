@@ -30,7 +30,6 @@
 #include <CGAL/Surface_mesh_fairing/fairing_criteria.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/IO/Color.h>
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <algorithm>
@@ -54,12 +53,9 @@ std::string out_dir;
 Mesh read(const std::string& path)
 {
   Mesh m;
-  if(!smf_bench::read_triangle_mesh(path, m))
-  {
-    std::cerr << "cannot read " << path << "\n";
-    std::exit(EXIT_FAILURE);
-  }
-  return m;
+  if(smf_bench::read_triangle_mesh(path, m)) return m;
+  std::cerr << "cannot read " << path << "\n";
+  std::exit(EXIT_FAILURE);
 }
 
 Mesh noisy_copy(const Mesh& clean, double sigma_rel, unsigned int seed)
@@ -92,16 +88,14 @@ void write_ply(const Mesh& m, const std::string& name, double tube_radius = 0.,
       for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, m), m)) t += (*tint)[v] / 3.;
       put(colour, f, Color((unsigned char)(200 - 140 * t), (unsigned char)(200 - 90 * t), (unsigned char)(200 + 40 * t)));
     }
-  const double pi = std::acos(-1.);
+  const double pi = CGAL_PI;
   for(Mesh::Halfedge_index h : halfedges(m))
   {
     if(!(tube_radius > 0.) || !is_border(h, m)) continue;
     const Point p = m.point(source(h, m)), q = m.point(target(h, m));
     const Vector d = q - p;
-    Vector u = CGAL::cross_product(d, std::abs(d.x()) < std::abs(d.y()) ? Vector(1, 0, 0) : Vector(0, 1, 0));
-    u = u / std::sqrt(u.squared_length());
-    Vector v = CGAL::cross_product(d, u);
-    v = v / std::sqrt(v.squared_length());
+    const Vector u = smf_bench::unit(CGAL::cross_product(d, std::abs(d.x()) < std::abs(d.y()) ? Vector(1, 0, 0) : Vector(0, 1, 0)));
+    const Vector v = smf_bench::unit(CGAL::cross_product(d, u));
     std::vector<Mesh::Vertex_index> ring;
     for(const Point& c : {p, q})
       for(int k = 0; k < 6; ++k)
@@ -119,14 +113,6 @@ void write_ply(const Mesh& m, const std::string& name, double tube_radius = 0.,
     std::cerr << "cannot write " << path << "\n";
     std::exit(EXIT_FAILURE);
   }
-}
-
-double boundary_length(const Mesh& m)
-{
-  double length = 0.;
-  for(Mesh::Halfedge_index h : halfedges(m))
-    if(is_border(h, m)) length += std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
-  return length;
 }
 
 // Writes NAME_view.txt: f3d options for a camera that looks at `centre` from
@@ -170,11 +156,10 @@ void write_boundary_view(const std::string& name, const Mesh& m)
   centre = centre / double(loop.size());
   mesh_centre = mesh_centre / double(num_vertices(m));
   if(normal * (centre - mesh_centre) < 0) normal = -normal;
-  normal = normal / std::sqrt(normal.squared_length());
+  normal = smf_bench::unit(normal);
   double radius = 0.;
   for(const Point& p : loop) radius = std::max(radius, std::sqrt((p - CGAL::ORIGIN - centre).squared_length()));
-  Vector front = Vector(0, 0, 1) - (Vector(0, 0, 1) * normal) * normal;
-  front = front / std::sqrt(front.squared_length());
+  const Vector front = smf_bench::unit(Vector(0, 0, 1) - (Vector(0, 0, 1) * normal) * normal);
   const double angle = 50. * std::acos(-1.) / 180.;
   write_view(name, centre, std::cos(angle) * normal + std::sin(angle) * front, 7. * radius, Vector(0, 1, 0));
 }
@@ -191,7 +176,7 @@ void bunny()
   write_ply(processed(noisy, [](Mesh& m) { smf_bench::taubin_peer().apply(m, 20); }), "bunny_4_taubin_20");
   write_ply(processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::accurate()); }), "bunny_6_accurate_40");
 #ifdef SMF_BENCH_WITH_OPENMESH
-  write_ply(processed(noisy, [](Mesh& m) { smf_bench::openmesh_peer(true).apply(m, 50); }),
+  write_ply(processed(noisy, [](Mesh& m) { smf_bench::openmesh_c1_peer().apply(m, 50); }),
             "bunny_5_openmesh_c1_50");
 #endif
 }
@@ -209,9 +194,9 @@ void open_scan(const std::string& path)
   write_ply(taubin, "scan_3_taubin_20", 0.3 * E);
   write_boundary_view("scan", clean);
   std::cout << "scan: " << num_vertices(clean) << " vertices; boundary length / clean: noisy "
-            << boundary_length(noisy) / boundary_length(clean) << ", fair_mesh 20 "
-            << boundary_length(faired) / boundary_length(clean) << ", Taubin 20 "
-            << boundary_length(taubin) / boundary_length(clean) << "\n";
+            << smf_bench::boundary_length(noisy) / smf_bench::boundary_length(clean) << ", fair_mesh 20 "
+            << smf_bench::boundary_length(faired) / smf_bench::boundary_length(clean) << ", Taubin 20 "
+            << smf_bench::boundary_length(taubin) / smf_bench::boundary_length(clean) << "\n";
 }
 
 void saddle()
@@ -248,17 +233,6 @@ void saddle()
             << eval(faired).mean_distance << ", presets::noise() " << eval(noise).mean_distance << "\n";
 }
 
-// The sharp edges of `source` as the property "e:sharp" of `m`, a copy of it.
-Mesh::Property_map<Mesh::Edge_index, bool> sharp_edges(const Mesh& source, Mesh& m, double angle)
-{
-  Mesh copy = source;
-  auto found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
-  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, angle, found);
-  auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-  for(Mesh::Edge_index e : edges(m)) sharp[e] = found[e];
-  return sharp;
-}
-
 // The settings of results/features.md at their best counts there.
 void fandisk()
 {
@@ -272,7 +246,9 @@ void fandisk()
     SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(100).edge_is_constrained_map(curves));
   });
   const Mesh known = processed(noisy, [&clean](Mesh& m) {
-    SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(100).edge_is_constrained_map(sharp_edges(clean, m, 60.)));
+    smf_bench::mark_sharp_edges(clean, m, 60., "e:sharp");
+    SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(100).edge_is_constrained_map(
+                          smf_test::existing_property_map<Mesh::Edge_index, bool>(m, "e:sharp")));
   });
   write_view("fandisk", clean, Vector(-1, 1.2, 1.6), Vector(0, 0, 1));
   write_ply(noisy, "fandisk_0_noisy");

@@ -1,24 +1,10 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Feature curves on noisy CAD meshes: CGAL's fandisk and the shared block,
-// casting, trim_star and rocker_arm, with noise sigma = 0.3 E (seed 3),
-// evaluated against the clean model. fair_mesh() with
-//  (a) the clean model's sharp edges (PMP::detect_sharp_edges, 60 deg)
-//  (b) the curves SMF::detect_feature_curves() finds on the noisy mesh at its
-//      defaults, with its precision and recall against (a)
-//  (c) no features
-// each with the paper's lambda = 0.1 (lambda_u = 0.01) and presets::noise(),
-// at the counts of `fair_grid` (one run each, read by a visitor);
-// presets::cad() with (b), one run to its own stop; Taubin over its counts
-// and bilateral normal filtering over sigma_s and its passes
-// (smf_bench/bilateral.h). Each method at its best setting (smallest mean
-// normal error). Prints results/features.md.
-//
-// With --organic, the organic sets (bunny, horse, open_scan and the raw scans
-// face_scan, rangescan, nicolo_scan) instead: fair_mesh at its defaults and
-// the set's primary count, with the curves detect_feature_curves() finds and
-// without (fair-mesh with and without --features auto).
+// Feature curves on noisy CAD meshes (fandisk, block, casting, trim_star,
+// rocker_arm) against the clean model, and with --organic, --features auto on
+// smooth scans against no features; the introduction each mode prints says
+// what is compared. Prints results/features.md.
 //
 // usage: features [--data DIR] [--only NAME] [--organic]
 #include <smf_bench/bilateral.h>
@@ -32,13 +18,10 @@
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
-
 #include <iostream>
 #include <map>
 
 using namespace smf_bench;
-namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
@@ -49,18 +32,6 @@ const std::vector<unsigned int> taubin_grid = {1, 2, 5, 10, 20, 50, 100, 200};
 const std::vector<double> bilateral_sigma_s = {0.2, 0.35, 0.5};
 const std::vector<unsigned int> bilateral_passes = {10, 20, 40, 80};
 constexpr double clean_angle = 60.;
-
-// The sharp edges of `clean` as property "e:clean" of `noisy` (a copy of it: same edge indices); their number.
-std::size_t mark_clean_edges(const Mesh& clean, Mesh& noisy)
-{
-  Mesh copy = clean;
-  const Edge_flags found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
-  PMP::detect_sharp_edges(copy, clean_angle, found);
-  Edge_flags flags = noisy.add_property_map<Mesh::Edge_index, bool>("e:clean", false).first;
-  std::size_t n = 0;
-  for(Mesh::Edge_index e : edges(noisy)) n += flags[e] = found[e];
-  return n;
-}
 
 // The best result of one method over its settings.
 struct Best
@@ -113,7 +84,7 @@ struct Cad_run
   void run()
   {
     method("noisy input").add("—", eval(noisy));
-    const std::size_t sharp = mark_clean_edges(clean, noisy);
+    const std::size_t sharp = mark_sharp_edges(clean, noisy, clean_angle, "e:clean");
     const Edge_flags detected = noisy.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
     const SMF::Feature_curves_report r = SMF::detect_feature_curves(
         noisy, detected, SMF::parameters::reference_feature_map(smf_test::existing_property_map<Mesh::Edge_index, bool>(noisy, "e:clean")));

@@ -1,17 +1,10 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Boundary loops keep their size: fair_mesh() at the paper's parameters, with
-// preserve_curve_area (the default) and without it, each hole a user sees
-// (traced through the faces, as fair_mesh() fairs them where holes touch)
-// compared with its reference by smf_bench/loops.h, grouped by loop size:
-//  rangescan  the raw range scan bun000 (the input is the reference),
-//             after 1, 5 and 20 iterations;
-//  open_bunny the open Stanford bunny (bun_zipper) with noise sigma = 0.2 E
-//             (seed 10) against the clean bunny, after 20 iterations; the
-//             noisy input itself too, for what the noise did.
-// After 20 iterations, also how many holes fall below 0.9 of their area, and
-// how many border cycles of the halfedge structure do. Prints results/loops.md.
+// Boundary loops keep their size: fair_mesh() with and without
+// preserve_curve_area on the raw range scan bun000 and the noisy open bunny,
+// each hole a user sees against its reference (smf_bench/loops.h); the
+// introduction it prints says how. Prints results/loops.md.
 //
 // usage: loops [--data DIR]
 #include <smf_bench/loops.h>
@@ -74,17 +67,15 @@ void fair_loops(const std::string& mesh, const Mesh& reference, const Mesh& inpu
     return SMF::fair_mesh(
         m, SMF::presets::paper().preserve_curve_area(preserve).number_of_iterations(k).visitor(std::ref(v)));
   });
-  const Flat_mesh ref = flatten(reference);
   const std::string method = preserve ? "default" : "preserve_curve_area(false)";
   for(std::size_t i = 0; i < counts.size(); ++i)
   {
-    const Flat_mesh faired = with_positions(ref, smf_test::positions(out[i]));
-    const std::vector<Loop_quality> q = loop_quality(ref, faired, boundary_loops(reference, true));
+    const std::vector<Loop_quality> q = loop_quality(reference, out[i], boundary_loops(reference, true));
     rows(mesh, method, counts[i], q);
     if(counts[i] == 20)
       notes.push_back(mesh + ", " + method + ", 20 iterations: traced holes " + below(q) +
                       "; border cycles of the halfedge structure " +
-                      below(loop_quality(ref, faired, boundary_loops(reference, false))) + ".");
+                      below(loop_quality(reference, out[i], boundary_loops(reference, false))) + ".");
   }
 }
 
@@ -116,7 +107,7 @@ int main(int argc, char* argv[])
   {
     Mesh noisy = bunny;
     smf_test::add_noise(noisy, 0.2 * smf_test::mean_edge_length(bunny), 10u);
-    rows("open_bunny", "noisy input", 0, loop_quality(flatten(bunny), flatten(noisy), boundary_loops(bunny, true)));
+    rows("open_bunny", "noisy input", 0, loop_quality(bunny, noisy, boundary_loops(bunny, true)));
     for(bool preserve : {true, false}) fair_loops("open_bunny", bunny, noisy, {20}, preserve);
   }
   else

@@ -49,6 +49,17 @@ void row(const std::string& method, const std::string& iterations, const Metrics
           std::to_string(m.flipped_faces), fixed(m.K_agreement, 3), fixed(m.H_agreement, 3)});
 }
 
+/// The metrics at the count with the smallest mean distance.
+struct Best_count
+{
+  Metrics at;
+  unsigned int n = 0;
+  void add(unsigned int count, const Metrics& m)
+  {
+    if(n == 0 || m.mean_distance < at.mean_distance) at = m, n = count;
+  }
+};
+
 template <typename NP>
 Mesh faired(const Mesh& input, unsigned int k, const NP& np)
 {
@@ -107,33 +118,24 @@ int main(int argc, char* argv[])
   const std::vector<Mesh> runs = fair_at_counts(input, grid, [&](Mesh& m, unsigned int n, auto& v) {
     return SMF::fair_mesh(m, paper.number_of_iterations(n).visitor(std::ref(v)));
   });
-  Metrics best;
-  unsigned int best_n = 0;
-  for(std::size_t i = 0; i < grid.size(); ++i)
-  {
-    const Metrics m = eval(runs[i]);
-    if(best_n == 0 || m.mean_distance < best.mean_distance) best = m, best_n = grid[i];
-  }
-  row("fair_mesh, its best count", std::to_string(best_n) + " (of " + grid_text(grid) + ")", best);
+  Best_count best;
+  for(std::size_t i = 0; i < grid.size(); ++i) best.add(grid[i], eval(runs[i]));
+  row("fair_mesh, its best count", std::to_string(best.n) + " (of " + grid_text(grid) + ")", best.at);
 
   for(const Peer& p : quality_peers(smf_test::mean_edge_length(set.mesh)))
   {
     const std::vector<unsigned int>& g = p.restart && num_vertices(input) > big_mesh ? short_peer_grid : peer_grid;
-    Metrics peer_best;
-    unsigned int peer_n = 0;
-    run_peer_grid(p, input, g, [&](unsigned int n, const Mesh& m) {
-      const Metrics r = eval(m);
-      if(peer_n == 0 || r.mean_distance < peer_best.mean_distance) peer_best = r, peer_n = n;
-    });
-    row(p.name, std::to_string(peer_n) + " (of " + grid_text(g) + ")", peer_best);
+    Best_count peer;
+    run_peer_grid(p, input, g, [&](unsigned int n, const Mesh& m) { peer.add(n, eval(m)); });
+    row(p.name, std::to_string(peer.n) + " (of " + grid_text(g) + ")", peer.at);
   }
   if(set.region_radius > 0.)
   {
-    std::vector<std::size_t> centre;
-    for(std::size_t v = 0; v < eval.mesh().p.size(); ++v)
-      if(CGAL::square(eval.mesh().p[v].x()) + CGAL::square(eval.mesh().p[v].y()) < CGAL::square(set.region_radius))
+    std::vector<Vertex> centre;
+    for(Vertex v : vertices(set.mesh))
+      if(CGAL::square(set.mesh.point(v).x()) + CGAL::square(set.mesh.point(v).y()) < CGAL::square(set.region_radius))
         centre.push_back(v);
-    const auto defect = [&](const Mesh& m) { return fixed(total_angle_defect(eval.flat(m), centre), 3); };
+    const auto defect = [&](const Mesh& m) { return fixed(total_angle_defect(m, centre), 3); };
     std::cout << "\nTotal angle defect (rad) of the " << centre.size() << " vertices with x² + y² < "
               << set.region_radius << "²: clean " << defect(set.mesh) << ", noisy " << defect(input) << ", fair_mesh "
               << k << " it. " << defect(faired(input, set.primary, paper)) << ".\n";

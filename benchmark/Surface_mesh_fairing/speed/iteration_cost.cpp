@@ -6,9 +6,8 @@
 // CSR flat arrays, what no one-ring method beats), of fair_mesh() (curvature
 // and irregularity, as a difference of calls) and of Taubin, sequentially and
 // (with SMF_SPEED_BENCHMARK_PARALLEL) with CGAL::Parallel_tag, and of CGAL's
-// smoothers; the heap fair_mesh() holds while it iterates, and the process's
-// peak RSS. run_speed_benchmark.sh runs it once per mesh, so that the peak RSS
-// is that mesh's.
+// smoothers; and the process's peak RSS. run_speed_benchmark.sh runs it once
+// per mesh, so that the peak RSS is that mesh's.
 //
 // usage: iteration_cost --mesh SPEC [--name NAME] [--reps N] [--threads N]
 //                       [--smooth-shape-max-vertices N] [--data DIR]
@@ -24,13 +23,12 @@
 #include <tbb/global_control.h>
 #endif
 
-#include <malloc.h>
 #include <sys/resource.h>
-#include <time.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -53,10 +51,8 @@ struct Stamp
   double wall = 0., cpu = 0.;
   static Stamp now()
   {
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return {std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(),
-            double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6};
+            1e3 * double(std::clock()) / CLOCKS_PER_SEC};
   }
 };
 
@@ -83,11 +79,10 @@ void check(bool ok, const std::string& what)
   if(!ok) throw std::runtime_error("check failed: " + what);
 }
 
-bool all_finite(const Mesh& m)
+void check_finite(const Mesh& m, const std::string& what)
 {
   for(auto v : vertices(m))
-    if(!std::isfinite(m.point(v).x()) || !std::isfinite(m.point(v).y()) || !std::isfinite(m.point(v).z())) return false;
-  return true;
+    check(std::isfinite(m.point(v).x() + m.point(v).y() + m.point(v).z()), what + " output finite");
 }
 
 /// `reps` samples of `batch` runs of `pass`, per run; `batch` so that a sample
@@ -151,7 +146,7 @@ Row time_taubin(const Mesh& original, unsigned reps, unsigned threads)
   taubin.iterate({0.5, -0.53}, 1);  // warm-up
   // about 8 floor passes per iteration
   Row r = batched("Taubin λ/μ on Surface_mesh", threads, reps, num_vertices(m) * 8, [&] { taubin.iterate({0.5, -0.53}, 1); });
-  check(all_finite(m), "Taubin output finite");
+  check_finite(m, "Taubin");
   return r;
 }
 
@@ -168,7 +163,8 @@ Row time_fair(const Mesh& original, const SMF::Fairing_schedule& schedule, unsig
     const SMF::Fairing_statistics stats = SMF::fair_mesh<ConcurrencyTag>(
         m, SMF::parameters::number_of_iterations(k).fairing_schedule(schedule).minimal_average_move(0.));
     const Stamp t1 = Stamp::now();
-    check(stats.number_of_iterations == k && all_finite(m), "fair_mesh ran every iteration");
+    check(stats.number_of_iterations == k, "fair_mesh ran every iteration");
+    check_finite(m, "fair_mesh");
     return Stamp{t1.wall - t0.wall, t1.cpu - t0.cpu};
   };
   run(1 + K);  // warm-up: the first call pays the first touch of fresh pages
@@ -197,23 +193,10 @@ Row time_peer(const Peer& p, const Mesh& original, unsigned reps)
     p.apply(m, 1);
     const Stamp t1 = Stamp::now();
     row.add(t1.wall - t0.wall, t1.cpu - t0.cpu);
-    check(all_finite(m), p.name + " output finite");
+    check_finite(m, p.name);
   }
   return row;
 }
-
-std::size_t heap_in_use()
-{
-  const struct mallinfo2 mi = mallinfo2();
-  return mi.uordblks + mi.hblkhd;
-}
-
-/// The most heap fair_mesh() holds, on top of the mesh, at the end of an iteration.
-struct Heap_visitor
-{
-  std::size_t before = heap_in_use(), most = 0;
-  void after_iteration(const SMF::Iteration_report&) { most = std::max(most, heap_in_use() - before); }
-};
 
 /// The rows that exist in a sequential and a parallel version.
 template <typename Tag>
@@ -249,11 +232,6 @@ int main(int argc, char* argv[])
   }
   const std::size_t nv = num_vertices(mesh);
   if(reps == 0) reps = nv > 250000 ? 3u : 5u;
-  Heap_visitor heap;
-  {
-    Mesh m = mesh;
-    SMF::fair_mesh(m, SMF::parameters::number_of_iterations(2).minimal_average_move(0.).visitor(std::ref(heap)));
-  }
   std::vector<Row> rows;
   concurrent_rows<CGAL::Sequential_tag>(mesh, reps, 1, rows);
 #if SMF_SPEED_BENCHMARK_PARALLEL
@@ -264,13 +242,11 @@ int main(int argc, char* argv[])
 #endif
   // CGAL's smoothers, one iteration each; smooth_shape at CGAL's example time step.
   for(const Peer& p : {smooth_shape_peer(1e-4, "1e-4"), tangential_relaxation_peer(), angle_smoothing_peer()})
-    if(p.id != "smooth_shape" || nv <= smooth_shape_max) rows.push_back(time_peer(p, mesh, reps));
+    if(!p.restart || nv <= smooth_shape_max) rows.push_back(time_peer(p, mesh, reps));  // restart: smooth_shape
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   std::cout << description << ": " << nv << " vertices, " << num_faces(mesh) << " faces; median of " << reps
-            << " repetitions. After an iteration fair_mesh() holds " << fixed(double(heap.most) / double(nv), 0)
-            << " B per vertex of heap on top of the mesh (glibc's count, with a visitor); peak RSS of the process "
-            << fixed(ru.ru_maxrss / 1024., 0) << " MiB.\n\n";
+            << " repetitions; peak RSS of the process " << fixed(ru.ru_maxrss / 1024., 0) << " MiB.\n\n";
   md_header({"method", "threads", "ms", "ns / vertex (CPU)", "× floor"});
   double floor_ms = median(rows.front().wall);
   for(const Row& r : rows)

@@ -20,6 +20,7 @@
 #ifndef SMF_BENCH_BILATERAL_H
 #define SMF_BENCH_BILATERAL_H
 
+#include <smf_bench/metrics.h>
 #include <smf_bench/peers.h>
 
 #include <smf_test/meshes.h>
@@ -34,25 +35,13 @@
 namespace smf_bench {
 namespace bilateral {
 
-typedef smf_test::Mesh Mesh;
-typedef smf_test::Point Point;
-typedef smf_test::Vector Vector;
-typedef Mesh::Face_index Face;
-
-inline Vector unit(const Vector& v)
-{
-  const double l = std::sqrt(v.squared_length());
-  return l > 0. ? v / l : v;
-}
-
 inline std::vector<Point> centroids(const Mesh& m)
 {
   std::vector<Point> c(num_faces(m));
   for(Face f : faces(m))
   {
-    Vector s(0, 0, 0);
-    for(auto v : vertices_around_face(halfedge(f, m), m)) s = s + (m.point(v) - CGAL::ORIGIN);
-    c[f] = CGAL::ORIGIN + s / 3.;
+    const auto h = halfedge(f, m);
+    c[f] = CGAL::centroid(m.point(target(h, m)), m.point(target(next(h, m), m)), m.point(source(h, m)));
   }
   return c;
 }
@@ -63,14 +52,7 @@ inline std::vector<Vector> filtered_normals(const Mesh& m, const std::vector<std
   const std::vector<Point> c = centroids(m);
   std::vector<Vector> n(num_faces(m)), filtered(num_faces(m));
   std::vector<double> A(num_faces(m));
-  for(Face f : faces(m))
-  {
-    const auto h = halfedge(f, m);
-    const Point& a = m.point(source(h, m));
-    const Vector an = CGAL::cross_product(m.point(target(h, m)) - a, m.point(target(next(h, m), m)) - a);
-    A[f] = 0.5 * std::sqrt(an.squared_length());
-    n[f] = unit(an);
-  }
+  for(Face f : faces(m)) A[f] = face_area(m, f), n[f] = unit(face_normal(m, f));
   double sigma_c = 0.;
   std::size_t pairs = 0;
   for(Face f : faces(m))
@@ -130,7 +112,7 @@ inline Peer bilateral_peer(double sigma_s)
 {
   std::ostringstream setting;
   setting << "sigma_s=" << sigma_s << ", passes of 1 normal and 10 vertex iterations, border fixed";
-  Peer p{"bilateral", "bilateral normal filtering, repeated passes", setting.str(), [sigma_s](smf_test::Mesh& m, unsigned int n) { bilateral::filter(m, sigma_s, n); }};
+  Peer p{"bilateral normal filtering, repeated passes", setting.str(), [sigma_s](smf_test::Mesh& m, unsigned int n) { bilateral::filter(m, sigma_s, n); }};
   p.restart = true;
   return p;
 }

@@ -22,41 +22,36 @@
 
 #include <smf_bench/metrics.h>
 
-#include <map>
 #include <set>
 #include <stdexcept>
 #include <vector>
 
 namespace smf_bench {
 
-typedef std::vector<std::size_t> Loop;
+typedef std::vector<Vertex> Loop;
 
-/// The loops of `tm`, vertices numbered in the order of `vertices(tm)` (as
-/// flatten() does): the holes traced through the faces (`traced`: from each
+/// The loops of `m`: the holes traced through the faces (`traced`: from each
 /// border halfedge, the next is the first border halfedge met turning around
 /// its target through the faces), or the border cycles of the halfedge graph.
-template <typename TriangleMesh>
-std::vector<Loop> boundary_loops(const TriangleMesh& tm, bool traced)
+inline std::vector<Loop> boundary_loops(const Mesh& m, bool traced)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
-  for(auto v : vertices(tm)) id.emplace(v, id.size());
-  std::set<halfedge_descriptor> seen;
+  std::vector<char> seen(num_halfedges(m), 0);
   std::vector<Loop> loops;
-  for(halfedge_descriptor h : halfedges(tm))
+  for(Mesh::Halfedge_index h : halfedges(m))
   {
-    if(!is_border(h, tm) || seen.count(h)) continue;
+    if(!is_border(h, m) || seen[h]) continue;
     Loop loop;
-    for(halfedge_descriptor g = h; seen.insert(g).second;)
+    for(Mesh::Halfedge_index g = h; !seen[g];)
     {
-      loop.push_back(id.at(target(g, tm)));
+      seen[g] = 1;
+      loop.push_back(target(g, m));
       if(!traced)
       {
-        g = next(g, tm);
+        g = next(g, m);
         continue;
       }
-      halfedge_descriptor o = opposite(g, tm);  // in the face on g's edge, leaving target(g)
-      while(!is_border(o, tm)) o = opposite(prev(o, tm), tm);
+      Mesh::Halfedge_index o = opposite(g, m);  // in the face on g's edge, leaving target(g)
+      while(!is_border(o, m)) o = opposite(prev(o, m), m);
       g = o;
     }
     loops.push_back(std::move(loop));
@@ -64,39 +59,36 @@ std::vector<Loop> boundary_loops(const TriangleMesh& tm, bool traced)
   return loops;
 }
 
-inline Point loop_centroid(const std::vector<Point>& p, const Loop& loop)
+inline Point loop_centroid(const Mesh& m, const Loop& loop)
 {
   Vector s(0, 0, 0);
-  for(std::size_t v : loop) s = s + (p[v] - CGAL::ORIGIN);
+  for(Vertex v : loop) s = s + (m.point(v) - CGAL::ORIGIN);
   return CGAL::ORIGIN + s / double(loop.size());
 }
 
 /// |1/2 sum (p_i - c) x (p_{i+1} - c)|.
-inline double enclosed_area(const std::vector<Point>& p, const Loop& loop)
+inline double enclosed_area(const Mesh& m, const Loop& loop)
 {
-  const Point c = loop_centroid(p, loop);
+  const Point c = loop_centroid(m, loop);
   Vector a(0, 0, 0);
   for(std::size_t i = 0; i < loop.size(); ++i)
-    a = a + CGAL::cross_product(p[loop[i]] - c, p[loop[(i + 1) % loop.size()]] - c);
+    a = a + CGAL::cross_product(m.point(loop[i]) - c, m.point(loop[(i + 1) % loop.size()]) - c);
   return 0.5 * std::sqrt(a.squared_length());
 }
 
 /// Mean distance of the loop's points to their centroid.
-inline double mean_radius(const std::vector<Point>& p, const Loop& loop)
+inline double mean_radius(const Mesh& m, const Loop& loop)
 {
-  const Point c = loop_centroid(p, loop);
+  const Point c = loop_centroid(m, loop);
   double s = 0.;
-  for(std::size_t v : loop) s += std::sqrt(CGAL::squared_distance(p[v], c));
+  for(Vertex v : loop) s += std::sqrt(CGAL::squared_distance(m.point(v), c));
   return s / double(loop.size());
 }
 
-/// Faces with an area below 1e-12 E^2 or a minimum angle below 1 degree.
-inline std::vector<char> degenerate_faces(const Flat_mesh& m, double E)
+/// Whether `f` has an area below 1e-12 E^2 or a minimum angle below 1 degree.
+inline bool is_degenerate(const Mesh& m, Face f, double E)
 {
-  const std::vector<double> angle = m.minimum_angles();
-  std::vector<char> d(m.f.size(), 0);
-  for(std::size_t fi = 0; fi < m.f.size(); ++fi) d[fi] = m.face_area(fi) < 1e-12 * E * E || angle[fi] < 1.;
-  return d;
+  return face_area(m, f) < 1e-12 * E * E || minimum_angle(m, f) < 1.;
 }
 
 struct Loop_quality
@@ -106,26 +98,21 @@ struct Loop_quality
   std::size_t degenerate_created = 0;
 };
 
-/// The `loops` of `input` compared with the same vertices in `faired`.
-inline std::vector<Loop_quality> loop_quality(const Flat_mesh& input, const Flat_mesh& faired,
-                                              const std::vector<Loop>& loops)
+/// The `loops` of `input` compared with the same vertices in `faired`, a copy of it with other positions.
+inline std::vector<Loop_quality> loop_quality(const Mesh& input, const Mesh& faired, const std::vector<Loop>& loops)
 {
-  if(input.p.size() != faired.p.size() || input.f != faired.f)
+  if(num_vertices(input) != num_vertices(faired) || num_faces(input) != num_faces(faired))
     throw std::runtime_error("loop_quality(): the meshes do not have the same connectivity");
-  const double E = input.mean_edge_length();
-  const std::vector<char> before = degenerate_faces(input, E), after = degenerate_faces(faired, E);
-  std::vector<std::vector<std::size_t> > faces_of(input.p.size());
-  for(std::size_t fi = 0; fi < input.f.size(); ++fi)
-    for(std::size_t v : input.f[fi]) faces_of[v].push_back(fi);
+  const double E = smf_test::mean_edge_length(input);
   std::vector<Loop_quality> r;
   for(const Loop& loop : loops)
   {
-    std::set<std::size_t> created;
-    for(std::size_t v : loop)
-      for(std::size_t fi : faces_of[v])
-        if(after[fi] && !before[fi]) created.insert(fi);
-    r.push_back({loop.size(), enclosed_area(faired.p, loop) / enclosed_area(input.p, loop),
-                 mean_radius(faired.p, loop) / mean_radius(input.p, loop), created.size()});
+    std::set<Face> created;
+    for(Vertex v : loop)
+      for(Face f : CGAL::faces_around_target(halfedge(v, input), input))
+        if(f != Mesh::null_face() && is_degenerate(faired, f, E) && !is_degenerate(input, f, E)) created.insert(f);
+    r.push_back({loop.size(), enclosed_area(faired, loop) / enclosed_area(input, loop),
+                 mean_radius(faired, loop) / mean_radius(input, loop), created.size()});
   }
   return r;
 }

@@ -43,8 +43,7 @@ inline bool read_triangle_mesh(const std::string& path, Mesh& m)
 /// `dir/name` if it exists, else "".
 inline std::string data_mesh(const std::string& dir, const std::string& name)
 {
-  const std::string p = dir + "/" + name;
-  return file_exists(p) ? p : std::string();
+  return file_exists(dir + "/" + name) ? dir + "/" + name : std::string();
 }
 
 /// A mesh of CGAL's data set (meshes/name) if it exists, else "".

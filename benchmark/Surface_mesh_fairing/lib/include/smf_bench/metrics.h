@@ -2,9 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Quality metrics of a faired mesh against a reference mesh of the same
-// connectivity (same vertex and face order), on the mesh as flat arrays
-// (Flat_mesh). Every distance is relative to the mean edge length E of the
-// reference.
+// connectivity (a copy of it, moved: the same vertex and face indices). Every
+// distance is relative to the mean edge length E of the reference.
 //  normal_error_deg   mean over faces of the angle between the face normals of
 //                     the faired and the reference mesh (degenerate faces skipped)
 //  flipped_faces      faces whose faired normal has a negative dot product with
@@ -28,23 +27,22 @@
 #include <smf_test/meshes.h>
 
 #include <CGAL/version.h>
-// CGAL 6 names the 3D AABB traits and primitives with a _3 and deprecates the old headers.
+// CGAL 6 names the 3D AABB traits with a _3 and deprecates the old header.
 #if CGAL_VERSION_NR >= 1060000000
 #include <CGAL/AABB_traits_3.h>
-#include <CGAL/AABB_triangle_primitive_3.h>
 #else
 #include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #endif
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <stdexcept>
-#include <utility>
+#include <string>
 #include <vector>
 
 namespace smf_bench {
@@ -53,149 +51,85 @@ typedef smf_test::K K;
 typedef smf_test::Point Point;
 typedef smf_test::Vector Vector;
 typedef smf_test::Mesh Mesh;
-typedef K::Triangle_3 Triangle_3;
+typedef Mesh::Vertex_index Vertex;
+typedef Mesh::Face_index Face;
 
-struct Flat_mesh
+/// The angle between `a` and `b`, in radians.
+inline double angle(const Vector& a, const Vector& b)
 {
-  static constexpr std::size_t npos = std::size_t(-1);
-
-  std::vector<Point> p;
-  std::vector<std::array<std::size_t, 3> > f;
-  // derived by build()
-  std::vector<std::array<std::size_t, 2> > edges;       // unique undirected edges
-  std::vector<std::array<std::size_t, 2> > edge_faces;  // faces of each edge (second = npos if not two)
-  std::vector<char> on_boundary;                        // vertex on a boundary (or non-manifold) edge
-  std::vector<std::size_t> boundary_edges;              // edges with one face
-  std::vector<std::vector<std::size_t> > neighbours;
-  bool closed = true;
-
-  void build()
-  {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
-    std::vector<std::size_t> count;
-    for(std::size_t fi = 0; fi < f.size(); ++fi)
-      for(int k = 0; k < 3; ++k)
-      {
-        const std::size_t a = std::min(f[fi][k], f[fi][(k + 1) % 3]), b = std::max(f[fi][k], f[fi][(k + 1) % 3]);
-        const auto it = index.emplace(std::make_pair(a, b), edges.size());
-        if(it.second) edges.push_back({a, b}), edge_faces.push_back({fi, npos}), count.push_back(1);
-        else if(++count[it.first->second] == 2) edge_faces[it.first->second][1] = fi;
-      }
-    on_boundary.assign(p.size(), 0);
-    neighbours.assign(p.size(), {});
-    for(std::size_t e = 0; e < edges.size(); ++e)
-    {
-      neighbours[edges[e][0]].push_back(edges[e][1]);
-      neighbours[edges[e][1]].push_back(edges[e][0]);
-      if(count[e] == 2) continue;
-      closed = false;
-      on_boundary[edges[e][0]] = on_boundary[edges[e][1]] = 1;
-      if(count[e] == 1) boundary_edges.push_back(e);
-      else edge_faces[e][1] = npos;  // non-manifold: no dihedral angle
-    }
-  }
-
-  Vector face_normal(std::size_t fi) const  // not normalised: twice the area
-  {
-    return CGAL::cross_product(p[f[fi][1]] - p[f[fi][0]], p[f[fi][2]] - p[f[fi][0]]);
-  }
-  double face_area(std::size_t fi) const { return 0.5 * std::sqrt(face_normal(fi).squared_length()); }
-  double edge_length(std::size_t e) const { return std::sqrt(CGAL::squared_distance(p[edges[e][0]], p[edges[e][1]])); }
-  double mean_edge_length() const
-  {
-    double s = 0.;
-    for(std::size_t e = 0; e < edges.size(); ++e) s += edge_length(e);
-    return edges.empty() ? 0. : s / double(edges.size());
-  }
-  double area() const
-  {
-    double s = 0.;
-    for(std::size_t fi = 0; fi < f.size(); ++fi) s += face_area(fi);
-    return s;
-  }
-  double boundary_length() const
-  {
-    double s = 0.;
-    for(std::size_t e : boundary_edges) s += edge_length(e);
-    return s;
-  }
-  double volume() const  // signed, meaningful for closed, consistently oriented meshes
-  {
-    double s = 0.;
-    for(const auto& t : f)
-      s += CGAL::scalar_product(p[t[0]] - CGAL::ORIGIN,
-                                CGAL::cross_product(p[t[1]] - CGAL::ORIGIN, p[t[2]] - CGAL::ORIGIN));
-    return s / 6.;
-  }
-  std::vector<Triangle_3> triangles() const
-  {
-    std::vector<Triangle_3> t;
-    for(const auto& fi : f) t.emplace_back(p[fi[0]], p[fi[1]], p[fi[2]]);
-    return t;
-  }
-  /// The minimum angle of each face, in degrees.
-  std::vector<double> minimum_angles() const
-  {
-    std::vector<double> a(f.size(), 180.);
-    for(std::size_t fi = 0; fi < f.size(); ++fi)
-      for(int k = 0; k < 3; ++k)
-      {
-        const Vector u = p[f[fi][(k + 1) % 3]] - p[f[fi][k]], v = p[f[fi][(k + 2) % 3]] - p[f[fi][k]];
-        a[fi] = std::min(a[fi], std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v) * 180. / CGAL_PI);
-      }
-    return a;
-  }
-};
-
-/// Flattens a triangle mesh; vertices and faces are numbered in iteration order.
-template <typename TriangleMesh>
-Flat_mesh flatten(const TriangleMesh& tm)
-{
-  Flat_mesh m;
-  std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
-  for(auto v : vertices(tm)) id.emplace(v, m.p.size()), m.p.push_back(get(CGAL::vertex_point, tm, v));
-  for(auto fd : faces(tm))
-  {
-    if(!CGAL::is_triangle(halfedge(fd, tm), tm)) throw std::runtime_error("flatten(): not a triangle mesh");
-    std::array<std::size_t, 3> t;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(halfedge(fd, tm), tm)) t[k++] = id.at(v);
-    m.f.push_back(t);
-  }
-  m.build();
-  return m;
+  return std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), a * b);
 }
 
-/// The same connectivity with other positions.
-inline Flat_mesh with_positions(const Flat_mesh& m, const std::vector<Point>& p)
+/// `v` over its length (the null vector stays).
+inline Vector unit(const Vector& v)
 {
-  if(p.size() != m.p.size()) throw std::runtime_error("with_positions(): vertex count differs");
-  Flat_mesh r = m;
-  r.p = p;
-  return r;
+  const double l = std::sqrt(v.squared_length());
+  return l > 0. ? v / l : v;
 }
 
+/// The normal of `f`, not normalised: twice its area.
+inline Vector face_normal(const Mesh& m, Face f)
+{
+  const auto h = halfedge(f, m);
+  const Point &a = m.point(target(h, m)), &b = m.point(target(next(h, m), m)), &c = m.point(source(h, m));
+  return CGAL::cross_product(b - a, c - a);
+}
+
+inline double face_area(const Mesh& m, Face f) { return 0.5 * std::sqrt(face_normal(m, f).squared_length()); }
+
+/// The smallest angle of `f`, in degrees.
+inline double minimum_angle(const Mesh& m, Face f)
+{
+  double a = 180.;
+  for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+  {
+    const Point& p = m.point(target(h, m));
+    a = std::min(a, angle(m.point(target(next(h, m), m)) - p, m.point(source(h, m)) - p) * 180. / CGAL_PI);
+  }
+  return a;
+}
+
+inline double boundary_length(const Mesh& m)
+{
+  double s = 0.;
+  for(auto h : halfedges(m))
+    if(is_border(h, m)) s += CGAL::Polygon_mesh_processing::edge_length(h, m);
+  return s;
+}
 
 /// 2 pi minus the angles of the faces at each vertex (the angle defect).
-inline std::vector<double> angle_defects(const Flat_mesh& m)
+inline std::vector<double> angle_defects(const Mesh& m)
 {
-  std::vector<double> defect(m.p.size(), 2. * CGAL_PI);
-  for(const auto& t : m.f)
-    for(int k = 0; k < 3; ++k)
+  std::vector<double> defect(num_vertices(m), 2. * CGAL_PI);
+  for(auto h : halfedges(m))
+    if(!is_border(h, m))
     {
-      const Vector u = m.p[t[(k + 1) % 3]] - m.p[t[k]], w = m.p[t[(k + 2) % 3]] - m.p[t[k]];
-      defect[t[k]] -= std::atan2(std::sqrt(CGAL::cross_product(u, w).squared_length()), u * w);
+      const Point& p = m.point(target(h, m));
+      defect[target(h, m)] -= angle(m.point(target(next(h, m), m)) - p, m.point(source(h, m)) - p);
     }
   return defect;
 }
 
 /// Integrated Gaussian curvature (sum of angle defects) over a set of inner vertices.
-inline double total_angle_defect(const Flat_mesh& m, const std::vector<std::size_t>& vs)
+inline double total_angle_defect(const Mesh& m, const std::vector<Vertex>& vs)
 {
   const std::vector<double> defect = angle_defects(m);
   double s = 0.;
-  for(std::size_t v : vs) s += defect[v];
+  for(Vertex v : vs) s += defect[v];
   return s;
+}
+
+/// The sharp edges of `clean` at `angle` degrees (PMP::detect_sharp_edges) as
+/// the property `name` of `m`, a copy of it; their number.
+inline std::size_t mark_sharp_edges(const Mesh& clean, Mesh& m, double angle, const std::string& name)
+{
+  Mesh copy = clean;
+  auto found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, angle, found);
+  auto flags = m.add_property_map<Mesh::Edge_index, bool>(name, false).first;
+  std::size_t n = 0;
+  for(Mesh::Edge_index e : edges(m)) n += flags[e] = found[e];
+  return n;
 }
 
 /// Gaussian and mean curvature per vertex, integrated over its r-ring disc and
@@ -205,46 +139,45 @@ struct Curvature_field
   std::vector<double> K, H;
   std::vector<char> valid;
 
-  Curvature_field(const Flat_mesh& m, unsigned int rings) : K(m.p.size(), 0.), H(m.p.size(), 0.), valid(m.p.size(), 0)
+  Curvature_field(const Mesh& m, unsigned int rings)
+    : K(num_vertices(m), 0.), H(num_vertices(m), 0.), valid(num_vertices(m), 0)
   {
-    const std::size_t nv = m.p.size();
+    const std::size_t nv = num_vertices(m);
     const std::vector<double> defect = angle_defects(m);
     std::vector<double> area(nv, 0.), mean(nv, 0.);
-    for(std::size_t fi = 0; fi < m.f.size(); ++fi)
-      for(int k = 0; k < 3; ++k) area[m.f[fi][k]] += m.face_area(fi) / 3.;
+    for(Face f : faces(m))
+      for(Vertex v : vertices_around_face(halfedge(f, m), m)) area[v] += face_area(m, f) / 3.;
     // Steiner: integrated mean curvature = 1/2 sum_e |e| beta_e, split half to each end.
-    for(std::size_t e = 0; e < m.edges.size(); ++e)
+    for(auto e : edges(m))
     {
-      const std::size_t f1 = m.edge_faces[e][0], f2 = m.edge_faces[e][1];
-      if(f2 == Flat_mesh::npos) continue;
-      const Vector n1 = m.face_normal(f1), n2 = m.face_normal(f2);
-      double beta = std::atan2(std::sqrt(CGAL::cross_product(n1, n2).squared_length()), n1 * n2);
-      // the vertex of f2 opposite e: below the plane of f1 (against its normal) is convex
-      std::size_t opp = m.f[f2][0];
-      for(int k = 0; k < 3; ++k)
-        if(m.f[f2][k] != m.edges[e][0] && m.f[f2][k] != m.edges[e][1]) opp = m.f[f2][k];
-      if((m.p[opp] - m.p[m.edges[e][0]]) * n1 > 0.) beta = -beta;
-      const double c = 0.25 * m.edge_length(e) * beta;
-      mean[m.edges[e][0]] += c;
-      mean[m.edges[e][1]] += c;
+      const auto h = halfedge(e, m), o = opposite(h, m);
+      if(is_border_edge(h, m)) continue;
+      const Vector n1 = face_normal(m, face(h, m));
+      double beta = angle(n1, face_normal(m, face(o, m)));
+      // the vertex of the other face opposite e: below the plane of face(h) (against its normal) is convex
+      if((m.point(target(next(o, m), m)) - m.point(source(h, m))) * n1 > 0.) beta = -beta;
+      const double c = 0.25 * CGAL::Polygon_mesh_processing::edge_length(h, m) * beta;
+      mean[source(h, m)] += c;
+      mean[target(h, m)] += c;
     }
-    std::vector<std::size_t> stamp(nv, std::size_t(-1)), disc;
-    for(std::size_t v = 0; v < nv; ++v)
+    std::vector<std::size_t> stamp(nv, std::size_t(-1));
+    std::vector<Vertex> disc;
+    for(Vertex v : vertices(m))
     {
       disc.assign(1, v);
       stamp[v] = v;
-      bool ok = !m.on_boundary[v];
+      bool ok = !is_border(v, m);
       for(std::size_t r = 0, begin = 0; r < rings && ok; ++r)
       {
         const std::size_t end = disc.size();
         for(std::size_t i = begin; i < end; ++i)
-          for(std::size_t w : m.neighbours[disc[i]])
-            if(stamp[w] != v) stamp[w] = v, disc.push_back(w), ok = ok && !m.on_boundary[w];
+          for(Vertex w : vertices_around_target(halfedge(disc[i], m), m))
+            if(stamp[w] != v) stamp[w] = v, disc.push_back(w), ok = ok && !is_border(w, m);
         begin = end;
       }
       if(!ok) continue;
       double k = 0., h = 0., a = 0.;
-      for(std::size_t w : disc) k += defect[w], h += mean[w], a += area[w];
+      for(Vertex w : disc) k += defect[w], h += mean[w], a += area[w];
       if(a > 0.) K[v] = k / a, H[v] = h / a, valid[v] = 1;
     }
   }
@@ -265,71 +198,55 @@ struct Metrics
 /// The reference side, computed once and compared against many faired meshes.
 class Reference
 {
-  typedef std::vector<Triangle_3>::const_iterator Iterator;
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
 #if CGAL_VERSION_NR >= 1060000000
-  typedef CGAL::AABB_tree<CGAL::AABB_traits_3<K, CGAL::AABB_triangle_primitive_3<K, Iterator> > > Tree;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits_3<K, Primitive> > Tree;
 #else
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator> > > Tree;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
 #endif
   static constexpr unsigned int rings = 2;
 
 public:
-  explicit Reference(const Flat_mesh& ref)
-    : m_(ref), tris_(ref.triangles()), tree_(tris_.begin(), tris_.end()), E_(m_.mean_edge_length()),
-      curv_(m_, rings), K_salient_(salient(curv_.K)), H_salient_(salient(curv_.H))
+  explicit Reference(const Mesh& ref)
+    : m_(ref), tree_(faces(m_).first, faces(m_).second, m_), E_(smf_test::mean_edge_length(m_)), curv_(m_, rings),
+      K_salient_(salient(curv_.K)), H_salient_(salient(curv_.H))
   {
     tree_.accelerate_distance_queries();
   }
-  explicit Reference(const Mesh& ref) : Reference(flatten(ref)) {}
 
-  const Flat_mesh& mesh() const { return m_; }
-  /// `m`, a mesh of the reference's connectivity, as a Flat_mesh.
-  Flat_mesh flat(const Mesh& m) const { return with_positions(m_, smf_test::positions(m)); }
-  Metrics operator()(const Mesh& m) const { return evaluate(flat(m)); }
-
-  Metrics evaluate(const Flat_mesh& g) const
+  /// `g`, a copy of the reference with other positions, against the reference.
+  Metrics operator()(const Mesh& g) const
   {
-    if(g.p.size() != m_.p.size() || g.f.size() != m_.f.size())
-      throw std::runtime_error("evaluate(): the meshes do not have the same connectivity");
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    if(num_vertices(g) != num_vertices(m_) || num_faces(g) != num_faces(m_))
+      throw std::runtime_error("Reference: the meshes do not have the same connectivity");
     Metrics r;
-    r.closed = m_.closed;
-    double err = 0.;
-    std::size_t counted = 0;
-    for(std::size_t fi = 0; fi < g.f.size(); ++fi)
-    {
-      const Vector a = m_.face_normal(fi), b = g.face_normal(fi);
-      if(!(a.squared_length() > 0.) || !(b.squared_length() > 0.)) continue;
-      r.flipped_faces += a * b < 0.;
-      err += std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), a * b);
-      ++counted;
-    }
-    r.normal_error_deg = counted ? err / double(counted) * 180. / CGAL_PI : 0.;
+    r.closed = CGAL::is_closed(m_);
+    normals(g, r);
     double s = 0.;
-    for(const Point& x : g.p)
+    for(Vertex v : vertices(g))
     {
-      const double d = std::sqrt(tree_.squared_distance(x));
+      const double d = std::sqrt(tree_.squared_distance(g.point(v)));
       s += d, r.max_distance = std::max(r.max_distance, d);
     }
-    r.mean_distance = g.p.empty() ? 0. : s / double(g.p.size()) / E_;
+    r.mean_distance = num_vertices(g) == 0 ? 0. : s / double(num_vertices(g)) / E_;
     r.max_distance /= E_;
-    const std::vector<Triangle_3> gt = g.triangles();
-    Tree gtree(gt.begin(), gt.end());
+    Tree gtree(faces(g).first, faces(g).second, g);
     gtree.accelerate_distance_queries();
     double back = 0.;
-    for(const Point& x : m_.p) back = std::max(back, gtree.squared_distance(x));
+    for(Vertex v : vertices(m_)) back = std::max(back, gtree.squared_distance(m_.point(v)));
     r.hausdorff = std::max(r.max_distance, std::sqrt(back) / E_);
-    if(m_.closed) r.volume_ratio = g.volume() / m_.volume();
-    r.area_ratio = g.area() / m_.area();
-    if(m_.boundary_length() > 0.) r.boundary_length_ratio = g.boundary_length() / m_.boundary_length();
+    if(r.closed) r.volume_ratio = PMP::volume(g) / PMP::volume(m_);
+    r.area_ratio = PMP::area(g) / PMP::area(m_);
+    if(boundary_length(m_) > 0.) r.boundary_length_ratio = boundary_length(g) / boundary_length(m_);
     r.edge_cv = edge_cv(g);
-    const std::vector<double> ma = g.minimum_angles();
-    r.thin_share = double(std::count_if(ma.begin(), ma.end(), [](double a) { return a < 20.; })) /
-                   double(std::max<std::size_t>(1, ma.size()));
+    std::size_t thin = 0;
+    for(Face f : faces(g)) thin += minimum_angle(g, f) < 20.;
+    r.thin_share = double(thin) / double(std::max<std::size_t>(1, num_faces(g)));
     const Curvature_field cg(g, rings);
-    auto agreement = [&](const std::vector<std::size_t>& vs, const std::vector<double>& ref,
-                         const std::vector<double>& got) {
+    auto agreement = [&](const std::vector<Vertex>& vs, const std::vector<double>& ref, const std::vector<double>& got) {
       std::size_t ok = 0;
-      for(std::size_t v : vs) ok += cg.valid[v] && (ref[v] > 0.) == (got[v] > 0.) && got[v] != 0.;
+      for(Vertex v : vs) ok += cg.valid[v] && (ref[v] > 0.) == (got[v] > 0.) && got[v] != 0.;
       return vs.empty() ? 1. : double(ok) / double(vs.size());
     };
     r.K_agreement = agreement(K_salient_, curv_.K, cg.K);
@@ -338,36 +255,54 @@ public:
   }
 
 private:
-  static double edge_cv(const Flat_mesh& m)
+  void normals(const Mesh& g, Metrics& r) const
+  {
+    double err = 0.;
+    std::size_t counted = 0;
+    for(Face f : faces(g))
+    {
+      const Vector a = face_normal(m_, f), b = face_normal(g, f);
+      if(!(a.squared_length() > 0.) || !(b.squared_length() > 0.)) continue;
+      r.flipped_faces += a * b < 0.;
+      err += angle(a, b);
+      ++counted;
+    }
+    r.normal_error_deg = counted ? err / double(counted) * 180. / CGAL_PI : 0.;
+  }
+
+  static double edge_cv(const Mesh& m)
   {
     double s = 0., s2 = 0.;
-    for(std::size_t e = 0; e < m.edges.size(); ++e) s += m.edge_length(e), s2 += m.edge_length(e) * m.edge_length(e);
-    if(m.edges.empty()) return 0.;
-    const double mean = s / double(m.edges.size()), var = std::max(0., s2 / double(m.edges.size()) - mean * mean);
+    for(auto e : edges(m))
+    {
+      const double l = CGAL::Polygon_mesh_processing::edge_length(halfedge(e, m), m);
+      s += l, s2 += l * l;
+    }
+    if(num_edges(m) == 0) return 0.;
+    const double mean = s / double(num_edges(m)), var = std::max(0., s2 / double(num_edges(m)) - mean * mean);
     return mean > 0. ? std::sqrt(var) / mean : 0.;
   }
 
-  std::vector<std::size_t> salient(const std::vector<double>& value) const
+  std::vector<Vertex> salient(const std::vector<double>& value) const
   {
     std::vector<double> a;
     for(std::size_t v = 0; v < value.size(); ++v)
       if(curv_.valid[v]) a.push_back(std::abs(value[v]));
-    std::vector<std::size_t> out;
+    std::vector<Vertex> out;
     if(a.empty()) return out;
     std::sort(a.begin(), a.end());
     auto quantile = [&](double q) { return a[std::min(a.size() - 1, std::size_t(q * double(a.size())))]; };
     const double threshold = std::max(quantile(1. - 0.2), 0.1 * quantile(0.99));
-    for(std::size_t v = 0; v < value.size(); ++v)
+    for(Vertex v : vertices(m_))
       if(curv_.valid[v] && std::abs(value[v]) >= threshold && value[v] != 0.) out.push_back(v);
     return out;
   }
 
-  Flat_mesh m_;
-  std::vector<Triangle_3> tris_;
+  Mesh m_;
   Tree tree_;
   double E_;
   Curvature_field curv_;
-  std::vector<std::size_t> K_salient_, H_salient_;
+  std::vector<Vertex> K_salient_, H_salient_;
 };
 
 } // namespace smf_bench

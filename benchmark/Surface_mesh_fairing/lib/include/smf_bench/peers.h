@@ -35,7 +35,6 @@ namespace smf_bench {
 /// Laplacian once a call), so each count of a grid is a fresh call on the input.
 struct Peer
 {
-  std::string id;       // short key of the speed benchmark's rows
   std::string name;     // what the tables show
   std::string setting;
   std::function<void(smf_test::Mesh&, unsigned int)> apply;
@@ -45,7 +44,7 @@ struct Peer
 /// Taubin lambda|mu (1995), uniform weights; one iteration = a lambda and a mu step.
 inline Peer taubin_peer(double lambda = 0.5, double mu = -0.53)
 {
-  return {"taubin", "Taubin",
+  return {"Taubin",
           "lambda=" + std::to_string(lambda).substr(0, 4) + " mu=" + std::to_string(mu).substr(0, 5) +
               ", uniform weights",
           [lambda, mu](smf_test::Mesh& m, unsigned int n) { Umbrella_smoother<>(m, true).iterate({lambda, mu}, n); }};
@@ -54,7 +53,7 @@ inline Peer taubin_peer(double lambda = 0.5, double mu = -0.53)
 /// Uniform (umbrella) Laplacian smoothing, x += f (mean - x).
 inline Peer laplacian_peer(double factor = 0.5)
 {
-  return {"laplacian", "Laplacian", "uniform, step " + std::to_string(factor).substr(0, 4),
+  return {"Laplacian", "uniform, step " + std::to_string(factor).substr(0, 4),
           [factor](smf_test::Mesh& m, unsigned int n) { Umbrella_smoother<>(m, true).iterate({factor}, n); }};
 }
 
@@ -64,7 +63,7 @@ inline Peer laplacian_peer(double factor = 0.5)
 /// the result to the input volume.
 inline Peer smooth_shape_peer(double time, const std::string& time_text)
 {
-  Peer p{"smooth_shape", "CGAL smooth_shape", "time=" + time_text + ", border constrained",
+  Peer p{"CGAL smooth_shape", "time=" + time_text + ", border constrained",
          [time](smf_test::Mesh& m, unsigned int n) {
            auto vcm = m.add_property_map<smf_test::Mesh::Vertex_index, bool>("v:smf_constrained", false).first;
            for(auto v : vertices(m)) put(vcm, v, bool(CGAL::is_border(v, m)));
@@ -79,7 +78,7 @@ inline Peer smooth_shape_peer(double time, const std::string& time_text)
 /// CGAL::Polygon_mesh_processing::tangential_relaxation (border vertices fixed, its default).
 inline Peer tangential_relaxation_peer()
 {
-  return {"tangential_relaxation", "CGAL tangential_relaxation", "defaults (border fixed)",
+  return {"CGAL tangential_relaxation", "defaults (border fixed)",
           [](smf_test::Mesh& m, unsigned int n) {
             CGAL::Polygon_mesh_processing::tangential_relaxation(m, CGAL::parameters::number_of_iterations(n));
           }};
@@ -90,7 +89,7 @@ inline Peer tangential_relaxation_peer()
 /// use_safety_constraints = true in the code (the doc says false).
 inline Peer angle_smoothing_peer()
 {
-  return {"angle_smoothing", "CGAL angle_and_area_smoothing, angle only",
+  return {"CGAL angle_and_area_smoothing, angle only",
           "use_area_smoothing(false), other defaults (border fixed)", [](smf_test::Mesh& m, unsigned int n) {
             CGAL::Polygon_mesh_processing::angle_and_area_smoothing(
                 m, CGAL::parameters::number_of_iterations(n).use_area_smoothing(false));
@@ -98,14 +97,13 @@ inline Peer angle_smoothing_peer()
 }
 
 #ifdef SMF_BENCH_WITH_OPENMESH
-/// OpenMesh::Smoother::JacobiLaplaceSmootherT, Tangential_and_Normal, continuity C0 or C1
-/// (C0 with uniform weights is the uniform Laplacian with step 0.5).
-inline Peer openmesh_peer(bool c1)
+/// OpenMesh::Smoother::JacobiLaplaceSmootherT, Tangential_and_Normal, continuity C1
+/// (its C0 with uniform weights is the uniform Laplacian with step 0.5, laplacian_peer()).
+inline Peer openmesh_c1_peer()
 {
   typedef OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble> OM_mesh;
   typedef OpenMesh::Smoother::JacobiLaplaceSmootherT<OM_mesh> Smoother;
-  return {c1 ? "openmesh_c1" : "openmesh_c0", c1 ? "OpenMesh Jacobi C1" : "OpenMesh Jacobi C0",
-          std::string("Tangential_and_Normal, ") + (c1 ? "C1" : "C0"), [c1](smf_test::Mesh& m, unsigned int n) {
+  return {"OpenMesh Jacobi C1", "Tangential_and_Normal, C1", [](smf_test::Mesh& m, unsigned int n) {
             OM_mesh om;
             std::vector<OM_mesh::VertexHandle> vh;
             vh.reserve(num_vertices(m));
@@ -122,7 +120,7 @@ inline Peer openmesh_peer(bool c1)
             }
             {
               Smoother smoother(om);
-              smoother.initialize(Smoother::Tangential_and_Normal, c1 ? Smoother::C1 : Smoother::C0);
+              smoother.initialize(Smoother::Tangential_and_Normal, Smoother::C1);
               smoother.smooth(n);
             }
             for(auto v : vertices(m))
@@ -142,8 +140,7 @@ inline std::vector<Peer> quality_peers(double E)
   std::vector<Peer> p = {taubin_peer(0.5, -0.53), laplacian_peer(0.5), smooth_shape_peer(0.01 * E * E, "0.01 E^2"),
                          tangential_relaxation_peer()};
 #ifdef SMF_BENCH_WITH_OPENMESH
-  p.push_back(openmesh_peer(false));
-  p.push_back(openmesh_peer(true));
+  p.push_back(openmesh_c1_peer());
 #endif
   return p;
 }

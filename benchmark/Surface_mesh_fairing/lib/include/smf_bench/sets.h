@@ -71,22 +71,12 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
     s.title = title, s.note = note, s.sigma = sigma, s.seed = seed, s.counts = std::move(counts);
     s.primary = s.counts.front();
   };
-  // Reads the first of the files {path, label} that is there, the label in place of "{}" in the title.
-  auto read = [&s](const std::vector<std::pair<std::string, std::string> >& files, const std::string& missing) {
-    const std::size_t at = s.title.find("{}");
-    std::string label = "(none found)";
-    for(const auto& f : files)
-      if(!f.first.empty() && read_triangle_mesh(f.first, s.mesh))
-      {
-        label = f.second;
-        break;
-      }
-    if(label == "(none found)") s.missing = missing;
-    if(at != std::string::npos) s.title.replace(at, 2, label);
+  auto read = [&s](const std::string& file, const std::string& missing) {
+    if(file.empty() || !read_triangle_mesh(file, s.mesh)) s.missing = missing;
   };
   auto raw_scan = [&](const std::string& file, const std::string& title) {
     noisy(title, "", 0., 0, {20, 100});
-    read({{data_mesh(dir, file), ""}}, file + " not found in " + dir);
+    read(data_mesh(dir, file), file + " not found in " + dir);
   };
   if(name == "saddle")
   {
@@ -106,22 +96,20 @@ inline Input_set make_set(const std::string& name, const std::string& dir)
   {
     noisy("Bunny (CGAL bunny00), σ = E_avg / 5 (Fig. 7)", "", 0.2, 21, {10, 20, 1000});
     s.primary = 20;
-    read({{cgal_mesh("bunny00.off"), ""}}, "CGAL's bunny00.off not found");
+    read(cgal_mesh("bunny00.off"), "CGAL's bunny00.off not found");
   }
   else if(name == "horse")
   {
     noisy("Horse (Cyberware), σ = E_avg / 4 (Fig. 9)",
           "The paper does not state the horse's iteration count; 20 (the package default) is checked.", 0.25, 31,
           {20, 50});
-    read({{data_mesh(dir, "horse_cyberware.off"), ""}}, "horse_cyberware.off not found in " + dir);
+    read(data_mesh(dir, "horse_cyberware.off"), "horse_cyberware.off not found in " + dir);
   }
   else if(name == "open_scan")
   {
-    noisy("Open scan {}, σ = E_avg / 5, 20 iterations (Fig. 10 setting)", "Scan with one boundary loop.", 0.2, 41, {20});
-    read({{data_mesh(dir, "julius_scan.off"), "julius_scan (open bust)"},
-          {data_mesh(dir, "face_scan_euclid.off"), "face_scan_euclid (open face)"},
-          {cgal_mesh("nefertiti.off"), "CGAL nefertiti (open)"}},
-         "no open scan found");
+    noisy("Open scan julius_scan (open bust), σ = E_avg / 5, 20 iterations (Fig. 10 setting)",
+          "Scan with one boundary loop.", 0.2, 41, {20});
+    read(data_mesh(dir, "julius_scan.off"), "julius_scan.off not found in " + dir);
   }
   else if(name == "face_scan")
     raw_scan("face_scan_euclid.off", "Real open face scan face_scan_euclid, 20 iterations (Fig. 10)");
