@@ -6,10 +6,7 @@
 # features.md. Every input is generated or read; missing meshes are skipped.
 #
 #   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,rangescan,nicolo_scan,dragon50k,loops,features]
-#
-# Environment: BUILD_DIR (default <repo>/build_quality), JOBS (build jobs, default 2),
-# SMF_DATA (default ../shared/data/meshes beside the repository),
-# SMF_BIN_DIR (drivers built already: no configure, no build), SMF_RESULTS (output folder).
+#   (environment: scripts/run_common.sh)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 # shellcheck source=../scripts/run_common.sh

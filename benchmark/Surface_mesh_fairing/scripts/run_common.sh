@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Sourced by the run scripts of the harnesses.
+# Sourced by the run scripts of the harnesses. Their environment:
+#   BUILD_DIR (default <repo>/build_HARNESS), JOBS (build jobs, default 2),
+#   SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped),
+#   SMF_BIN_DIR (drivers built already: no configure, no build), SMF_RESULTS (output folder).
 #   smf_setup HARNESS_DIR      sets root, data, out (made)
 #   smf_build HARNESS TARGET.. configures BUILD_DIR (default
 #                              <repo>/build_HARNESS), builds the targets, sets bin; with

@@ -6,10 +6,7 @@
 #
 #   run_speed_benchmark.sh [--quick] [iteration_cost options, e.g. --reps 3]
 #   --quick: small meshes, 1 repetition (the smoke test of ctest -L benchmark)
-#
-# Environment: BUILD_DIR (default <repo>/build_speed), JOBS (build jobs, default 2),
-# SMF_DATA (default ../shared/data/meshes beside the repository; missing meshes are skipped),
-# SMF_BIN_DIR (driver built already: no configure, no build), SMF_RESULTS (output folder).
+#   (environment: scripts/run_common.sh)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 # shellcheck source=../scripts/run_common.sh

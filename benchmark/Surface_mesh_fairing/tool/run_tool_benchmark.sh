@@ -4,7 +4,7 @@
 # (2,149,490 vertices, binary float PLY, 82 MB) and, with SMF_TOOL_LARGER=1,
 # three times (8.6M vertices): read, measure, fair and write times of 20
 # default iterations on 2 threads, and the peak memory, from the JSON report.
-# Writes results/tool.md. Usage: run_tool_benchmark.sh   (BUILD_DIR, SMF_BIN_DIR as in run_common.sh)
+# Writes results/tool.md. Usage: run_tool_benchmark.sh   (environment: scripts/run_common.sh)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 . "$here/../scripts/run_common.sh"
