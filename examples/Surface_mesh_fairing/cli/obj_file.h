@@ -60,11 +60,7 @@ public:
     std::vector<File_point> points;
     points.reserve(points_.size());
     for(std::size_t l : vertex_lines())
-    {
-      double xyz[3];
-      text_.numbers(text_.lines()[l], after_keyword(text_.lines()[l]), xyz, 3);
-      points.emplace_back(xyz[0], xyz[1], xyz[2]);
-    }
+      point_of(l, points.emplace_back());
     return points;
   }
 
@@ -145,14 +141,22 @@ private:
     return text_.token_end(line, text_.skip_blanks(line, line.begin));
   }
 
-  void parse_vertex(std::size_t l, std::vector<File_point>& points)
+  /// Reads the point of the vertex line `l` into `p`; returns where its
+  /// coordinates end, or npos if they are not three numbers.
+  std::size_t point_of(std::size_t l, File_point& p) const
   {
     const Text_lines::Line& line = text_.lines()[l];
-    double xyz[3];
+    double xyz[3] = {0., 0., 0.};
     const std::size_t rest = text_.numbers(line, after_keyword(line), xyz, 3);
+    p = File_point(xyz[0], xyz[1], xyz[2]);
+    return rest;
+  }
+
+  void parse_vertex(std::size_t l, std::vector<File_point>& points)
+  {
+    const std::size_t rest = point_of(l, points.emplace_back());
     if(rest == std::string::npos)
       throw bad("it is not a valid .obj file");
-    points.emplace_back(xyz[0], xyz[1], xyz[2]);
     points_.push_back(rest);
   }
 

@@ -40,11 +40,7 @@ public:
     std::vector<File_point> points;
     points.reserve(vertices_);
     for(std::size_t v = 0; v < vertices_; ++v)
-    {
-      double xyz[3];
-      text_.numbers(text_.lines()[vertex_lines_[v]], text_.lines()[vertex_lines_[v]].begin, xyz, 3);
-      points.emplace_back(xyz[0], xyz[1], xyz[2]);
-    }
+      point_of(text_.lines()[vertex_lines_[v]], points.emplace_back());
     return points;
   }
 
@@ -152,11 +148,9 @@ private:
     {
       const Text_lines::Line& line = text_.lines()[l = next_line(l + 1)];
       vertex_lines_.push_back(l);
-      double xyz[3];
-      std::size_t end = text_.numbers(line, line.begin, xyz, 3);
+      std::size_t end = point_of(line, points.emplace_back());
       if(end == std::string::npos)
         throw bad("it is not a valid .off file");
-      points.emplace_back(xyz[0], xyz[1], xyz[2]);
       double n[3];
       if(normals_ && (end = text_.numbers(line, end, n, 3)) == std::string::npos)
         throw bad("it is not a valid .off file");
@@ -174,6 +168,16 @@ private:
       face_lines_.push_back(text_.lines().size());
     end_ = l + 1;
     return true;
+  }
+
+  /// Reads the point that starts the vertex line `line` into `p`; returns
+  /// where its coordinates end, or npos if they are not three numbers.
+  std::size_t point_of(const Text_lines::Line& line, File_point& p) const
+  {
+    double xyz[3] = {0., 0., 0.};
+    const std::size_t end = text_.numbers(line, line.begin, xyz, 3);
+    p = File_point(xyz[0], xyz[1], xyz[2]);
+    return end;
   }
 
   void parse_face(std::size_t l, std::size_t nv, std::vector<std::size_t>& polygon)
