@@ -119,13 +119,13 @@ inline double total_angle_defect(const Mesh& m, const std::vector<Vertex>& vs)
   return s;
 }
 
-/// The sharp edges of `clean` at `angle` degrees (PMP::detect_sharp_edges) as
+/// The sharp edges of `clean` at `degrees` (PMP::detect_sharp_edges) as
 /// the property `name` of `m`, a copy of it; their number.
-inline std::size_t mark_sharp_edges(const Mesh& clean, Mesh& m, double angle, const std::string& name)
+inline std::size_t mark_sharp_edges(const Mesh& clean, Mesh& m, double degrees, const std::string& name)
 {
   Mesh copy = clean;
   auto found = copy.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
-  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, angle, found);
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, degrees, found);
   auto flags = m.add_property_map<Mesh::Edge_index, bool>(name, false).first;
   std::size_t n = 0;
   for(Mesh::Edge_index e : edges(m)) n += flags[e] = found[e];
