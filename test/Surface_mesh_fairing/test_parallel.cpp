@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The parallel sweeps give bit-identical results to the sequential path, for
-// any number of threads.
+// any number of threads, and so does estimating the curvature again in step 4
+// (store_curvature_estimates(false)) in either path.
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
@@ -14,7 +15,7 @@ namespace SMF = CGAL::Surface_mesh_fairing;
 namespace P = SMF::parameters;
 
 template <typename Tag>
-std::pair<std::vector<Point>, SMF::Fairing_statistics> fair(Mesh m, int threads)
+std::pair<std::vector<Point>, SMF::Fairing_statistics> fair(Mesh m, int threads, bool store = true)
 {
   struct Record : SMF::Fairing_visitor_base
   {
@@ -26,7 +27,8 @@ std::pair<std::vector<Point>, SMF::Fairing_statistics> fair(Mesh m, int threads)
   } record;
   SMF::Fairing_statistics s;
   tbb::task_arena arena(threads);
-  arena.execute([&] { s = SMF::fair_mesh<Tag>(m, P::number_of_iterations(12).visitor(std::ref(record))); });
+  arena.execute([&] { s = SMF::fair_mesh<Tag>(
+        m, P::number_of_iterations(12).visitor(std::ref(record)).store_curvature_estimates(store)); });
   std::vector<Point> p = positions(m);
   for(double v : record.values)
     p.push_back(Point(v, 0., 0.));  // the reports must agree too
@@ -36,14 +38,18 @@ std::pair<std::vector<Point>, SMF::Fairing_statistics> fair(Mesh m, int threads)
 void check_identical(const Mesh& m)
 {
   const auto sequential = fair<CGAL::Sequential_tag>(m, 1);
+  auto check = [&](const std::pair<std::vector<Point>, SMF::Fairing_statistics>& other) {
+    SMF_CHECK(other.first == sequential.first);  // exact equality of every coordinate
+    SMF_CHECK(other.second.number_of_degenerate_moves == sequential.second.number_of_degenerate_moves);
+    SMF_CHECK(other.second.number_of_no_admissible_root_moves ==
+              sequential.second.number_of_no_admissible_root_moves);
+  };
   for(int threads : {1, 2, 3, 8})
   {
-    const auto parallel = fair<CGAL::Parallel_tag>(m, threads);
-    SMF_CHECK(parallel.first == sequential.first);  // exact equality of every coordinate
-    SMF_CHECK(parallel.second.number_of_degenerate_moves == sequential.second.number_of_degenerate_moves);
-    SMF_CHECK(parallel.second.number_of_no_admissible_root_moves ==
-              sequential.second.number_of_no_admissible_root_moves);
+    check(fair<CGAL::Parallel_tag>(m, threads));
+    check(fair<CGAL::Parallel_tag>(m, threads, false));
   }
+  check(fair<CGAL::Sequential_tag>(m, 1, false));
   SMF_CHECK(sequential.first.size() > num_vertices(m));
 }
 
@@ -63,6 +69,6 @@ void open_mesh()
 
 int main()
 {
-  return run_tests({{"closed mesh: 1, 2, 3, 8 threads = sequential", closed_mesh},
-                    {"open mesh: 1, 2, 3, 8 threads = sequential", open_mesh}});
+  return run_tests({{"closed mesh: 1, 2, 3, 8 threads, estimates stored or not = sequential", closed_mesh},
+                    {"open mesh: 1, 2, 3, 8 threads, estimates stored or not = sequential", open_mesh}});
 }

@@ -241,6 +241,9 @@ void batched_estimates_equal_one_by_one()
     return all;
   };
   SMF_CHECK(batched.size() % 4 != 0 && same(batched, one_by_one));
+  const auto again = P::fairing_schedule(SMF::Fairing_schedule{1, 0}).store_curvature_estimates(false);
+  SMF_CHECK(same(run(again), batched));  // step 4 estimates again, in lanes
+  SMF_CHECK(same(run(again.curvature_traits(One_by_one_curvature_traits())), batched));  // one at a time
   std::size_t moved = 0;
   for(std::size_t i = 0; i < batched.size(); ++i)
     moved += batched[i] != m.point(Mesh::Vertex_index(std::uint32_t(i)));
@@ -259,7 +262,11 @@ void batched_estimates_equal_one_by_one()
   };
   const Counting counting;
   SMF_CHECK(same(run(P::fairing_schedule(SMF::Fairing_schedule{1, 0}).curvature_traits(counting)), batched));
-  SMF_CHECK(*counting.calls >= 6 * (batched.size() - batched.size() / 7));  // every moving vertex, 6 iterations
+  const std::size_t moving = batched.size() - (batched.size() + 3) / 7;  // every 7th from index 3 is constrained
+  SMF_CHECK(*counting.calls >= 6 * moving);  // every moving vertex, 6 iterations
+  const std::size_t stored = *counting.calls;
+  SMF_CHECK(same(run(again.curvature_traits(counting)), batched));
+  SMF_CHECK(*counting.calls - stored == stored + 6 * moving);  // and once more in each step 4
 }
 
 int main()

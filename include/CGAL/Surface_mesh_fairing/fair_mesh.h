@@ -223,6 +223,16 @@ mesh only to rounding (the order in which sums over a ring add up).
     \cgalParamType{Boolean}
     \cgalParamDefault{`false`}
   \cgalParamNEnd
+  \cgalParamNBegin{store_curvature_estimates}
+    \cgalParamDescription{if `true`, step 4 of a curvature iteration reads the estimates step 2 made of the
+      moving inner vertices, kept in an array of one `FairingCurvatureTraits::Curvature` per vertex (72 bytes
+      with `Kostliva_curvature_traits`); if `false`, step 4 computes them again from the same positions, a
+      batch of the traits' lanes at a time, and the array is not allocated. The result is the same bit for
+      bit. On a `Surface_mesh` of 2.1M vertices, `false` takes the peak memory of `fair-mesh` from 365 to
+      293 bytes per vertex and a curvature iteration about 25 % longer (see \ref SMF_tool_large)}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \returns the statistics of the call

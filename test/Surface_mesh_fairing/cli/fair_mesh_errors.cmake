@@ -35,6 +35,7 @@ usage("--min-decrease must lie in \\[0, 1\\), not '1'" good.off out.off --min-de
 usage("--min-decrease must lie in \\[0, 1\\), not '-0.1'" good.off out.off --min-decrease -0.1)
 usage("--threads must be a whole number from 1 to" good.off out.off --threads 0)
 usage("--threads must be a whole number from 1 to" good.off out.off --threads two)
+usage("--memory takes low or fast, not 'high'" good.off out.off --memory high)
 foreach(bad 0 180 -3 abc)
   usage("--features must (lie strictly between 0 and 180 degrees|be a number), not '${bad}'" good.off out.off --features ${bad})
   usage("--sharp-angle must (lie strictly between 0 and 180 degrees|be a number), not '${bad}'" good.off out.off --sharp-angle ${bad})

@@ -14,7 +14,7 @@ endforeach()
 
 # Each option that takes a value, and each behaviour switch, states its default.
 foreach(option "--iterations N" "--curvature-rate L" "--irregularity-rate LU" "--schedule C:I" "--min-move X"
-               "--min-decrease R" "--features auto\\|DEG"
+               "--min-decrease R" "--features auto\\|DEG" "--memory low\\|fast"
                "--preset NAME" "--threads N" "--report FILE.json" "--no-safety" "--constrain-boundary")
   smf_expect_match("--help: ${option} and its default" "${help_out}" "\n  ${option} [^-]*default")
 endforeach()

@@ -176,6 +176,17 @@ if(version_out MATCHES "TBB")
   smf_expect_equal("report: default preset" "${preset}" paper)
 endif()
 
+# --- --memory: the estimates stored (fast) or computed again (low) give the same mesh
+fair(fast fast.json --memory fast --iterations 6 patch.off fast.off)
+fair(low low.json --iterations 6 patch.off low.off)
+file(SHA1 ${WORK_DIR}/fast.off fast_hash)
+file(SHA1 ${WORK_DIR}/low.off low_hash)
+smf_expect_equal("--memory fast and low: the same mesh" "${fast_hash}" "${low_hash}")
+json_get(fast_memory "${fast_json}" parameters memory)
+json_get(low_memory "${low_json}" parameters memory)
+smf_expect_equal("report: --memory fast" "${fast_memory}" fast)
+smf_expect_equal("report: memory low by default" "${low_memory}" low)
+
 # --- A preset, and options that override it ------------------------------------
 smf_run(help ${FAIR_MESH} --help)
 summary_number(noise_rate "${help_out}" "noise +lambda [^,]+, lambda_u ([^,]+),")

@@ -46,6 +46,7 @@ struct Engine_settings
   bool preserve_curve_area = true;
   double maximum_running_time = std::numeric_limits<double>::infinity();  // seconds, of the iterations
   bool measure_criteria = false;  // fill criteria_before and criteria_after
+  bool store_estimates = true;  // keep step 2's estimates for step 4, or estimate again there
 };
 
 /// Whether `Visitor` reads nothing the engine computes for the report only:
@@ -109,7 +110,8 @@ public:
   Fairing_engine(Ring_complex& rc, const CurvatureTraits& ct, const IrregularityTraits& it,
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
-      S_(rc.surface_moving.size()), flow_(rc.number_of_vertices()),
+      S_(settings.store_estimates ? rc.surface_moving.size() : 0),
+      S_block_(settings.store_estimates ? 0 : blocks(rc.surface_moving.size())), flow_(rc.number_of_vertices()),
       C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), x_next_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
@@ -259,11 +261,15 @@ private:
   }
 
   static std::size_t batches(std::size_t n) { return (n + lanes - 1) / lanes; }
+  static std::size_t blocks(std::size_t n)  // of the sweeps over n indices
+  {
+    return (n + Sweep_executor<ConcurrencyTag>::block_size - 1) / Sweep_executor<ConcurrencyTag>::block_size;
+  }
 
   // Step 2 at the b-th batch of `vertices`, and the flows step 3 reads of
   // them. One gather of each ring serves the estimate and, for moving
   // vertices, all that step 3 reads of them besides their neighbours' flows
-  // (the estimate, kept for step 4, and the ring normal, which waits in
+  // (the estimate, kept for step 4 if stored, and the ring normal, which waits in
   // x_next_[v] until step 4 overwrites it with x^{k+1}_v).
   template <bool moving>
   void estimate_surface_batch(const std::vector<Index>& vertices, std::size_t b)
@@ -271,11 +277,7 @@ private:
     const std::size_t first = b * lanes, n = std::min(lanes, vertices.size() - first);
     Ring_batch<lanes> batch;
     if(lanes > 1 || moving)  // else only the traits' scalar estimate reads the ring
-    {
-      for(std::size_t l = 0; l < n; ++l)
-        batch.add(rc_.x[vertices[first + l]], rc_.ring_of(vertices[first + l], rc_.x));
-      batch.close();
-    }
+      gather(vertices, first, n, batch);
     Curvature S[lanes];
     surface_curvatures(batch, vertices[first], S);
     Vector_3d normal[lanes];
@@ -287,10 +289,39 @@ private:
       flow_[v] = Flow(S[l].flow(), S[l].flow().norm(), rc_.on_surface[v] && !S[l].is_degenerate());
       if(moving)
       {
-        S_[first + l] = S[l];
+        if(settings_.store_estimates)
+          S_[first + l] = S[l];
         stored_ring_normal(v) = normal[l];
       }
     }
+  }
+
+  // The rings of vertices[first, first + n), n <= lanes, into `batch`.
+  void gather(const std::vector<Index>& vertices, std::size_t first, std::size_t n, Ring_batch<lanes>& batch) const
+  {
+    for(std::size_t l = 0; l < n; ++l)
+      batch.add(rc_.x[vertices[first + l]], rc_.ring_of(vertices[first + l], rc_.x));
+    batch.close();
+  }
+
+  // Step 2 at the i-th moving surface vertex for step 4: the stored estimate,
+  // or without `store_estimates` the same one computed again from x^k, a
+  // batch of lanes at a time. Each batch is computed at its first vertex and
+  // kept in its sweep block's slot, since a block visits its vertices in order.
+  const Curvature& surface_estimate(std::size_t i)
+  {
+    if(settings_.store_estimates)
+      return S_[i];
+    std::array<Curvature, lanes>& S = S_block_[i / Sweep_executor<ConcurrencyTag>::block_size];
+    static_assert(Sweep_executor<ConcurrencyTag>::block_size % lanes == 0, "a batch lies in one block");
+    if(i % lanes == 0)
+    {
+      Ring_batch<lanes> batch;
+      if constexpr(lanes > 1)
+        gather(rc_.surface_moving, i, std::min(lanes, rc_.surface_moving.size() - i), batch);
+      surface_curvatures(batch, rc_.surface_moving[i], S.data());
+    }
+    return S[i % lanes];
   }
 
   // The traits' batched estimate, or its estimate of the one vertex v.
@@ -445,7 +476,7 @@ private:
     const Sweep_tally t = sweep_moving(
         [&](Index v, std::size_t i, Sweep_tally& s) {
           s.H += flow_[v].H();
-          record(v, move(ct_, rc_.x[v], S_[i], surface_target(v)), s);  // step 4
+          record(v, move(ct_, rc_.x[v], surface_estimate(i), surface_target(v)), s);  // step 4
         },
         [&](Index j, Sweep_tally& s) {
           s.H += C_[j].flow().norm();
@@ -713,7 +744,8 @@ private:
   const MoveFilter& filter_;
   Visitor& visitor_;
   Engine_settings settings_;
-  std::vector<Curvature> S_;  // step 2 at the moving surface vertices, in their order
+  std::vector<Curvature> S_;  // step 2 at the moving surface vertices, in their order, if stored
+  std::vector<std::array<Curvature, lanes> > S_block_;  // else the batch step 4 is at, by sweep block
   // What H_bar reads of a neighbour's estimate, packed in 32 bytes: the
   // flow, its magnitude computed once, and in the magnitude's sign bit
   // whether it counts (a surface, not curve, vertex, not degenerate), so

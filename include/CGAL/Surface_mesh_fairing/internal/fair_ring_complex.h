@@ -72,6 +72,7 @@ Engine_settings read_settings(const NamedParameters& np, double mean_edge_length
   s.maximum_running_time =
       choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), s.maximum_running_time);
   s.measure_criteria = choose_parameter(get_parameter(np, fairing_np::measure_fairing_criteria), s.measure_criteria);
+  s.store_estimates = choose_parameter(get_parameter(np, fairing_np::store_curvature_estimates), s.store_estimates);
   check_settings(s);
   return s;
 }
