@@ -86,6 +86,7 @@ inline nlohmann::ordered_json parameters_json(const Run_result& r)
       {"min_decrease", s.min_decrease},
       {"safety", s.safety},
       {"constrain_boundary", s.constrain_boundary},
+      {"memory", s.store_estimates ? "fast" : "low"},
       {"feature_angle", s.feature_angle},
       {"threads", s.threads}};
   const Rigidity_source& g = r.rigidity;

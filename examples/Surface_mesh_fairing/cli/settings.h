@@ -32,6 +32,7 @@ struct Requested_settings
   bool no_safety = false;
   bool constrain_boundary = false;
   std::optional<double> feature_angle;
+  bool store_estimates = false;  // --memory fast
 };
 
 /// The parameters of a run, every one with its value.
@@ -50,6 +51,8 @@ struct Fairing_settings
   bool constrain_boundary = false;
   /// The feature_angle of detect_feature_curves(), in degrees; 0 for no features.
   double feature_angle = 0.;
+  /// store_curvature_estimates: true with --memory fast.
+  bool store_estimates = false;
   std::size_t threads = 1;
 };
 
@@ -85,6 +88,7 @@ Fairing_settings settings_of(const Preset& preset, const Requested_settings& r, 
   s.constrain_boundary = r.constrain_boundary;
   // The cad preset is made for feature curves: it detects them unless told.
   s.feature_angle = r.feature_angle.value_or(r.preset == "cad" ? SMF::default_feature_angle : 0.);
+  s.store_estimates = r.store_estimates;
   s.threads = threads;
   return s;
 }
@@ -99,7 +103,8 @@ auto parameters_of(const Preset& preset, const Fairing_settings& s)
       .relative_minimal_average_move(s.relative_min_move)
       .minimal_move_decrease(s.min_decrease)
       .fairing_schedule(s.schedule)
-      .use_safety_constraints(s.safety);
+      .use_safety_constraints(s.safety)
+      .store_curvature_estimates(s.store_estimates);
 }
 
 } // namespace smf_cli

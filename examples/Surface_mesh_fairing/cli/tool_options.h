@@ -246,6 +246,14 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
             throw Usage_error("--threads must be 1: this fair-mesh was built without TBB");
 #endif
         });
+  value("--memory", "low|fast", "low estimates the curvature again in step 4 instead of storing it; fast "
+                                "stores it: the same result with about 70 bytes more per vertex, curvature "
+                                "iterations about a fifth faster (default: low)",
+        [&](const std::string& v) {
+          if(v != "low" && v != "fast")
+            throw Usage_error("--memory takes low or fast, not '" + v + "'");
+          r.store_estimates = v == "fast";
+        });
   flag("--no-repair", "refuse an input that is not a triangle mesh (default: triangulate its polygons and "
                       "repair it with CGAL's soup repair, and say so)", o.no_repair);
   value("--rigidity", "PROPERTY[:invert]", "how rigid each vertex is, from a vertex property of a PLY input "
