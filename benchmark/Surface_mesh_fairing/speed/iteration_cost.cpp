@@ -154,14 +154,16 @@ Row time_taubin(const Mesh& original, unsigned reps, unsigned threads)
 /// (T(1 + K iterations) - T(1 iteration)) / K of whole calls on fresh copies
 /// of the mesh, so that the one-time extraction and write-back cancel.
 template <typename ConcurrencyTag>
-Row time_fair(const Mesh& original, const SMF::Fairing_schedule& schedule, unsigned reps, unsigned threads)
+Row time_fair(const Mesh& original, const SMF::Fairing_schedule& schedule, unsigned reps, unsigned threads,
+              bool store = true)
 {
   const unsigned K = 2 * std::max(reps, 2u);  // enough iterations to stand out of the extraction's noise
   auto run = [&](unsigned k) {
     Mesh m = original;
     const Stamp t0 = Stamp::now();
     const SMF::Fairing_statistics stats = SMF::fair_mesh<ConcurrencyTag>(
-        m, SMF::parameters::number_of_iterations(k).fairing_schedule(schedule).minimal_average_move(0.));
+        m, SMF::parameters::number_of_iterations(k).fairing_schedule(schedule).minimal_average_move(0.)
+               .store_curvature_estimates(store));
     const Stamp t1 = Stamp::now();
     check(stats.number_of_iterations == k, "fair_mesh ran every iteration");
     check_finite(m, "fair_mesh");
@@ -169,7 +171,7 @@ Row time_fair(const Mesh& original, const SMF::Fairing_schedule& schedule, unsig
   };
   run(1 + K);  // warm-up: the first call pays the first touch of fresh pages
   Row row{std::string("fair_mesh, ") + (schedule.curvature_iterations > 0 ? "curvature" : "irregularity") +
-              " iteration",
+              " iteration" + (store ? "" : ", estimates not stored"),
           threads};
   for(unsigned i = 0; i < reps; ++i)
   {
@@ -204,6 +206,7 @@ void concurrent_rows(const Mesh& mesh, unsigned reps, unsigned threads, std::vec
 {
   rows.push_back(time_floor<Tag>(mesh, reps, threads));
   rows.push_back(time_fair<Tag>(mesh, {1, 0}, reps, threads));
+  rows.push_back(time_fair<Tag>(mesh, {1, 0}, reps, threads, false));
   rows.push_back(time_fair<Tag>(mesh, {0, 1}, reps, threads));
   rows.push_back(time_taubin<Tag>(mesh, reps, threads));
 }

@@ -247,8 +247,8 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
 #endif
         });
   value("--memory", "low|fast", "low estimates the curvature again in step 4 instead of storing it; fast "
-                                "stores it: the same result with about 70 bytes more per vertex, curvature "
-                                "iterations about a fifth faster (default: low)",
+                                "stores it: the same result with about 70 bytes more per vertex, fairing up "
+                                "to a tenth faster (default: low)",
         [&](const std::string& v) {
           if(v != "low" && v != "fast")
             throw Usage_error("--memory takes low or fast, not '" + v + "'");

@@ -229,7 +229,7 @@ mesh only to rounding (the order in which sums over a ring add up).
       with `Kostliva_curvature_traits`); if `false`, step 4 computes them again from the same positions, a
       batch of the traits' lanes at a time, and the array is not allocated. The result is the same bit for
       bit. On a `Surface_mesh` of 2.1M vertices, `false` takes the peak memory of `fair-mesh` from 365 to
-      293 bytes per vertex and a curvature iteration about 25 % longer (see \ref SMF_tool_large)}
+      293 bytes per vertex, and a curvature iteration takes 1.3 to 1.4 times as long (see \ref SMF_tool_large)}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
