@@ -111,7 +111,8 @@ public:
                  const MoveFilter& filter, Visitor& visitor, const Engine_settings& settings)
     : rc_(rc), ct_(ct), it_(it), filter_(filter), visitor_(visitor), settings_(settings),
       S_(settings.store_estimates ? rc.surface_moving.size() : 0),
-      S_block_(settings.store_estimates ? 0 : blocks(rc.surface_moving.size())), flow_(rc.number_of_vertices()),
+      S_block_(settings.store_estimates ? 0 : Sweep_executor<ConcurrencyTag>::blocks(rc.surface_moving.size())),
+      flow_(rc.number_of_vertices()),
       C_(rc.slot_vertex.size()),
       binormal_(rc.slot_vertex.size()), x_next_(rc.x),
       marked_(settings.prevent_flips ? rc.number_of_vertices() : 0),
@@ -261,10 +262,6 @@ private:
   }
 
   static std::size_t batches(std::size_t n) { return (n + lanes - 1) / lanes; }
-  static std::size_t blocks(std::size_t n)  // of the sweeps over n indices
-  {
-    return (n + Sweep_executor<ConcurrencyTag>::block_size - 1) / Sweep_executor<ConcurrencyTag>::block_size;
-  }
 
   // Step 2 at the b-th batch of `vertices`, and the flows step 3 reads of
   // them. One gather of each ring serves the estimate and, for moving

@@ -62,15 +62,18 @@ class Sweep_executor
 public:
   static constexpr std::size_t block_size = 1024;
 
+  /// The number of blocks of `block` indices in a range of `n`.
+  static std::size_t blocks(std::size_t n, std::size_t block = block_size) { return (n + block - 1) / block; }
+
   /// Room for the block sums of ranges of up to `n` indices, allocated once.
-  explicit Sweep_executor(std::size_t n) : partial_((n + block_size - 1) / block_size) {}
+  explicit Sweep_executor(std::size_t n) : partial_(blocks(n)) {}
 
   /// Calls `f(i)` for every `i < n`, in any order, in blocks of `block`
   /// indices (fewer when an index stands for several vertices).
   template <typename F>
   void for_each(std::size_t n, const F& f, std::size_t block = block_size) const
   {
-    for_blocks((n + block - 1) / block, [&](std::size_t b) {
+    for_blocks(blocks(n, block), [&](std::size_t b) {
       for(std::size_t i = b * block, e = end_of(b, block, n); i < e; ++i)
         f(i);
     });
@@ -81,15 +84,15 @@ public:
   template <typename F>
   Sweep_tally sum(std::size_t n, const F& f)
   {
-    const std::size_t blocks = (n + block_size - 1) / block_size;
-    for_blocks(blocks, [&](std::size_t b) {
+    const std::size_t nb = blocks(n);
+    for_blocks(nb, [&](std::size_t b) {
       Sweep_tally t;
       for(std::size_t i = b * block_size, e = end_of(b, block_size, n); i < e; ++i)
         f(i, t);
       partial_[b] = t;
     });
     Sweep_tally total;
-    for(std::size_t b = 0; b < blocks; ++b)
+    for(std::size_t b = 0; b < nb; ++b)
       total += partial_[b];
     return total;
   }
@@ -102,19 +105,19 @@ private:
   }
 
   template <typename F>
-  static void for_blocks(std::size_t blocks, const F& f)
+  static void for_blocks(std::size_t count, const F& f)
   {
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel)
     {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const tbb::blocked_range<std::size_t>& r) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& r) {
         for(std::size_t b = r.begin(); b != r.end(); ++b)
           f(b);
       });
       return;
     }
 #endif
-    for(std::size_t b = 0; b < blocks; ++b)
+    for(std::size_t b = 0; b < count; ++b)
       f(b);
   }
 
