@@ -3,14 +3,16 @@
 //
 // detect_feature_curves() at its defaults: on a noisy cube, a noisy cylinder
 // and a noisy block with a curved top, the edges found are the clean model's
-// sharp edges (precision and recall >= 0.9); a noisy sphere has no feature
-// curve; bad input and bad parameters throw before the map is written.
+// sharp edges (precision and recall >= 0.9); a noisy sphere and a noisy
+// cube with fillets have no feature curve; bad input and bad parameters throw
+// before the map is written.
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -75,6 +77,22 @@ Mesh make_block_with_curved_top(std::size_t n)
   return m;
 }
 
+// The cube [-1, 1]^3 with its edges and corners rounded at radius r: fillets
+// about two rows wide, 20 to 30 degrees per edge, and no sharp edge.
+Mesh make_rounded_cube(std::size_t n, double r)
+{
+  Mesh m = make_cube(n);
+  const double a = 1. - r;
+  for(auto v : vertices(m))
+  {
+    const Point p = m.point(v);
+    const Point q(std::max(-a, std::min(a, p.x())), std::max(-a, std::min(a, p.y())), std::max(-a, std::min(a, p.z())));
+    const auto d = p - q;
+    m.point(v) = q + d * (r / std::sqrt(d.squared_length()));
+  }
+  return m;
+}
+
 void cube() { check_recovered(make_cube(12)); }
 void cylinder() { check_recovered(make_cylinder(48, 12, 6)); }
 void curved_top_block() { check_recovered(make_block_with_curved_top(14)); }
@@ -93,6 +111,21 @@ void sphere_has_no_curve()
   const SMF::Feature_curves_report r = SMF::detect_feature_curves(m, found);
   std::cout << "  " << r.feature_edges << " edges found on the sphere" << std::endl;
   SMF_CHECK(r.feature_edges == 0 && !r.has_reference && r.precision() == 1.);
+}
+
+// Filtered normals turn across a fillet as fast as across a crease: the
+// hysteresis marks most fillets, and only step 6 (the fit of the noisy
+// points) drops them.
+void fillets_are_not_features()
+{
+  Mesh m = make_rounded_cube(16, 0.2);
+  add_noise(m, noise * mean_edge_length(m), 7u);
+  Edge_flags found = m.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  const std::size_t unchecked = SMF::detect_feature_curves(m, found, P::minimal_residual_decrease(0)).feature_edges;
+  const std::size_t checked = SMF::detect_feature_curves(m, found).feature_edges;
+  std::cout << "  " << unchecked << " fillet edges marked without the fit, " << checked << " with" << std::endl;
+  SMF_CHECK(unchecked > 100);  // of the 192 along the fillets
+  SMF_CHECK(checked * 10 < unchecked);
 }
 
 // `detect` throws CGAL::Precondition_exception and leaves every flag true.
@@ -120,13 +153,16 @@ void bad_parameters()
   Mesh m = make_cube(4);
   {  // integers are accepted for every parameter
     Edge_flags f = m.add_property_map<Mesh::Edge_index, bool>("e:ints", false).first;
-    SMF::detect_feature_curves(m, f, P::feature_angle(60).minimal_chain_length(5).normal_filter_passes(10));
+    SMF::detect_feature_curves(
+        m, f, P::feature_angle(60).minimal_chain_length(5).normal_filter_passes(10).minimal_residual_decrease(0));
     m.remove_property_map(f);
   }
   for(double a : {0., -10., 180., 200., std::numeric_limits<double>::quiet_NaN()})
     check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::feature_angle(a)); });
   for(double s : {0., -1., std::numeric_limits<double>::infinity()})
     check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::normal_filter_sigma(s)); });
+  for(double d : {-0.1, 1., 2., std::numeric_limits<double>::quiet_NaN()})
+    check_throws(m, [&](Edge_flags f) { SMF::detect_feature_curves(m, f, P::minimal_residual_decrease(d)); });
 }
 
 void bad_meshes()
@@ -148,6 +184,7 @@ int main()
                     {"noisy cylinder: its two rims", cylinder},
                     {"noisy block with a curved top: its edges", curved_top_block},
                     {"noisy sphere: no feature curve", sphere_has_no_curve},
-                    {"angle or sigma out of range: an error", bad_parameters},
+                    {"noisy cube with fillets: the fillets dropped", fillets_are_not_features},
+                    {"angle, sigma or residual decrease out of range: an error", bad_parameters},
                     {"quad or non-finite mesh: an error", bad_meshes}});
 }

@@ -33,6 +33,9 @@ constexpr unsigned int default_normal_filter_passes = 10;
 /// \ingroup PkgSurfaceMeshFairingRef
 /// The default `normal_filter_sigma` of `detect_feature_curves()`.
 constexpr double default_normal_filter_sigma = 0.35;
+/// \ingroup PkgSurfaceMeshFairingRef
+/// The default `minimal_residual_decrease` of `detect_feature_curves()`.
+constexpr double default_minimal_residual_decrease = 0.1;
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// What `detect_feature_curves()` found, and how it compares with a reference.
@@ -67,11 +70,15 @@ Feature_settings read_feature_settings(const NamedParameters& np)
       double(choose_parameter(get_parameter(np, fairing_np::feature_angle), default_feature_angle)),
       std::size_t(choose_parameter(get_parameter(np, fairing_np::minimal_chain_length), default_minimal_chain_length)),
       unsigned(choose_parameter(get_parameter(np, fairing_np::normal_filter_passes), default_normal_filter_passes)),
-      double(choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma), default_normal_filter_sigma))};
+      double(choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma), default_normal_filter_sigma)),
+      double(choose_parameter(get_parameter(np, fairing_np::minimal_residual_decrease),
+                              default_minimal_residual_decrease))};
   if(!(s.angle > 0. && s.angle < 180.))
     throw_precondition("0 < feature_angle < 180", "the feature angle must be in (0, 180) degrees");
   if(!(s.filter_sigma > 0. && std::isfinite(s.filter_sigma)))
     throw_precondition("normal_filter_sigma > 0", "the normal filter's sigma must be positive and finite");
+  if(!(s.minimal_residual_decrease >= 0. && s.minimal_residual_decrease < 1.))
+    throw_precondition("0 <= minimal_residual_decrease < 1", "the minimal residual decrease must be in [0, 1)");
   return s;
 }
 
@@ -129,7 +136,17 @@ first, then the curves are cleaned up:
 4. small gaps (up to three edges) from a free end to another curve are closed
    along the sharpest edges;
 5. spurs (a chain from a junction to a free end) and isolated chains of fewer
-   than `minimal_chain_length` edges are dropped.
+   than `minimal_chain_length` edges are dropped;
+6. a chain is kept only if the noisy points support it: two copies of the
+   mesh are faired with `presets::noise()`, 20 iterations without features
+   and 50 with the chains as feature curves, and near the chain (its vertices
+   and their neighbours) the sum of the squared distances of the input points
+   to the second copy, along the normals of the first, must be smaller by at
+   least `minimal_residual_decrease` of the same sum to the first. A fairing
+   without features rounds a true crease, away from the points, while a
+   fillet or the row beside a crease, on which the filtered normals turn as
+   fast, is fitted as well without. The short chains this leaves are dropped
+   as in step 5.
 Corners are the vertices where three or more marked edges meet.
 
 Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
@@ -168,6 +185,13 @@ Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
     \cgalParamType{double}
     \cgalParamDefault{`default_normal_filter_sigma` (0.35)}
   \cgalParamNEnd
+  \cgalParamNBegin{minimal_residual_decrease}
+    \cgalParamDescription{the least relative decrease, in [0, 1), of the squared residual of the points near a
+      chain that fairing with the chain must bring over fairing without (step 6); 0 keeps every chain and
+      skips the two fairings}
+    \cgalParamType{double}
+    \cgalParamDefault{`default_minimal_residual_decrease` (0.1)}
+  \cgalParamNEnd
   \cgalParamNBegin{vertex_is_corner_map}
     \cgalParamDescription{receives `true` for the corners, `false` for the other vertices}
     \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
@@ -197,7 +221,8 @@ Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
 
 \throws CGAL::Precondition_exception if the halfedge structure of `tm` is inconsistent, if `tm` is not a
   triangle mesh or has a non-finite coordinate, or if `feature_angle` is not in (0, 180) or
-  `normal_filter_sigma` is not positive; `edge_is_feature_map` is not written then.
+  `normal_filter_sigma` is not positive, or `minimal_residual_decrease` is not in [0, 1);
+  `edge_is_feature_map` is not written then.
 */
 template <typename TriangleMesh, typename EdgeIsFeatureMap,
           typename NamedParameters = parameters::Default_named_parameters>

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The steps of detect_feature_curves() on the indexed mesh: robust normals,
-// dihedral angles with hysteresis, thinning, gap closing, short chains dropped.
+// dihedral angles with hysteresis, thinning, gap closing, short chains
+// dropped, chains the noisy points do not support dropped.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FIND_FEATURE_EDGES_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FIND_FEATURE_EDGES_H
@@ -11,7 +12,8 @@
 #include <CGAL/Surface_mesh_fairing/internal/bilateral_normal_filter.h>
 #include <CGAL/Surface_mesh_fairing/internal/feature_chains.h>
 #include <CGAL/Surface_mesh_fairing/internal/feature_edge_selection.h>
-#include <CGAL/Surface_mesh_fairing/internal/prefaired_points.h>
+#include <CGAL/Surface_mesh_fairing/internal/faired_points.h>
+#include <CGAL/Surface_mesh_fairing/internal/supported_chains.h>
 
 #include <vector>
 
@@ -25,6 +27,7 @@ struct Feature_settings
   std::size_t minimal_chain_length;  // in edges
   unsigned int filter_passes;
   double filter_sigma;               // sigma_s of the bilateral filter
+  double minimal_residual_decrease;  // of a chain's model over none, 0: every chain is kept
 };
 
 // The low threshold of the hysteresis and the smallest angle a gap is closed
@@ -39,12 +42,16 @@ constexpr unsigned int prefair_iterations = 10;
 /// One flag per edge of `m`: whether it is on a feature curve.
 inline std::vector<char> find_feature_edges(const Feature_mesh& m, const Feature_settings& s)
 {
-  Bilateral_normal_filter filter(m, prefaired_points(m, prefair_iterations), s.filter_sigma);
+  const std::vector<Vector_3d> prefaired = faired_points(
+      m, parameters::curvature_diffusion_rate(0.3).irregularity_diffusion_rate(0.1).number_of_iterations(prefair_iterations));
+  Bilateral_normal_filter filter(m, prefaired, s.filter_sigma);
   const std::vector<double> angle =
       crease_contrast(m, dihedral_angles(m, filter.normals(s.filter_passes, vertex_fits_per_pass)));
   std::vector<char> kept = hysteresis(m, angle, s.angle, hysteresis_low_fraction * s.angle);
   thin(m, angle, kept);
   close_gaps(m, angle, gap_angle_fraction * s.angle, maximal_gap, kept);
+  drop_short_chains(m, s.minimal_chain_length, kept);
+  drop_unsupported_chains(m, s.minimal_residual_decrease, kept);
   drop_short_chains(m, s.minimal_chain_length, kept);
   return kept;
 }
