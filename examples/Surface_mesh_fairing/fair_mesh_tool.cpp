@@ -95,7 +95,9 @@ void fair(Mesh& mesh, const Preset& preset, const smf_cli::Tool_options& o,
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, r.settings.threads);
 #endif
+    const smf_cli::Stopwatch detection;
     const auto sharp = feature_edges(mesh, r.settings, r.sharp_edges);
+    r.time.detect = r.settings.feature_angle > 0. ? detection.seconds() : 0.;
     smf_cli::Stopwatch fairing;
     smf_cli::Fairing_log log(progress, r.settings.iterations);
     r.stats = fair_with(mesh,

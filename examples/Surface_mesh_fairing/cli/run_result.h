@@ -44,6 +44,8 @@ struct Timings
   double read = 0.;
   /// The displacement (H_avg and U_avg come with the fairing).
   double measure = 0.;
+  /// The feature curves of --features (0 without).
+  double detect = 0.;
   double fair = 0.;
   double write = 0.;
   double total = 0.;

@@ -47,7 +47,7 @@ inline std::string features_text(const Run_result& r)
     return "";
   std::ostringstream os;
   os << "Features: " << count_text(r.sharp_edges, "edge") << " on feature curves detected at "
-     << r.settings.feature_angle << " degrees.\n";
+     << r.settings.feature_angle << " degrees in " << duration_text(r.time.detect) << ".\n";
   return os.str();
 }
 

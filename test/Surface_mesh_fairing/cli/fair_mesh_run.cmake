@@ -115,6 +115,8 @@ smf_expect_less("report: mean move below the largest" "${mean}" "${max}")
 json_get(fair_time "${run_json}" timings fair)
 json_get(total_time "${run_json}" timings total)
 smf_expect_less("report: the fairing is part of the total time" "${fair_time}" "${total_time}")
+json_get(no_detect_time "${run_json}" timings detect)
+smf_expect_same_number("report: no detection without --features" "${no_detect_time}" 0)
 
 # --- A scan of CGAL's data set, whose targets are at times out of reach ------
 fair(scan scan.json --preset noise --iterations 6 ${CGAL_DATA}/meshes/mannequin-devil.off scan.off)
@@ -250,7 +252,11 @@ smf_expect_less("--features auto: feature curves" 10 "${curves}")
 smf_expect_less("--features auto: vertices on them" 100 "${curve_vertices}")
 smf_expect_same_number("--features auto: the default angle" "${angle}" 60)
 smf_expect_match("--features auto: summary" "${sharp_out}"
-                 "Features: ${sharp_edges} edges on feature curves detected at 60 degrees")
+                 "Features: ${sharp_edges} edges on feature curves detected at 60 degrees in ")
+json_get(detect_time "${sharp_json}" timings detect)
+json_get(sharp_total "${sharp_json}" timings total)
+smf_expect_less("--features auto: the detection takes time" 0 "${detect_time}")
+smf_expect_less("--features auto: the detection is part of the total time" "${detect_time}" "${sharp_total}")
 # --features DEG sets the angle; --sharp-angle DEG is the same.
 fair(sharp40 sharp40.json --features 40 --iterations 4 ${CGAL_DATA}/meshes/fandisk.off sharp40.off)
 json_get(angle40 "${sharp40_json}" parameters feature_angle)
