@@ -25,8 +25,8 @@ namespace internal {
 
 // The iterations of the two models, faired with presets::noise(): its best
 // counts on the shared CAD set, without features and with them.
-constexpr unsigned int unsupported_model_iterations = 20;
-constexpr unsigned int supported_model_iterations = 50;
+constexpr unsigned int iterations_without_curves = 20;
+constexpr unsigned int iterations_with_curves = 50;
 
 /// The area-weighted normal of each vertex of `m` at the points `x`.
 inline std::vector<Vector_3d> vertex_normals(const Feature_mesh& m, const std::vector<Vector_3d>& x)
@@ -71,12 +71,13 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
 /// the copy faired without (x0), by at least `minimal_decrease` of it.
 inline void drop_unsupported_chains(const Feature_mesh& m, double minimal_decrease, std::vector<char>& kept)
 {
-  const std::vector<Feature_chain> chains = feature_chains(m, kept);
-  if(minimal_decrease <= 0. || chains.empty())
+  if(minimal_decrease <= 0.)
     return;
-  const std::vector<Vector_3d> x0 = faired_points(m, presets::noise().number_of_iterations(unsupported_model_iterations));
-  const std::vector<Vector_3d> x1 =
-      faired_points(m, presets::noise().number_of_iterations(supported_model_iterations), kept);
+  const std::vector<Feature_chain> chains = feature_chains(m, kept);
+  if(chains.empty())
+    return;
+  const std::vector<Vector_3d> x0 = faired_points(m, presets::noise().number_of_iterations(iterations_without_curves));
+  const std::vector<Vector_3d> x1 = faired_points(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
   const std::vector<Vector_3d> normal = vertex_normals(m, x0);
   std::vector<char> seen(m.points.size(), 0);
   for(const Feature_chain& chain : chains)
