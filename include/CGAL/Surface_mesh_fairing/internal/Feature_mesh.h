@@ -48,6 +48,12 @@ struct Feature_mesh
   Index other(Index e, Index v) const { return edges[e].vertex[0] == v ? edges[e].vertex[1] : edges[e].vertex[0]; }
 };
 
+/// Twice the area of triangle `t` at the points `x`, along its normal.
+inline Vector_3d area_normal(const std::vector<Vector_3d>& x, const std::array<Feature_mesh::Index, 3>& t)
+{
+  return (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+}
+
 /// The three edges of each face.
 inline std::vector<std::array<Feature_mesh::Index, 3> > face_edges(const Feature_mesh& m)
 {

@@ -79,11 +79,7 @@ private:
     return (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.;
   }
 
-  Vector_3d area_normal(Index f) const  // twice the area, along the normal
-  {
-    const auto& t = m_.triangles[f];
-    return (x_[t[1]] - x_[t[0]]).cross(x_[t[2]] - x_[t[0]]);
-  }
+  Vector_3d area_normal(Index f) const { return internal::area_normal(x_, m_.triangles[f]); }
 
   static Vector_3d unit(const Vector_3d& v, const Vector_3d& fallback)
   {

@@ -34,7 +34,7 @@ inline std::vector<Vector_3d> vertex_normals(const Feature_mesh& m, const std::v
   std::vector<Vector_3d> n(x.size(), Vector_3d::Zero());
   for(const auto& t : m.triangles)
   {
-    const Vector_3d a = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+    const Vector_3d a = area_normal(x, t);
     for(Feature_mesh::Index v : t)
       n[v] += a;
   }
