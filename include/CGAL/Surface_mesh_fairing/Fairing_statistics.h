@@ -20,8 +20,11 @@ namespace Surface_mesh_fairing {
 /// The criterion an iteration diffuses (Alg. 1 and 2, step 1).
 enum class Fairing_criterion
 {
-  CURVATURE,    ///< steps 2-4: curvature diffusion, eq. (1) and (8)
-  IRREGULARITY  ///< steps 6-8: irregularity diffusion, eq. (7) and (13)
+  CURVATURE,     ///< steps 2-4: curvature diffusion, eq. (1) and (8)
+  IRREGULARITY,  ///< steps 6-8: irregularity diffusion, eq. (7) and (13)
+  /// with `use_normal_guidance`, before the others: the normal field is filtered once and the
+  /// inner vertices are fitted to it
+  NORMAL_FIELD
 };
 
 /// \ingroup PkgSurfaceMeshFairingRef
@@ -142,6 +145,9 @@ struct Fairing_statistics
   std::size_t number_of_curves = 0;
   /// Corners: vertices where curves end or meet, which never move.
   std::size_t number_of_corners = 0;
+  /// With `use_normal_guidance`, the iterations that filtered the normal field
+  /// (`Fairing_criterion::NORMAL_FIELD`, counted in `number_of_iterations` too).
+  std::size_t number_of_normal_field_iterations = 0;
   /// With `measure_fairing_criteria`, the criteria of the input, as
   /// `fairing_criteria()` measures them (all 0 otherwise).
   Fairing_criteria criteria_before;
@@ -187,6 +193,8 @@ inline std::ostream& operator<<(std::ostream& os, const Fairing_statistics& s)
       {"moves shortened so as not to fold a face", s.number_of_shortened_moves}};
   for(const auto& line : counts)
     os << line.first << ": " << line.second << "\n";
+  if(s.number_of_normal_field_iterations > 0)
+    os << "iterations that filtered the normal field: " << s.number_of_normal_field_iterations << "\n";
   if(s.criteria_before.number_of_moving_vertices > 0)
     os << "H_avg before, after: " << s.criteria_before.H_avg << ", " << s.criteria_after.H_avg << "\n"
        << "U_avg before, after: " << s.criteria_before.U_avg << ", " << s.criteria_after.U_avg << "\n";

@@ -65,6 +65,12 @@ public:
     }, std::max<std::size_t>(1, Sweep_executor<ConcurrencyTag>::block_size / lanes));
   }
 
+  /// Step 2 at x^k at the estimated curve slots only.
+  void estimate_curves(const Sweep_executor<ConcurrencyTag>& executor)
+  {
+    executor.for_each(rc_.slot_estimated.size(), [&](std::size_t i) { estimate_curve_slot(rc_.slot_estimated[i]); });
+  }
+
   const std::vector<Flow>& flows() const { return flow_; }
   /// Whether each vertex counts in its neighbours' H_bar: a surface vertex estimated, not degenerate.
   const std::vector<std::uint8_t>& in_H_bar() const { return in_H_bar_; }

@@ -38,6 +38,8 @@ struct Engine_settings
   bool measure_fairing_criteria = false;  // fill criteria_before and criteria_after
   bool report_both_criteria = false;      // every report has H_avg and U_avg, not only the diffused one
   bool store_curvature_estimates = true;  // keep step 2's estimates for step 4, or estimate again there
+  bool use_normal_guidance = false;       // the surface follows a filtered normal field (Normal_guidance.h)
+  double normal_filter_sigma = default_normal_filter_sigma;  // sigma_r of that field's filter
 };
 
 /// The traits, the move filter and the visitor of a run; `Visitor` may be a reference type.
@@ -64,6 +66,8 @@ inline void check_settings(const Engine_settings& s)
     throw_precondition("schedule not empty", "the schedule must run at least one iteration a cycle");
   if(!(s.maximum_running_time >= 0.))
     throw_precondition("maximum_running_time >= 0", "the maximum running time must be non-negative");
+  if(!(s.normal_filter_sigma > 0.) || !std::isfinite(s.normal_filter_sigma))
+    throw_precondition("normal_filter_sigma > 0", "the normal filter's sigma must be positive and finite");
 }
 
 /// theta_mov in the engine units of `rc`: an absolute one is divided by the scale, a relative one multiplies

@@ -5,8 +5,9 @@
 // in Sec. 4, on the flat arrays of a Ring_complex: the driver, which runs the
 // steps of each iteration and decides when to stop, and the moves. The steps
 // live in their own files: step 2 in Curvature_estimates.h, step 3 in
-// diffusion_targets.h, the area of closed curves in curve_area.h, the safety
-// in Fold_safety.h, step 10 in Stopping_rule.h.
+// diffusion_targets.h, what follows the moves (the area of closed curves,
+// the safety) in Move_settling.h, step 10 in Stopping_rule.h,
+// use_normal_guidance in Normal_guidance.h.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIRING_ENGINE_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FAIRING_ENGINE_H
@@ -15,11 +16,11 @@
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/internal/Curvature_estimates.h>
 #include <CGAL/Surface_mesh_fairing/internal/Engine_settings.h>
-#include <CGAL/Surface_mesh_fairing/internal/Fold_safety.h>
+#include <CGAL/Surface_mesh_fairing/internal/Move_settling.h>
+#include <CGAL/Surface_mesh_fairing/internal/Normal_guidance.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/Stopping_rule.h>
 #include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
-#include <CGAL/Surface_mesh_fairing/internal/curve_area.h>
 #include <CGAL/Surface_mesh_fairing/internal/diffusion_targets.h>
 
 #include <algorithm>
@@ -52,12 +53,11 @@ public:
       visitor_(visitor),
       executor_(std::max({rc.number_of_vertices(), rc.slot_vertex.size(), rc.triangles.size()})),
       estimates_(rc, ct, settings.store_curvature_estimates),
-      safety_(rc, filter, executor_, settings.use_safety_constraints), x_next_(rc.x),
-      curve_moving_(rc.slot_vertex.size(), 0), closed_curves_(closed_curves(rc)),
+      settling_(rc, settings, filter, executor_), x_next_(rc.x),
       largest_coordinate_(rc.units.largest_coordinate()), rigid_(!rc.rigidity.empty())
   {
-    for(Index j : rc.slot_moving)
-      curve_moving_[j] = 1;
+    if(settings.use_normal_guidance)
+      guidance_.emplace(rc, settings.normal_filter_sigma);
   }
 
   /// Runs Alg. 1 and 2 until step 10 stops them; positions end in `rc.x`.
@@ -71,16 +71,18 @@ public:
     }
     Stopping_rule stop(cycle(), theta_mov_, settings_.minimal_move_decrease);
     const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-    for(std::size_t k = 1; k <= settings_.number_of_iterations; ++k)
+    for(std::size_t k = 1; k <= last_iteration(); ++k)
     {
       double average_move = 0.;  // engine units
       const Iteration_report report = iterate(k, stats, average_move);
       const bool go_on = visit(report);
-      std::optional<Stop_reason> reason = stop.after_iteration(average_move);  // step 10
+      std::optional<Stop_reason> reason;
+      if(report.criterion != Fairing_criterion::NORMAL_FIELD)
+        reason = stop.after_iteration(average_move);  // step 10
       stats.last_cycle_average_move = rc_.units.length_to_mesh(stop.last_cycle_average_move());
       if(!go_on)
         reason = Stop_reason::VISITOR_REQUEST;
-      else if(!reason && k < settings_.number_of_iterations && seconds_since(start) >= settings_.maximum_running_time)
+      else if(!reason && k < last_iteration() && seconds_since(start) >= settings_.maximum_running_time)
         reason = Stop_reason::MAXIMUM_RUNNING_TIME;
       if(reason)
       {
@@ -129,21 +131,49 @@ private:
     return settings_.fairing_schedule.curvature_iterations + settings_.fairing_schedule.irregularity_iterations;
   }
 
+  // k_max: the normal field's iterations come on top of number_of_iterations.
+  std::size_t last_iteration() const
+  {
+    return settings_.number_of_iterations + (guidance_ ? guidance_->filter_iterations() : 0);
+  }
+
+  // The criterion of iteration k: the schedule's, after the normal field's iterations.
+  Fairing_criterion criterion(std::size_t k) const
+  {
+    if(guidance_ && guidance_->filtering())
+      return Fairing_criterion::NORMAL_FIELD;
+    const std::size_t i = k - 1 - (guidance_ ? guidance_->filter_iterations() : 0);
+    return i % cycle() < settings_.fairing_schedule.curvature_iterations ? Fairing_criterion::CURVATURE
+                                                                        : Fairing_criterion::IRREGULARITY;
+  }
+
   // Iteration k (steps 1-8), its moves settled; adds its counts to `stats`
   // and returns its report, with its average move in engine units in `average_move`.
   Iteration_report iterate(std::size_t k, Fairing_statistics& stats, double& average_move)
   {
     Iteration_report report;
     report.iteration = k;
-    report.criterion = (k - 1) % cycle() < settings_.fairing_schedule.curvature_iterations
-                           ? Fairing_criterion::CURVATURE : Fairing_criterion::IRREGULARITY;
+    report.criterion = criterion(k);
     // The first iteration measures both criteria at x^0 as criteria() does.
     const bool both = settings_.report_both_criteria || (settings_.measure_fairing_criteria && k == 1);
-    Sweep_tally t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report, both)
-                                                                     : irregularity_iteration(report, both);
-    const Sweep_tally moves = settle_moves(t.moved);
+    Sweep_tally t, moves;
+    if(report.criterion == Fairing_criterion::NORMAL_FIELD)
+    {
+      if(both)
+        report_both(report);
+      moves = normal_field_iteration(t);
+      ++stats.number_of_normal_field_iterations;
+    }
+    else
+    {
+      t = report.criterion == Fairing_criterion::CURVATURE ? curvature_iteration(report, both)
+                                                           : irregularity_iteration(report, both);
+      if(guidance_ && guidance_->removes_bias(k - guidance_->filter_iterations()))
+        guidance_->remove_bias(x_next_, executor_);
+      moves = settling_.settle(x_next_, t.moved, true);
+      rc_.x.swap(x_next_);
+    }
     average_move = mean(moves.move);
-    rc_.x.swap(x_next_);
     report.average_move = rc_.units.length_to_mesh(average_move);
     report.H_avg = rc_.units.curvature_to_mesh(report.H_avg);
     report.U_avg = rc_.units.length_to_mesh(report.U_avg);
@@ -199,15 +229,30 @@ private:
     });
   }
 
-  // Steps 2-4; with `both`, the report also gets U_avg at x^k.
-  Sweep_tally curvature_iteration(Iteration_report& report, bool both)
+  // H_avg and U_avg at x^k into `report`.
+  void report_both(Iteration_report& report)
   {
     estimates_.estimate(executor_);
+    report.H_avg = H_average();
+    report.U_avg = mean(irregularity_sweep(false).U);
+  }
+
+  // Steps 2-4; with `both`, the report also gets U_avg at x^k. With
+  // use_normal_guidance the surface vertices are fitted to the field instead,
+  // and the surface is estimated only for a report of both criteria.
+  Sweep_tally curvature_iteration(Iteration_report& report, bool both)
+  {
+    if(guidance_ && !both)
+      estimates_.estimate_curves(executor_);
+    else
+      estimates_.estimate(executor_);
     const std::vector<Flow>& flows = estimates_.flows();
     const std::vector<Curvature>& C = estimates_.curve_estimates();
     const double lambda = settings_.curvature_diffusion_rate;
     const Sweep_tally t = sweep_moving(
         [&](std::size_t b, std::size_t e, Sweep_tally& s) {
+          if(guidance_)
+            return fit_surface(b, e, both, s);
           estimates_.for_each_moving(b, e, [&](std::size_t i, const Curvature& S, const Vector_3d& normal) {
             const Index v = rc_.surface_moving[i];
             s.H += flows[v].H;
@@ -253,7 +298,7 @@ private:
             const auto u = it_.surface_irregularity(rc_.x[v], rc_.ring_of(v, rc_.x));  // step 6
             s.U += u.flow().norm();
             if(moving)
-              record(v, move(it_, rc_.x[v], u, lambda_u), s);  // steps 7-8
+              record(v, guided(v, move(it_, rc_.x[v], u, lambda_u)), s);  // steps 7-8
           }
         },
         [&](Index j, Sweep_tally& s) {
@@ -276,6 +321,45 @@ private:
                     },
                     [&](Index j, Sweep_tally& s) { s.H += C[j].flow().norm(); })
                     .H);
+  }
+
+  // With use_normal_guidance, the move r of a surface vertex v kept in its tangent frame.
+  Move_result guided(Index v, Move_result r) const
+  {
+    if(guidance_ && r.status == Move_status::MOVED)
+      r.position = rc_.x[v] + guidance_->tangential(v, r.position - rc_.x[v]);
+    return r;
+  }
+
+  // The moving surface vertices [b, e) fitted to the normal field; with `with_H`, their H is summed.
+  void fit_surface(std::size_t b, std::size_t e, bool with_H, Sweep_tally& s)
+  {
+    for(std::size_t i = b; i < e; ++i)
+    {
+      const Index v = rc_.surface_moving[i];
+      s.H += with_H ? estimates_.flows()[v].H : 0.;
+      record(v, Move_result::moved(guidance_->fitted(v, rc_.x)), s);
+    }
+  }
+
+  // An iteration of the normal field's phase (Normal_guidance.h): the field
+  // filtered once, then the fits of the surface vertices, each a Jacobi sweep
+  // settled by the safety while the curves stay; returns the tally of the
+  // fits' moves, and adds their counts to `t`.
+  Sweep_tally normal_field_iteration(Sweep_tally& t)
+  {
+    guidance_->filter(rc_.x, executor_);
+    Sweep_tally moves;
+    for(unsigned int fit = 0; fit < vertex_fits_per_filter; ++fit)
+    {
+      const Sweep_tally sweep = sweep_moving([&](std::size_t b, std::size_t e, Sweep_tally& s) { fit_surface(b, e, false, s); },
+                                             [&](Index j, Sweep_tally&) { x_next_[rc_.slot_vertex[j]] = slot_x(j); });
+      t += sweep;
+      moves += settling_.settle(x_next_, sweep.moved, false);
+      rc_.x.swap(x_next_);
+    }
+    guidance_->end_filtering_if_done(rc_.x, executor_);
+    return moves;
   }
 
   // Step 4 (with the target H') or step 8 (with lambda_u) of either
@@ -318,54 +402,6 @@ private:
     return r == 0. ? p : Vector_3d(rc_.x[v] + (1. - r) * (p - rc_.x[v]));
   }
 
-  // What follows the moves of an iteration, in as few sweeps as give the
-  // same result: the curves' areas, the safety's rounds, the tally of the
-  // moves (nothing to keep from folding if nothing moved). The tally is that
-  // of the last round's vertex sweep, unless no round refused a face or a
-  // curve changed after it.
-  Sweep_tally settle_moves(std::size_t moved)
-  {
-    const std::size_t rescaled = settings_.preserve_curve_area ? keep_curve_areas(false) : 0;
-    if(!settings_.use_safety_constraints || (moved == 0 && rescaled == 0))
-      return safety_.tally_moves(x_next_, false);
-    bool first = true, tallied = false;
-    Sweep_tally moves;
-    for(;;)
-    {
-      if(safety_.refuse_faces(x_next_, first) == 0)
-        return tallied ? moves : safety_.tally_moves(x_next_, !first);
-      moves = safety_.shorten_marked(x_next_, first);
-      first = false;
-      tallied = !settings_.preserve_curve_area || moves.shortened_curve_vertices == 0 || keep_curve_areas(true) == 0;
-    }
-  }
-
-  // Scales the closed curves back to their areas (curve_area.h); with
-  // `after_safety`, only those of which the safety's last round changed a
-  // slot, whose slots the safety shortened then stay where it put them (and
-  // are marked changed, so that the next round tests their faces). Returns
-  // how many curves it changed.
-  std::size_t keep_curve_areas(bool after_safety)
-  {
-    if(closed_curves_.empty())
-      return 0;
-    return executor_.sum(closed_curves_.size(), [&](std::size_t i, Sweep_tally& s) {
-      const Index c = closed_curves_[i];
-      if(after_safety && std::none_of(rc_.slot_vertex.begin() + rc_.curve_begin[c],
-                                      rc_.slot_vertex.begin() + rc_.curve_begin[c + 1],
-                                      [&](Index v) { return safety_.changed(v); }))
-        return;
-      s.rescaled_curves += keep_curve_area(
-          rc_, c, x_next_,
-          [&](Index j) { return !curve_moving_[j] || (after_safety && safety_.halvings(rc_.slot_vertex[j]) > 0); },
-          [&](Index v) {
-            rc_.units.mark_moved(v);
-            if(after_safety)
-              safety_.mark_changed(v);
-          });
-    }).rescaled_curves;
-  }
-
   Ring_complex& rc_;
   Engine_settings settings_;
   double theta_mov_;  // engine units
@@ -374,12 +410,11 @@ private:
   Visitor& visitor_;
   Sweep_executor<ConcurrencyTag> executor_;
   Curvature_estimates<CurvatureTraits, ConcurrencyTag> estimates_;
-  Fold_safety<MoveFilter, ConcurrencyTag> safety_;
+  Move_settling<MoveFilter, ConcurrencyTag> settling_;
   std::vector<Vector_3d> x_next_;           // x^{k+1}, by vertex
-  std::vector<std::uint8_t> curve_moving_;  // by slot
-  std::vector<Index> closed_curves_;        // those whose areas are kept
   double largest_coordinate_;               // in engine units, so that scale times it is finite
   bool rigid_;                              // some vertex has a rigidity r > 0: moves are damped
+  std::optional<Normal_guidance<ConcurrencyTag> > guidance_;  // with use_normal_guidance
 };
 
 } // namespace internal

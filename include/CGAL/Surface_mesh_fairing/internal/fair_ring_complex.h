@@ -31,7 +31,8 @@ namespace internal {
 /// checks the positions and theta_mov, numbers the vertices in cache order
 /// (fairing and measuring alike, so that fairing_criteria() and the first
 /// report add the same values in the same order), holds the closed curves
-/// `preserve_curve_area` holds, and drops the faces only the safety reads.
+/// `preserve_curve_area` holds, and drops the faces only the safety and the
+/// normal guidance read.
 /// \throws CGAL::Precondition_exception for a non-finite position or theta_mov
 inline void prepare(Ring_complex& rc, const Engine_settings& settings)
 {
@@ -42,7 +43,7 @@ inline void prepare(Ring_complex& rc, const Engine_settings& settings)
   renumber(rc, morton_order(rc.x));
   if(settings.preserve_curve_area)
     hold_small_closed_curves(rc);
-  if(!settings.use_safety_constraints)
+  if(!settings.use_safety_constraints && !settings.use_normal_guidance)
     std::vector<std::array<Ring_complex::Index, 3> >().swap(rc.triangles);
 }
 

@@ -66,6 +66,9 @@ Engine_settings read_engine_settings(const NamedParameters& np)
                                             !is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value);
   s.store_curvature_estimates = choose_parameter(get_parameter(np, fairing_np::store_curvature_estimates),
                                                  s.store_curvature_estimates);
+  s.use_normal_guidance = choose_parameter(get_parameter(np, fairing_np::use_normal_guidance), s.use_normal_guidance);
+  s.normal_filter_sigma = double(choose_parameter(get_parameter(np, fairing_np::normal_filter_sigma),
+                                                  s.normal_filter_sigma));
   check_settings(s);
   return s;
 }

@@ -1,0 +1,290 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The normal field of use_normal_guidance, beyond the paper: the face
+// normals filtered by guided normal filtering (Zhang, Deng, Zhang, Bouaziz,
+// Liu, "Guided Mesh Normal Filtering", Pacific Graphics 2015), local scheme,
+// over the faces that share a vertex with each face (the face included).
+// One iteration, their Eq. (3), from the normals n of the current positions:
+//   N_i = normalise( sum_{j in P_i} A_j K_s(|c_i - c_j|) K_r(|g_i - g_j|) n_j ),
+// K(t) = exp(-t^2 / (2 sigma^2)), sigma_s the mean distance between the
+// centroids of edge-adjacent faces, sigma_r given. The guidance g_i (their
+// Sec. 4.1) is the area-weighted mean normal of the most consistent patch
+// P_j that holds face i: the smallest D(P) R(P), D the largest difference of
+// two normals of the patch, R = max phi / (eps + sum phi) over the edges
+// inside it, phi the difference of the normals of the edge's two faces.
+
+#ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_GUIDED_NORMAL_FIELD_H
+#define CGAL_SURFACE_MESH_FAIRING_INTERNAL_GUIDED_NORMAL_FIELD_H
+
+#include <CGAL/Surface_mesh_fairing/Fairing_types.h>
+#include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
+#include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
+#include <CGAL/Surface_mesh_fairing/internal/vertex_incidence.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_fairing {
+namespace internal {
+
+/// The faces of a triangle list around each vertex and across each edge, and
+/// an orientation of each face that agrees with its neighbours' (a soup's
+/// triangles need not): -1 where the triangle must be reversed. A
+/// non-orientable surface keeps one seam of disagreeing neighbours.
+class Face_adjacency
+{
+public:
+  typedef Ring_complex::Index Index;
+  typedef std::array<Index, 3> Triangle;
+  static constexpr Index none = std::numeric_limits<Index>::max();
+
+  Face_adjacency(const std::vector<Triangle>& triangles, std::size_t nv)
+    : triangles_(triangles), fans_(triangles, nv), across_(triangles.size(), {{none, none, none}}),
+      sign_(triangles.size(), 0)
+  {
+    for(Index f = 0; f < triangles.size(); ++f)
+      for(int k = 0; k < 3; ++k)
+        across_[f][k] = face_across(f, triangles[f][k], triangles[f][(k + 1) % 3]);
+    orient();
+  }
+
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  const Vertex_incidence& fans() const { return fans_; }
+  /// The face across edge k, (t[k], t[k+1]), of face f, or `none` on the border.
+  Index across(Index f, int k) const { return across_[f][k]; }
+
+  /// Calls `g(j)` once for each face j sharing a vertex with face f, f included.
+  template <typename G>
+  void for_each_near(Index f, const G& g) const
+  {
+    const Triangle& t = triangles_[f];
+    for(int k = 0; k < 3; ++k)
+      for(Index i = fans_.first[t[k]]; i < fans_.first[t[k] + 1]; ++i)
+      {
+        const Index j = fans_.incident[i];
+        // a face at several corners of f is visited at the first of them
+        if((k > 0 && has(j, t[0])) || (k > 1 && has(j, t[1])))
+          continue;
+        g(j);
+      }
+  }
+
+  /// The orientation of face f, 1 or -1.
+  double sign(Index f) const { return sign_[f]; }
+
+  /// Whether face j shares a vertex with face f.
+  bool near(Index f, Index j) const
+  {
+    return has(j, triangles_[f][0]) || has(j, triangles_[f][1]) || has(j, triangles_[f][2]);
+  }
+
+private:
+  bool has(Index f, Index v) const
+  {
+    const Triangle& t = triangles_[f];
+    return t[0] == v || t[1] == v || t[2] == v;
+  }
+
+  // The other face with the edge (a, b), if there is one.
+  Index face_across(Index f, Index a, Index b) const
+  {
+    for(Index i = fans_.first[a]; i < fans_.first[a + 1]; ++i)
+    {
+      const Index g = fans_.incident[i];
+      if(g != f && has(g, b))
+        return g;
+    }
+    return none;
+  }
+
+  // Whether face g runs through the edge (a, b) of another face as (b, a).
+  bool agrees(Index g, Index a, Index b) const
+  {
+    const Triangle& t = triangles_[g];
+    for(int k = 0; k < 3; ++k)
+      if(t[k] == b && t[(k + 1) % 3] == a)
+        return true;
+    return false;
+  }
+
+  // Orients each edge-connected component from its first face outwards.
+  void orient()
+  {
+    std::vector<Index> queue;
+    for(Index start = 0; start < triangles_.size(); ++start)
+    {
+      if(sign_[start] != 0)
+        continue;
+      sign_[start] = 1;
+      queue.assign(1, start);
+      for(std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const Index f = queue[q];
+        for(int k = 0; k < 3; ++k)
+        {
+          const Index g = across_[f][k];
+          if(g == none || sign_[g] != 0)
+            continue;
+          const bool same = agrees(g, triangles_[f][k], triangles_[f][(k + 1) % 3]);
+          sign_[g] = std::int8_t(same ? sign_[f] : -sign_[f]);
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+
+  const std::vector<Triangle>& triangles_;
+  Vertex_incidence fans_;
+  std::vector<std::array<Index, 3> > across_;
+  std::vector<std::int8_t> sign_;
+};
+
+/// The filtered face normals, by face of the adjacency's triangle list.
+template <typename ConcurrencyTag>
+class Guided_normal_field
+{
+  typedef Ring_complex::Index Index;
+
+public:
+  Guided_normal_field(const Face_adjacency& adjacency, double sigma_r)
+    : adj_(adjacency), sigma_r_(sigma_r), N_(adjacency.triangles().size(), Vector_3d::Zero())
+  {
+  }
+
+  /// One iteration of Eq. (3) from the normals of the faces at `x`.
+  void filter(const std::vector<Vector_3d>& x, const Sweep_executor<ConcurrencyTag>& executor)
+  {
+    const std::size_t nf = N_.size();
+    area_normal_.resize(nf);
+    executor.for_each(nf, [&](std::size_t f) { area_normal_[f] = area_normal(x, Index(f)); });
+    consistency_.resize(nf);
+    executor.for_each(nf, [&](std::size_t f) { consistency_[f] = patch_consistency(Index(f)); });
+    guidance_.resize(nf);
+    executor.for_each(nf, [&](std::size_t f) { guidance_[f] = guidance(Index(f)); });
+    const double sigma_s = mean_centroid_distance(x);
+    const double ks = sigma_s > 0. ? 1. / (2. * sigma_s * sigma_s) : 0., kr = 1. / (2. * sigma_r_ * sigma_r_);
+    executor.for_each(nf, [&](std::size_t f) { N_[f] = filtered(x, Index(f), ks, kr); });
+  }
+
+  /// The filtered unit normal of face f (zero for a face without area).
+  const Vector_3d& normal(Index f) const { return N_[f]; }
+  const std::vector<Vector_3d>& normals() const { return N_; }
+
+  /// Frees what only filter() reads.
+  void release_scratch()
+  {
+    std::vector<Vector_3d>().swap(area_normal_);
+    std::vector<Vector_3d>().swap(guidance_);
+    std::vector<double>().swap(consistency_);
+  }
+
+private:
+  // Twice the area vector of face f at x, oriented by the adjacency.
+  Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const
+  {
+    const auto& t = adj_.triangles()[f];
+    return adj_.sign(f) * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+  }
+
+  Vector_3d unit_normal(Index f) const
+  {
+    const double l = area_normal_[f].norm();
+    return l > 0. ? Vector_3d(area_normal_[f] / l) : Vector_3d::Zero();
+  }
+
+  Vector_3d centroid(const std::vector<Vector_3d>& x, Index f) const
+  {
+    const auto& t = adj_.triangles()[f];
+    return (x[t[0]] + x[t[1]] + x[t[2]]) / 3.;
+  }
+
+  // D(P_j) R(P_j) of the patch of face j.
+  double patch_consistency(Index j) const
+  {
+    thread_local std::vector<Index> patch;
+    patch.clear();
+    adj_.for_each_near(j, [&](Index k) { patch.push_back(k); });
+    double D = 0., phi_max = 0., phi_sum = 0.;
+    for(std::size_t a = 0; a < patch.size(); ++a)
+    {
+      const Vector_3d n = unit_normal(patch[a]);
+      for(std::size_t b = a + 1; b < patch.size(); ++b)
+        D = std::max(D, (n - unit_normal(patch[b])).squaredNorm());
+      for(int e = 0; e < 3; ++e)
+      {
+        const Index l = adj_.across(patch[a], e);
+        if(l != Face_adjacency::none && l > patch[a] && adj_.near(j, l))
+        {
+          const double phi = (n - unit_normal(l)).norm();
+          phi_max = std::max(phi_max, phi);
+          phi_sum += phi;
+        }
+      }
+    }
+    return std::sqrt(D) * phi_max / (1e-9 + phi_sum);
+  }
+
+  // g_i: the mean normal of the most consistent patch holding face i (the
+  // first of equal ones in the order of for_each_near).
+  Vector_3d guidance(Index i) const
+  {
+    Index best = i;
+    adj_.for_each_near(i, [&](Index j) {
+      if(consistency_[j] < consistency_[best])
+        best = j;
+    });
+    Vector_3d s = Vector_3d::Zero();
+    adj_.for_each_near(best, [&](Index k) { s += area_normal_[k]; });  // A_k n_k, up to a factor 2
+    const double l = s.norm();
+    return l > 0. ? Vector_3d(s / l) : unit_normal(i);
+  }
+
+  Vector_3d filtered(const std::vector<Vector_3d>& x, Index i, double ks, double kr) const
+  {
+    const Vector_3d c = centroid(x, i);
+    Vector_3d s = Vector_3d::Zero();
+    adj_.for_each_near(i, [&](Index j) {
+      const double w = std::exp(-(c - centroid(x, j)).squaredNorm() * ks - (guidance_[i] - guidance_[j]).squaredNorm() * kr);
+      s += w * area_normal_[j];  // A_j n_j, up to a factor 2
+    });
+    const double l = s.norm();
+    return l > 0. ? Vector_3d(s / l) : unit_normal(i);
+  }
+
+  // sigma_s: the mean distance between the centroids of edge-adjacent faces.
+  double mean_centroid_distance(const std::vector<Vector_3d>& x) const
+  {
+    double sum = 0.;
+    std::size_t pairs = 0;
+    for(Index f = 0; f < N_.size(); ++f)
+      for(int e = 0; e < 3; ++e)
+      {
+        const Index g = adj_.across(f, e);
+        if(g != Face_adjacency::none && g > f)
+        {
+          sum += (centroid(x, f) - centroid(x, g)).norm();
+          ++pairs;
+        }
+      }
+    return pairs == 0 ? 0. : sum / double(pairs);
+  }
+
+  const Face_adjacency& adj_;
+  double sigma_r_;
+  std::vector<Vector_3d> N_;            // filtered unit normals
+  std::vector<Vector_3d> area_normal_;  // of the current positions
+  std::vector<double> consistency_;     // D R of each face's patch
+  std::vector<Vector_3d> guidance_;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_fairing
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_FAIRING_INTERNAL_GUIDED_NORMAL_FIELD_H
