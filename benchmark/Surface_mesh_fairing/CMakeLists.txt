@@ -23,7 +23,7 @@ else()
   message(STATUS "smf_bench: OpenMesh not found, its peers are left out")
 endif()
 
-foreach(driver speed/iteration_cost quality/quality quality/loops quality/features robustness/scan_robustness
+foreach(driver speed/iteration_cost quality/quality quality/loops quality/features quality/cad robustness/scan_robustness
                tool/make_large_mesh figures/manual_figures)
   get_filename_component(name ${driver} NAME)
   get_filename_component(harness ${driver} DIRECTORY)

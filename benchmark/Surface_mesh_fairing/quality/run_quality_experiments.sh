@@ -3,9 +3,9 @@
 # Quality benchmark of Surface_mesh_fairing: builds the drivers (Release,
 # -DSMF_BUILD_BENCHMARKS=ON) and writes the tables they print into results/
 # beside this script: summary.md (the sets of smf_bench/sets.h), loops.md,
-# features.md. Every input is generated or read; missing meshes are skipped.
+# features.md, cad.md. Every input is generated or read; missing meshes are skipped.
 #
-#   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,rangescan,nicolo_scan,dragon50k,loops,features]
+#   run_quality_experiments.sh [--only saddle,vase,bunny,horse,open_scan,face_scan,rangescan,nicolo_scan,dragon50k,loops,features,cad]
 #   (environment: scripts/run_common.sh)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -15,7 +15,7 @@ smf_setup "$here"
 only="${2:-}"
 [ "${1:-}" != "--only" ] || [ -n "$only" ] || { echo "--only needs a list" >&2; exit 2; }
 wanted() { [ -z "$only" ] || [[ ",$only," == *",$1,"* ]]; }
-smf_build quality quality loops features
+smf_build quality quality loops features cad
 header="Core $(smf_core), run $(date -u '+%Y-%m-%d %H:%M UTC')."
 # stamped: the header under the title a driver prints
 stamped() { awk -v h="$header" 'NR == 3 { print h; print "" } { print }'; }
@@ -32,5 +32,9 @@ if wanted loops; then
 fi
 if wanted features; then
   { "$bin/features" --data "$data" | stamped; "$bin/features" --organic --data "$data"; } > "$out/features.md"
+fi
+if wanted cad; then
+  { "$bin/cad" --data "$data" | stamped; "$bin/cad" --spread 5 --sensitivity 5
+    echo "Command: \`quality/run_quality_experiments.sh --only cad\` at $(git -C "$root" log -1 --format=%h)."; } > "$out/cad.md"
 fi
 echo "results in $out"

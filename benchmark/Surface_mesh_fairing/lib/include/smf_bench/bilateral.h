@@ -11,12 +11,16 @@
 // distance of neighbouring faces, sigma_s given; then fits the vertices to the
 // filtered normals 10 times (their Eq. 9, Sun et al. 2007),
 //   x_i += 1/|F_i| sum_{f in F_i} n_f (n_f . (c_f - x_i)).
-// One pass of many normal iterations, as published, keeps much of the noise
-// of fandisk at 0.3 E: noisy normals differ from their neighbours by more than
-// sigma_s and are kept like features. Border vertices stay, as with every peer
-// of smf_bench/peers.h. The package's detector filters its normals alike
-// (internal/bilateral_normal_filter.h, with the face itself in the sum) but
-// keeps its points private.
+// These passes are not the published scheme (normal_filtering.h has it, and
+// guided filtering, at the authors' defaults). Per coordinate, noise of 0.3 E
+// turns about 800 of fandisk's faces over in their plane, and the vertex
+// update, which moves along face normals, keeps most of them turned: one
+// pass of 20 normal iterations, as published, leaves about 700 (15 degrees;
+// 3.4 with the noise along the normal, results/cad.md); re-deriving the
+// normals from the moved points at each pass unturns more. Border vertices
+// stay, as with every peer of smf_bench/peers.h. The package's detector
+// filters its normals alike (internal/bilateral_normal_filter.h, with the
+// face itself in the sum) but keeps its points private.
 #ifndef SMF_BENCH_BILATERAL_H
 #define SMF_BENCH_BILATERAL_H
 

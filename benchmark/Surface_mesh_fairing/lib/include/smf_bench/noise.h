@@ -5,8 +5,8 @@
 // standard deviation sigma given in absolute units (the drivers pass k E, E
 // the clean mesh's mean edge length):
 //  - along the normal, the noise of the published denoising sets: each vertex
-//    moves along its unit vertex normal (the sum of the area-weighted face
-//    normals of the clean mesh) by N(0, sigma);
+//    moves along its unit vertex normal (the sum of the unit normals of its
+//    faces on the clean mesh, as the sets' generator takes it) by N(0, sigma);
 //  - per coordinate (smf_test::add_noise): N(0, sigma) on x, y and z.
 // Either may touch a share of the vertices only (impulsive noise): that many,
 // drawn by a seeded shuffle; the others stay where they are.
@@ -30,13 +30,13 @@ inline std::string noise_model_name(Noise_model model)
   return model == Noise_model::along_normal ? "along the vertex normal" : "per coordinate";
 }
 
-/// The unit vertex normals of `m`: the sums of the area-weighted face normals.
+/// The unit vertex normals of `m`: the sums of the unit normals of their faces.
 inline std::vector<Vector> vertex_normals(const Mesh& m)
 {
   std::vector<Vector> n(num_vertices(m), Vector(0, 0, 0));
   for(Face f : faces(m))
   {
-    const Vector N = face_normal(m, f);
+    const Vector N = unit(face_normal(m, f));
     for(Vertex v : vertices_around_face(halfedge(f, m), m)) n[v] = n[v] + N;
   }
   for(Vector& v : n) v = unit(v);

@@ -1,32 +1,31 @@
 // Copyright (c) 2026 Surface_mesh_fairing developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Two feature-preserving peers, each as its authors publish it: the face
-// normals are filtered a number of times on the noisy mesh, then the vertices
-// are fitted to the filtered normals.
+// Two feature-preserving peers, each at its authors' defaults: the face
+// normals are filtered, and the vertices fitted to the filtered normals.
 //  - Bilateral normal filtering (Zheng, Fu, Au, Tai, IEEE TVCG 2011), local
 //    scheme, their Eq. (5):
-//      n_i <- normalise( sum_{j in N(i)} A_j W_c(|c_i - c_j|) W_s(|n_i - n_j|) n_j )
-//    N(i) the faces sharing a vertex with face i, and i itself; W(x) =
-//    exp(-x^2 / (2 sigma^2)), sigma_c = d (below), sigma_s = 0.35; 20 normal
-//    iterations, then 10 vertex iterations.
+//      n_i <- normalise( sum_{j in N(i)} A_j W_c(|c_i - c_j|) W_s(|n_i - n_j|) n_j ),
+//    N(i) the faces sharing a vertex with face i (i excluded), W(x) =
+//    exp(-x^2 / (2 sigma^2)), sigma_c = d (below), sigma_s = 0.35: 20 normal
+//    iterations on the noisy mesh (A, c and d stay), then 10 vertex iterations.
 //  - Guided normal filtering (Zhang, Deng, Zhang, Bouaziz, Liu, Pacific
 //    Graphics 2015), local scheme: the joint bilateral filter, their Eq. (3),
 //      n_i <- normalise( sum_{j in N(i)} A_j K_s(|c_i - c_j|) K_r(|g_i - g_j|) n_j ),
 //    N(i) the faces reached from i through shared vertices whose centroids lie
-//    within 2 d of c_i (i included), sigma_s = d, sigma_r = 0.35, 20 normal
-//    iterations, then 10 vertex iterations. The guidance g_i (their Sec. 4.1)
-//    is recomputed from the current normals at each iteration: each face j
-//    has a patch P_j, the faces sharing a vertex with it and j itself; among
-//    the patches that hold i (j = i or j sharing a vertex with i), the one of
-//    smallest consistency H(P) = D(P) R(P) gives g_i, its area-weighted mean
-//    normal. D(P) is the largest |n_k - n_l| over pairs of faces of P; R(P) =
-//    max phi(e) / (eps + sum phi(e)) over the edges e inside P (both faces in
-//    P), phi(e) = |n_k - n_l| of its two faces, eps = 1e-9.
-// d is the mean distance between the centroids of edge-adjacent faces; the
-// normal iterations do not move the vertices, so A_j, c_j and d stay.
-// The vertex update of both (Sun, Rosin, Martin, Langbein 2007; Zheng's
-// Eq. (9)), repeated with the centroids of the current points:
+//    within 2 d of c_i on the noisy mesh (i included), sigma_s = d, sigma_r =
+//    0.35. Each of its 20 iterations takes n, A, c and d from the current
+//    points, filters once and moves the vertices 10 times (their program does
+//    so; the paper leaves the interleaving open). The guidance g_i (Sec. 4.1):
+//    each face j has a patch P_j, j and the faces sharing a vertex with it;
+//    among the patches that hold i (j = i or j sharing a vertex with i), the
+//    one of smallest consistency H(P) = D(P) R(P) gives g_i, its area-weighted
+//    mean normal. D(P) is the largest |n_k - n_l| over pairs of faces of P;
+//    R(P) = max phi(e) / (eps + sum phi(e)) over the edges e inside P (both
+//    faces in P), phi(e) = |n_k - n_l| of its two faces, eps = 1e-9.
+// d is the mean distance between the centroids of edge-adjacent faces. The
+// vertex update of both (Sun, Rosin, Martin, Langbein 2007; Zheng's Eq. (9)),
+// repeated with the centroids of the current points:
 //   x_v += 1/|F_v| sum_{f in F_v} n_f (n_f . (c_f - x_v)).
 // Border vertices stay, as with every peer of smf_bench/peers.h (the CAD
 // meshes are closed). Everything runs over flat arrays built once, in time
@@ -153,7 +152,8 @@ inline double mean_centroid_distance(const Connectivity& mc, const Face_geometry
   return k ? s / double(k) : 0.;
 }
 
-inline double gaussian(double squared, double sigma) { return std::exp(-squared / (2. * sigma * sigma)); }
+/// 1 / (2 sigma^2): the product of two Gaussian weights is exp(-(x^2 c + y^2 r)), one exp.
+inline double inverse_variance(double sigma) { return 1. / (2. * sigma * sigma); }
 
 /// The faces reached from each face through shared vertices whose centroids
 /// lie within `radius` of its own, itself first (a search that only goes on
@@ -186,12 +186,12 @@ inline std::vector<Vector> bilateral_iteration(const Connectivity& mc, const Fac
                                                double sigma_c, double sigma_s)
 {
   std::vector<Vector> out(n.size());
+  const double c = inverse_variance(sigma_c), r = inverse_variance(sigma_s);
   for(Index f = 0; f < n.size(); ++f)
   {
-    Vector s = G.A[f] * n[f];  // j = i: both weights are 1
+    Vector s(0, 0, 0);
     for(const Index* g = mc.face_ring.first(f); g != mc.face_ring.last(f); ++g)
-      s = s + G.A[*g] * gaussian(CGAL::squared_distance(G.c[f], G.c[*g]), sigma_c) *
-                  gaussian((n[f] - n[*g]).squared_length(), sigma_s) * n[*g];
+      s = s + G.A[*g] * std::exp(-CGAL::squared_distance(G.c[f], G.c[*g]) * c - (n[f] - n[*g]).squared_length() * r) * n[*g];
     out[f] = s.squared_length() > 0. ? unit(s) : n[f];
   }
   return out;
@@ -248,12 +248,12 @@ inline std::vector<Vector> guided_iteration(const Lists& N, const Face_geometry&
                                             const std::vector<Vector>& g, double sigma_s, double sigma_r)
 {
   std::vector<Vector> out(n.size());
+  const double c = inverse_variance(sigma_s), r = inverse_variance(sigma_r);
   for(Index f = 0; f < n.size(); ++f)
   {
     Vector s(0, 0, 0);
     for(const Index* j = N.first(f); j != N.last(f); ++j)
-      s = s + G.A[*j] * gaussian(CGAL::squared_distance(G.c[f], G.c[*j]), sigma_s) *
-                  gaussian((g[f] - g[*j]).squared_length(), sigma_r) * n[*j];
+      s = s + G.A[*j] * std::exp(-CGAL::squared_distance(G.c[f], G.c[*j]) * c - (g[f] - g[*j]).squared_length() * r) * n[*j];
     out[f] = s.squared_length() > 0. ? unit(s) : n[f];
   }
   return out;
@@ -296,7 +296,8 @@ struct Guided_settings
   double radius = 2.;   // times d
   double sigma_s = 1.;  // times d
   double sigma_r = 0.35;
-  unsigned int normal_iterations = 20, vertex_iterations = 10;
+  unsigned int normal_iterations = 20;
+  unsigned int vertex_iterations = 10;  // after each normal iteration
 };
 
 /// Bilateral normal filtering (Zheng et al. 2011), local scheme.
@@ -317,13 +318,17 @@ inline void guided_normal_filtering(Mesh& m, const Guided_settings& s = Guided_s
 {
   const Connectivity mc(m);
   std::vector<Point> x = points_of(m);
-  const Face_geometry G(mc, x);
-  const double d = mean_centroid_distance(mc, G);
-  const Lists N = radius_neighbourhoods(mc, G.c, s.radius * d);
-  std::vector<Vector> n = G.n;
+  const Lists N = [&] {
+    const Face_geometry G(mc, x);
+    return radius_neighbourhoods(mc, G.c, s.radius * mean_centroid_distance(mc, G));
+  }();
   for(unsigned int it = 0; it < s.normal_iterations; ++it)
-    n = guided_iteration(N, G, n, guidance(mc, G, n), s.sigma_s * d, s.sigma_r);
-  update_vertices(mc, n, x, s.vertex_iterations);
+  {
+    const Face_geometry G(mc, x);
+    const std::vector<Vector> n =
+        guided_iteration(N, G, G.n, guidance(mc, G, G.n), s.sigma_s * mean_centroid_distance(mc, G), s.sigma_r);
+    update_vertices(mc, n, x, s.vertex_iterations);
+  }
   write_points(m, x);
 }
 
