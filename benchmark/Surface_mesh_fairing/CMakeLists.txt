@@ -41,6 +41,10 @@ if(BUILD_TESTING)
   add_test(NAME speed_benchmark_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed/run_speed_benchmark.sh --quick)
   add_test(NAME quality_benchmark_quick
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quality/run_quality_experiments.sh --only saddle)
+  # the cad driver on fandisk without the best-count rows (a few seconds): it fails if a
+  # method does not lower the noisy input's normal error
+  add_test(NAME cad_benchmark_quick COMMAND cad --only fandisk --quick)
+  set_tests_properties(cad_benchmark_quick PROPERTIES TIMEOUT 300 LABELS benchmark)
   foreach(harness speed quality)
     set_tests_properties(${harness}_benchmark_quick PROPERTIES TIMEOUT 900 LABELS benchmark ENVIRONMENT
       "SMF_BIN_DIR=${CMAKE_CURRENT_BINARY_DIR}/${harness};SMF_RESULTS=${CMAKE_CURRENT_BINARY_DIR}/${harness}/quick_results")
