@@ -67,7 +67,7 @@ SMF::Fairing_statistics fair_with_detected_curves(Mesh& m, const NP& np)
 
 std::vector<Method> peer_methods()
 {
-  return {{"guided normal filtering", [](Mesh& m) { NF::guided_normal_filtering(m); return std::string("20 + 10 it."); }},
+  return {{"guided normal filtering", [](Mesh& m) { NF::guided_normal_filtering(m); return std::string("20 × (1 + 10) it."); }},
           {"bilateral normal filtering", [](Mesh& m) { NF::bilateral_normal_filtering(m); return std::string("20 + 10 it."); }}};
 }
 
@@ -327,8 +327,9 @@ int main(int argc, char* argv[])
                "volume = faired / clean, CV = edge-length coefficient of variation, < 20° = share of triangles with "
                "a minimum angle under 20°, time = wall time of the method in seconds (one thread; `presets::cad()` "
                "includes `detect_feature_curves()`). Guided (Zhang et al. 2015) and bilateral (Zheng et al. 2011) "
-               "normal filtering at their authors' defaults, local scheme, 20 normal and 10 vertex iterations "
-               "(`smf_bench/normal_filtering.h`). The presets at their own stop rule (`presets::noise()` at most 20 "
+               "normal filtering at their authors' defaults, local scheme (`smf_bench/normal_filtering.h`): guided "
+               "filtering 20 times one normal iteration and 10 vertex updates, as the authors' program runs it; "
+               "bilateral filtering 20 normal iterations, then 10 vertex updates. The presets at their own stop rule (`presets::noise()` at most 20 "
                "iterations, `presets::cad()` at most 200, as `fair-mesh --preset` runs them); *best count*: the "
                "smallest normal error over 10, 20, 50, 100, 200, 400 iterations with the stop rule off, for "
                "reference.\n\n";

@@ -35,6 +35,7 @@ if wanted features; then
 fi
 if wanted cad; then
   { "$bin/cad" --data "$data" | stamped; "$bin/cad" --spread 5 --sensitivity 5
+    "$bin/cad" --time data:igea_cyberware --data "$data"
     echo "Command: \`quality/run_quality_experiments.sh --only cad\` at $(git -C "$root" log -1 --format=%h)."; } > "$out/cad.md"
 fi
 echo "results in $out"
