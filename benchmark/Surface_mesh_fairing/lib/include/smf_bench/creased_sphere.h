@@ -7,10 +7,13 @@
 // no two discs touch. CGAL's Mesh_3 meshes it as an implicit domain whose
 // circles are protected polylines (their vertices lie on the creases), with a
 // facet size that varies smoothly by a factor `size_ratio` over the surface
-// (the edge lengths vary as in a decimated scan) and a low facet angle bound
-// (some thin triangles). With the defaults the mesh has about 12k vertices,
-// an edge-length CV near 0.48 and about 4 % of its triangles under 20 degrees.
-// Mesh_3 runs sequentially with fixed seeds, so the mesh is the same on every run.
+// (the edge lengths vary as in a decimated scan). Mesh_3's triangles are
+// good, so each vertex off the creases is then moved at random in its
+// tangent plane and put back on its disc or on the sphere: that makes the
+// thin triangles. With the defaults the mesh has 11,545 vertices, an
+// edge-length CV of 0.484 and 4.2 % of its triangles under 20 degrees.
+// Mesh_3 runs sequentially with fixed seeds, and the moves have their own
+// seed, so the mesh is the same on every run with one version of CGAL.
 #ifndef SMF_BENCH_CREASED_SPHERE_H
 #define SMF_BENCH_CREASED_SPHERE_H
 
