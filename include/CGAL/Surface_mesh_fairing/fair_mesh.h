@@ -78,7 +78,8 @@ mesh only to rounding (the order in which sums over a ring add up).
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{\f$ k_{max} \f$, the maximal number of iterations (of either criterion)}
+    \cgalParamDescription{\f$ k_{max} \f$, the maximal number of iterations (of either criterion; those
+      of `use_normal_guidance`'s normal field come on top)}
     \cgalParamType{unsigned int}
     \cgalParamDefault{`default_number_of_iterations` (20)}
   \cgalParamNEnd
@@ -135,6 +136,19 @@ mesh only to rounding (the order in which sums over a ring add up).
       Alg. 1 as printed}
     \cgalParamType{Boolean}
     \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{use_normal_guidance}
+    \cgalParamDescription{if `true`, beyond the paper: the inner vertices first follow a guided filter of the face
+      normals, then are faired in its tangent frames, so that sharp features survive with no feature curve given
+      (see \ref SMF_usage_guidance); curves and boundary loops are faired by Alg. 1 as before}
+    \cgalParamType{Boolean}
+    \cgalParamDefault{`false`}
+  \cgalParamNEnd
+  \cgalParamNBegin{normal_filter_sigma}
+    \cgalParamDescription{with `use_normal_guidance`, \f$ \sigma_r \f$ of the guided normal filter: the difference
+      of unit normals (0 to 2) across which faces still smooth each other, positive}
+    \cgalParamType{double}
+    \cgalParamDefault{`default_normal_filter_sigma` (0.35)}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}

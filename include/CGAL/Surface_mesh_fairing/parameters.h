@@ -46,7 +46,7 @@ constexpr std::size_t default_minimal_chain_length = 5;
 /// The default `normal_filter_passes` of `detect_feature_curves()`.
 constexpr unsigned int default_normal_filter_passes = 10;
 /// \ingroup PkgSurfaceMeshFairingRef
-/// The default `normal_filter_sigma` of `detect_feature_curves()`.
+/// The default `normal_filter_sigma` of `detect_feature_curves()` and of `use_normal_guidance`.
 constexpr double default_normal_filter_sigma = 0.35;
 /// \ingroup PkgSurfaceMeshFairingRef
 /// The default `minimal_residual_decrease` of `detect_feature_curves()`.

@@ -64,12 +64,16 @@ inline auto accurate()
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
-/// Noisy mechanical parts, with the feature curves of `detect_feature_curves()`
-/// passed as `edge_is_constrained_map` (`fair-mesh --preset cad` detects them
-/// itself): the rates and the stop rule of `noise()`, at most 200 iterations.
+/// Noisy mechanical parts, with no feature curve given: the rates of `noise()` but
+/// \f$ \lambda_u = 0.2 \f$, `use_normal_guidance(true)`, the stop rule of `noise()`
+/// and at most 200 iterations.
 inline auto cad()
 {
-  return noise().number_of_iterations(200);
+  return parameters::curvature_diffusion_rate(0.3)
+      .irregularity_diffusion_rate(0.2)
+      .minimal_move_decrease(0.2)
+      .use_normal_guidance(true)
+      .number_of_iterations(200);
 }
 
 /// \ingroup PkgSurfaceMeshFairingRef
