@@ -13,6 +13,7 @@
 //   --spread N       instead, the peers on fandisk over seeds 1..N
 //   --sensitivity N  instead (or too), the peers on fandisk with one setting changed, seeds 1..N
 //   --time SPEC      instead, the peers' run time on a mesh spec (cgal:fandisk, data:igea_cyberware+loop2)
+//   --organic        instead, presets::cad() against presets::noise() on the organic scans at 0.2 E
 #include <smf_bench/creased_sphere.h>
 #include <smf_bench/markdown.h>
 #include <smf_bench/mesh_io.h>
@@ -53,8 +54,8 @@ std::string iterations(const SMF::Fairing_statistics& s)
          (s.stop_reason == SMF::Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS ? "" : " (stopped)");
 }
 
-/// `presets::cad()` as `fair-mesh --preset cad` runs it: the curves of
-/// detect_feature_curves() at its defaults as constrained edges.
+/// `np` with the curves of detect_feature_curves() at its defaults as
+/// constrained edges: how `fair-mesh --preset cad` ran before use_normal_guidance.
 template <typename NP>
 SMF::Fairing_statistics fair_with_detected_curves(Mesh& m, const NP& np)
 {
@@ -75,8 +76,9 @@ std::vector<Method> peer_methods()
 std::vector<Method> fairing_methods()
 {
   return {{"presets::noise()", [](Mesh& m) { return iterations(SMF::fair_mesh(m, SMF::presets::noise())); }},
-          {"presets::cad(), detected curves",
-           [](Mesh& m) { return iterations(fair_with_detected_curves(m, SMF::presets::cad())); }}};
+          {"presets::cad() (use_normal_guidance)", [](Mesh& m) { return iterations(SMF::fair_mesh(m, SMF::presets::cad())); }},
+          {"presets::noise(), 200 it., detected curves",
+           [](Mesh& m) { return iterations(fair_with_detected_curves(m, SMF::presets::noise().number_of_iterations(200))); }}};
 }
 
 struct Cad_input
@@ -134,7 +136,7 @@ std::pair<Metrics, unsigned int> best_count(const Mesh& noisy, const Reference& 
 {
   const std::vector<Mesh> out = fair_at_counts(noisy, fair_grid, [&](Mesh& m, unsigned int k, auto& v) {
     const auto p = np.number_of_iterations(k).minimal_move_decrease(0.).relative_minimal_average_move(0.).visitor(std::ref(v));
-    return curves ? fair_with_detected_curves(m, p) : SMF::fair_mesh(m, p);
+    return curves ? fair_with_detected_curves(m, p) : SMF::fair_mesh(m, p);  // guidance: its field's iterations on top
   });
   std::pair<Metrics, unsigned int> best(eval(out[0]), fair_grid[0]);
   for(std::size_t i = 1; i < out.size(); ++i)
@@ -170,8 +172,42 @@ void run_input(const Cad_input& in, const Mesh& clean, Noise_model model, bool q
   if(quick) return;
   const auto noise = best_count(noisy, eval, SMF::presets::noise(), false);
   row(mesh, "presets::noise(), best count", std::to_string(noise.second) + " it. (no stop rule)", noise.first, -1.);
-  const auto cad = best_count(noisy, eval, SMF::presets::cad(), true);
-  row(mesh, "presets::cad(), detected curves, best count", std::to_string(cad.second) + " it. (no stop rule)", cad.first, -1.);
+  const auto cad = best_count(noisy, eval, SMF::presets::cad(), false);
+  row(mesh, "presets::cad(), best count", std::to_string(cad.second) + " it. (no stop rule)", cad.first, -1.);
+}
+
+/// presets::cad() against presets::noise() on organic scans at 0.2 E along
+/// the normal: whether a user who does not know what a scan holds can use cad.
+void organic(const std::string& data, const std::string& only)
+{
+  std::cout << "## Organic scans, 0.2 E along the normal\n\n"
+            << "Mean distance d/E of each preset at its own stop rule; ratio = cad / noise.\n\n";
+  md_header({"scan", "vertices", "noisy d/E", "noise d/E", "cad d/E", "ratio", "noise time s", "cad time s"});
+  for(const char* name : {"cgal:bunny00", "data:julius_scan", "data:nicolo_scan", "data:igea_cyberware"})
+  {
+    const std::string spec = name;
+    if(!only.empty() && (("," + only + ",").find("," + spec.substr(spec.find(':') + 1) + ",") == std::string::npos)) continue;
+    Mesh clean;
+    if(mesh_from_spec(spec, data, clean).empty())
+    {
+      md_row({spec, "not found", "—", "—", "—", "—", "—", "—"});
+      continue;
+    }
+    const Reference eval(clean);
+    Mesh noisy = clean;
+    add_noise(noisy, Noise_model::along_normal, 0.2 * smf_test::mean_edge_length(clean), seed);
+    Mesh a = noisy, b = noisy;
+    auto t = std::chrono::steady_clock::now();
+    SMF::fair_mesh(a, SMF::presets::noise());
+    const double ta = seconds_since(t);
+    t = std::chrono::steady_clock::now();
+    SMF::fair_mesh(b, SMF::presets::cad());
+    const double tb = seconds_since(t);
+    const double dn = eval(a).mean_distance, dc = eval(b).mean_distance;
+    md_row({spec, std::to_string(num_vertices(clean)), fixed(eval(noisy).mean_distance, 4), fixed(dn, 4), fixed(dc, 4),
+            fixed(dc / dn, 3), fixed(ta, 2), fixed(tb, 2)});
+  }
+  std::cout << "\n";
 }
 
 /// The peers on fandisk at 0.3 E and 0.7 E over seeds 1..n: normal error and flips.
@@ -300,15 +336,21 @@ int main(int argc, char* argv[])
 {
   CLI::App app("The CAD set under both noise models: normal filtering peers and fair_mesh()");
   std::string data = SMF_DEFAULT_MESH_DIR, only;
-  bool quick = false;
+  bool quick = false, organic_only = false;
   unsigned int seeds = 0, sensitivity_seeds = 0;
   app.add_option("--data", data), app.add_option("--only", only), app.add_flag("--quick", quick);
+  app.add_flag("--organic", organic_only, "instead, presets::cad() against presets::noise() on organic scans");
   std::string timed;
   app.add_option("--spread", seeds), app.add_option("--sensitivity", sensitivity_seeds), app.add_option("--time", timed);
   CLI11_PARSE(app, argc, argv);
   if(!timed.empty())
   {
     time_peers(timed, data);
+    return EXIT_SUCCESS;
+  }
+  if(organic_only)
+  {
+    organic(data, only);
     return EXIT_SUCCESS;
   }
   if(seeds > 0 || sensitivity_seeds > 0)
@@ -325,12 +367,12 @@ int main(int argc, char* argv[])
                "the clean model (same connectivity): normal err = mean angle between face normals (degrees), d/E = "
                "mean vertex-to-clean-surface distance, flipped = faces whose normal points against the clean one's, "
                "volume = faired / clean, CV = edge-length coefficient of variation, < 20° = share of triangles with "
-               "a minimum angle under 20°, time = wall time of the method in seconds (one thread; `presets::cad()` "
-               "includes `detect_feature_curves()`). Guided (Zhang et al. 2015) and bilateral (Zheng et al. 2011) "
+               "a minimum angle under 20°, time = wall time of the method in seconds (one thread; the detected "
+               "curves' row includes `detect_feature_curves()`). Guided (Zhang et al. 2015) and bilateral (Zheng et al. 2011) "
                "normal filtering at their authors' defaults, local scheme (`smf_bench/normal_filtering.h`): guided "
                "filtering 20 times one normal iteration and 10 vertex updates, as the authors' program runs it; "
                "bilateral filtering 20 normal iterations, then 10 vertex updates. The presets at their own stop rule (`presets::noise()` at most 20 "
-               "iterations, `presets::cad()` at most 200, as `fair-mesh --preset` runs them); *best count*: the "
+               "iterations, `presets::cad()` at most 200 besides its normal field's, as `fair-mesh --preset` runs them); *best count*: the "
                "smallest normal error over 10, 20, 50, 100, 200, 400 iterations with the stop rule off, for "
                "reference.\n\n";
   Check check;
