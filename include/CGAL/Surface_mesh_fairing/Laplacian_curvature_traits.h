@@ -65,7 +65,7 @@ enum class Laplacian_magnitude
 /// step 3 diffuses the length of the umbrella vector, as the iterated umbrella
 /// operator (bi-Laplacian) does, instead of a curvature. The normalisations above
 /// depend on the noisy ring of each vertex, and diffusing them carries that
-/// noise into the targets (the manual's \ref SMF_usage_choosing measures it). The moves
+/// noise into the targets (see `presets::accurate()`, \ref SMF_usage_choosing). The moves
 /// are the same; \f$ H_{avg} \f$ of the `Iteration_report` is then a length (in
 /// engine units) rather than a curvature.
 ///
