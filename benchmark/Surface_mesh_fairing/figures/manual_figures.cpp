@@ -15,13 +15,20 @@
 //                   features driver of the quality benchmark), faired by
 //                   presets::noise() without features, with the curves of
 //                   detect_feature_curves(), and with the clean model's sharp edges
+//   guidance_*.ply  fandisk with noise sigma = 0.7 E_avg along the normals and
+//                   the creased sphere of smf_bench/creased_sphere.h at 0.3 E_avg
+//                   (seed 1, as the cad driver), faired by presets::cad() and
+//                   filtered by guided normal filtering
 //   rigidity_*.ply  bunny00 with noise sigma = E_avg/5 (seed 21) and a confidence
 //                   band across its middle (blue), faired without and with the
 //                   confidence as vertex_rigidity_map
 // and prints the figures the captions quote.
 // Usage: manual_figures OUT_DIR SCAN.off
+#include <smf_bench/creased_sphere.h>
 #include <smf_bench/mesh_io.h>
 #include <smf_bench/metrics.h>
+#include <smf_bench/noise.h>
+#include <smf_bench/normal_filtering.h>
 #include <smf_bench/peers.h>
 #include <smf_test/meshes.h>
 
@@ -260,6 +267,30 @@ void fandisk()
             << ", clean model's features " << eval(known).normal_error_deg << "\n";
 }
 
+// presets::cad() with no curve given against guided normal filtering, on
+// the cad driver's fandisk at 0.7 E and creased sphere at 0.3 E.
+void guidance()
+{
+  const std::pair<const char*, double> inputs[] = {{"fandisk", 0.7}, {"sphere", 0.3}};
+  for(const auto& in : inputs)
+  {
+    const std::string name = in.first;
+    Mesh clean = name == "fandisk" ? read(CGAL::data_file_path("meshes/fandisk.off")) : smf_bench::make_creased_sphere();
+    Mesh noisy = clean;
+    smf_bench::add_noise(noisy, smf_bench::Noise_model::along_normal, in.second * smf_test::mean_edge_length(clean), 1);
+    const smf_bench::Reference eval(clean);
+    const Mesh cad = processed(noisy, [](Mesh& m) { SMF::fair_mesh(m, SMF::presets::cad()); });
+    const Mesh gnf = processed(noisy, [](Mesh& m) { smf_bench::normal_filtering::guided_normal_filtering(m); });
+    write_view("guidance_" + name, clean, name == "fandisk" ? Vector(-1, 1.2, 1.6) : Vector(1, 0.6, 0.8), Vector(0, 0, 1));
+    write_ply(noisy, "guidance_" + name + "_0_noisy");
+    write_ply(cad, "guidance_" + name + "_1_cad");
+    write_ply(gnf, "guidance_" + name + "_2_guided_filtering");
+    std::cout << "guidance, " << name << ": mean normal error (deg) noisy " << eval(noisy).normal_error_deg
+              << ", presets::cad() " << eval(cad).normal_error_deg << ", guided normal filtering "
+              << eval(gnf).normal_error_deg << "\n";
+  }
+}
+
 // A scan whose confidence is 1 in the band |y - y_mid| < h/10 (h the height)
 // and fades to 0 at h/4, faired 20 iterations without and with it as rigidity.
 void rigidity()
@@ -308,6 +339,7 @@ int main(int argc, char* argv[])
   open_scan(argv[2]);
   saddle();
   fandisk();
+  guidance();
   rigidity();
   return EXIT_SUCCESS;
 }

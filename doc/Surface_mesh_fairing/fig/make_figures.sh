@@ -101,6 +101,15 @@ figure "$fig/fandisk_features.png" 2 Gray "$(cat "$work/fandisk_view.txt")" \
   fandisk_2_detected_features_100 "curves of detect_feature_curves(), 100 it." \
   fandisk_3_clean_features_100 "the clean model's sharp edges, 100 it."
 
+# Normal guidance: presets::cad() with no curve given against guided normal filtering.
+for mesh in fandisk sphere; do
+  figure "$work/guidance_$mesh.png" 3 Gray "$(cat "$work/guidance_${mesh}_view.txt")" \
+    "guidance_${mesh}_0_noisy" "noisy" "guidance_${mesh}_1_cad" "presets::cad(), no curve given" \
+    "guidance_${mesh}_2_guided_filtering" "guided normal filtering"
+done
+montage "$work/guidance_fandisk.png" "$work/guidance_sphere.png" -tile 1x -geometry +0+0 -colorspace Gray -depth 8 \
+  "$fig/cad_guidance.png"
+
 # Rigidity: a confidence band (blue) kept in place by vertex_rigidity_map.
 figure "$fig/rigidity_band.png" 3 sRGB "$(cat "$work/rigidity_view.txt")" \
   rigidity_0_noisy "noisy, confidence band (blue)" rigidity_1_fair_mesh_20 "fair_mesh, 20 it., no map" \

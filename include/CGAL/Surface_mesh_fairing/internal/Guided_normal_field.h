@@ -208,14 +208,19 @@ private:
   double patch_consistency(Index j) const
   {
     thread_local std::vector<Index> patch;
+    thread_local std::vector<Vector_3d> normal;  // of the patch's faces, each normalised once
     patch.clear();
-    adj_.for_each_near(j, [&](Index k) { patch.push_back(k); });
+    normal.clear();
+    adj_.for_each_near(j, [&](Index k) {
+      patch.push_back(k);
+      normal.push_back(unit_normal(k));
+    });
     double D = 0., phi_max = 0., phi_sum = 0.;
     for(std::size_t a = 0; a < patch.size(); ++a)
     {
-      const Vector_3d n = unit_normal(patch[a]);
+      const Vector_3d& n = normal[a];
       for(std::size_t b = a + 1; b < patch.size(); ++b)
-        D = std::max(D, (n - unit_normal(patch[b])).squaredNorm());
+        D = std::max(D, (n - normal[b]).squaredNorm());
       for(int e = 0; e < 3; ++e)
       {
         const Index l = adj_.across(patch[a], e);
