@@ -45,19 +45,23 @@ public:
   static constexpr Index none = std::numeric_limits<Index>::max();
 
   Face_adjacency(const std::vector<Triangle>& triangles, std::size_t nv)
-    : triangles_(triangles), fans_(triangles, nv), across_(triangles.size(), {{none, none, none}}),
-      sign_(triangles.size(), 0)
+    : triangles_(triangles), fans_(triangles, nv), sign_(triangles.size(), 0)
   {
-    for(Index f = 0; f < triangles.size(); ++f)
-      for(int k = 0; k < 3; ++k)
-        across_[f][k] = face_across(f, triangles[f][k], triangles[f][(k + 1) % 3]);
     orient();
   }
 
   const std::vector<Triangle>& triangles() const { return triangles_; }
   const Vertex_incidence& fans() const { return fans_; }
-  /// The face across edge k, (t[k], t[k+1]), of face f, or `none` on the border.
-  Index across(Index f, int k) const { return across_[f][k]; }
+  /// The face across edge k, (t[k], t[k+1]), of face f, or `none` on the border
+  /// (found in the fan of t[k]: a table of them would be the adjacency's largest array).
+  Index across(Index f, int k) const { return face_across(f, triangles_[f][k], triangles_[f][(k + 1) % 3]); }
+
+  /// Whether faces f and g share an edge.
+  bool share_edge(Index f, Index g) const
+  {
+    const Triangle& t = triangles_[f];
+    return int(has(g, t[0])) + int(has(g, t[1])) + int(has(g, t[2])) == 2;
+  }
 
   /// Calls `g(j)` once for each face j sharing a vertex with face f, f included.
   template <typename G>
@@ -77,12 +81,6 @@ public:
 
   /// The orientation of face f, 1 or -1.
   double sign(Index f) const { return sign_[f]; }
-
-  /// Whether face j shares a vertex with face f.
-  bool near(Index f, Index j) const
-  {
-    return has(j, triangles_[f][0]) || has(j, triangles_[f][1]) || has(j, triangles_[f][2]);
-  }
 
 private:
   bool has(Index f, Index v) const
@@ -128,7 +126,7 @@ private:
         const Index f = queue[q];
         for(int k = 0; k < 3; ++k)
         {
-          const Index g = across_[f][k];
+          const Index g = across(f, k);
           if(g == none || sign_[g] != 0)
             continue;
           const bool same = agrees(g, triangles_[f][k], triangles_[f][(k + 1) % 3]);
@@ -141,9 +139,12 @@ private:
 
   const std::vector<Triangle>& triangles_;
   Vertex_incidence fans_;
-  std::vector<std::array<Index, 3> > across_;
   std::vector<std::int8_t> sign_;
 };
+
+/// A unit normal of the field, in single precision: its arrays are the
+/// largest the option adds, and a normal needs no more.
+typedef Eigen::Vector3f Field_normal;
 
 /// The filtered face normals, by face of the adjacency's triangle list.
 template <typename ConcurrencyTag>
@@ -153,49 +154,43 @@ class Guided_normal_field
 
 public:
   Guided_normal_field(const Face_adjacency& adjacency, double sigma_r)
-    : adj_(adjacency), sigma_r_(sigma_r), N_(adjacency.triangles().size(), Vector_3d::Zero())
+    : adj_(adjacency), sigma_r_(sigma_r), N_(adjacency.triangles().size(), Field_normal::Zero())
   {
   }
 
-  /// One iteration of Eq. (3) from the normals of the faces at `x`.
+  /// One iteration of Eq. (3) from the normals of the faces at `x`; what
+  /// only the iteration reads is freed before the next.
   void filter(const std::vector<Vector_3d>& x, const Sweep_executor<ConcurrencyTag>& executor)
   {
     const std::size_t nf = N_.size();
-    area_normal_.resize(nf);
-    executor.for_each(nf, [&](std::size_t f) { area_normal_[f] = area_normal(x, Index(f)); });
-    consistency_.resize(nf);
-    executor.for_each(nf, [&](std::size_t f) { consistency_[f] = patch_consistency(Index(f)); });
+    std::vector<float> consistency(nf);
+    executor.for_each(nf, [&](std::size_t f) { consistency[f] = float(patch_consistency(x, Index(f))); });
     guidance_.resize(nf);
-    executor.for_each(nf, [&](std::size_t f) { guidance_[f] = guidance(Index(f)); });
+    executor.for_each(nf, [&](std::size_t f) { guidance_[f] = guidance(x, Index(f), consistency); });
+    std::vector<float>().swap(consistency);
     const double sigma_s = mean_centroid_distance(x);
     const double ks = sigma_s > 0. ? 1. / (2. * sigma_s * sigma_s) : 0., kr = 1. / (2. * sigma_r_ * sigma_r_);
     executor.for_each(nf, [&](std::size_t f) { N_[f] = filtered(x, Index(f), ks, kr); });
+    std::vector<Field_normal>().swap(guidance_);
   }
 
-  /// The filtered unit normal of face f (zero for a face without area).
-  const Vector_3d& normal(Index f) const { return N_[f]; }
-  const std::vector<Vector_3d>& normals() const { return N_; }
-
-  /// Frees what only filter() reads.
-  void release_scratch()
-  {
-    std::vector<Vector_3d>().swap(area_normal_);
-    std::vector<Vector_3d>().swap(guidance_);
-    std::vector<double>().swap(consistency_);
-  }
+  /// The filtered unit normals by face (zero for a face without area).
+  const std::vector<Field_normal>& normals() const { return N_; }
 
 private:
-  // Twice the area vector of face f at x, oriented by the adjacency.
+  // Twice the area vector of face f at x, oriented by the adjacency (computed
+  // where it is read: a copy per face would be the filter's largest array).
   Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const
   {
     const auto& t = adj_.triangles()[f];
     return adj_.sign(f) * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
   }
 
-  Vector_3d unit_normal(Index f) const
+  Vector_3d unit_normal(const std::vector<Vector_3d>& x, Index f) const
   {
-    const double l = area_normal_[f].norm();
-    return l > 0. ? Vector_3d(area_normal_[f] / l) : Vector_3d::Zero();
+    const Vector_3d a = area_normal(x, f);
+    const double l = a.norm();
+    return l > 0. ? Vector_3d(a / l) : Vector_3d::Zero();
   }
 
   Vector_3d centroid(const std::vector<Vector_3d>& x, Index f) const
@@ -205,7 +200,7 @@ private:
   }
 
   // D(P_j) R(P_j) of the patch of face j.
-  double patch_consistency(Index j) const
+  double patch_consistency(const std::vector<Vector_3d>& x, Index j) const
   {
     thread_local std::vector<Index> patch;
     thread_local std::vector<Vector_3d> normal;  // of the patch's faces, each normalised once
@@ -213,20 +208,18 @@ private:
     normal.clear();
     adj_.for_each_near(j, [&](Index k) {
       patch.push_back(k);
-      normal.push_back(unit_normal(k));
+      normal.push_back(unit_normal(x, k));
     });
     double D = 0., phi_max = 0., phi_sum = 0.;
     for(std::size_t a = 0; a < patch.size(); ++a)
     {
       const Vector_3d& n = normal[a];
       for(std::size_t b = a + 1; b < patch.size(); ++b)
-        D = std::max(D, (n - normal[b]).squaredNorm());
-      for(int e = 0; e < 3; ++e)
       {
-        const Index l = adj_.across(patch[a], e);
-        if(l != Face_adjacency::none && l > patch[a] && adj_.near(j, l))
+        D = std::max(D, (n - normal[b]).squaredNorm());
+        if(adj_.share_edge(patch[a], patch[b]))  // an edge inside the patch
         {
-          const double phi = (n - unit_normal(l)).norm();
+          const double phi = (n - normal[b]).norm();
           phi_max = std::max(phi_max, phi);
           phi_sum += phi;
         }
@@ -237,29 +230,31 @@ private:
 
   // g_i: the mean normal of the most consistent patch holding face i (the
   // first of equal ones in the order of for_each_near).
-  Vector_3d guidance(Index i) const
+  Field_normal guidance(const std::vector<Vector_3d>& x, Index i, const std::vector<float>& consistency) const
   {
     Index best = i;
     adj_.for_each_near(i, [&](Index j) {
-      if(consistency_[j] < consistency_[best])
+      if(consistency[j] < consistency[best])
         best = j;
     });
     Vector_3d s = Vector_3d::Zero();
-    adj_.for_each_near(best, [&](Index k) { s += area_normal_[k]; });  // A_k n_k, up to a factor 2
+    adj_.for_each_near(best, [&](Index k) { s += area_normal(x, k); });  // A_k n_k, up to a factor 2
     const double l = s.norm();
-    return l > 0. ? Vector_3d(s / l) : unit_normal(i);
+    return (l > 0. ? Vector_3d(s / l) : unit_normal(x, i)).template cast<float>();
   }
 
-  Vector_3d filtered(const std::vector<Vector_3d>& x, Index i, double ks, double kr) const
+  Field_normal filtered(const std::vector<Vector_3d>& x, Index i, double ks, double kr) const
   {
     const Vector_3d c = centroid(x, i);
+    const Vector_3d g = guidance_[i].template cast<double>();
     Vector_3d s = Vector_3d::Zero();
     adj_.for_each_near(i, [&](Index j) {
-      const double w = std::exp(-(c - centroid(x, j)).squaredNorm() * ks - (guidance_[i] - guidance_[j]).squaredNorm() * kr);
-      s += w * area_normal_[j];  // A_j n_j, up to a factor 2
+      const double w = std::exp(-(c - centroid(x, j)).squaredNorm() * ks -
+                                (g - guidance_[j].template cast<double>()).squaredNorm() * kr);
+      s += w * area_normal(x, j);  // A_j n_j, up to a factor 2
     });
     const double l = s.norm();
-    return l > 0. ? Vector_3d(s / l) : unit_normal(i);
+    return (l > 0. ? Vector_3d(s / l) : unit_normal(x, i)).template cast<float>();
   }
 
   // sigma_s: the mean distance between the centroids of edge-adjacent faces.
@@ -282,10 +277,8 @@ private:
 
   const Face_adjacency& adj_;
   double sigma_r_;
-  std::vector<Vector_3d> N_;            // filtered unit normals
-  std::vector<Vector_3d> area_normal_;  // of the current positions
-  std::vector<double> consistency_;     // D R of each face's patch
-  std::vector<Vector_3d> guidance_;
+  std::vector<Field_normal> N_;            // filtered unit normals
+  std::vector<Field_normal> guidance_;     // g, during filter()
 };
 
 } // namespace internal

@@ -66,7 +66,6 @@ public:
     bias_.measure(x, field_.normals(), executor);
     if(bias_.ratio() < maximal_bias_ratio && filter_iterations_ < maximal_filter_iterations)
       return;
-    field_.release_scratch();
     frames_.resize(rc_.number_of_vertices());
     executor.for_each(frames_.size(), [&](std::size_t v) {
       frames_[v] = Tangent_frame(Index(v), field_.normals(), adj_, crease_threshold);
@@ -91,7 +90,7 @@ public:
   void remove_bias(std::vector<Vector_3d>& x, const Sweep_executor<ConcurrencyTag>& executor)
   {
     bias_.measure(x, field_.normals(), executor);
-    bias_.remove(x, bias_removal_threshold);
+    bias_.remove(x, field_.normals(), bias_removal_threshold);
   }
 
 private:

@@ -26,7 +26,7 @@ namespace internal {
 /// Sun et al.'s update at vertex v: x_v + 1/|F_v| sum_f N_f (N_f . (c_f - x_v)),
 /// the centroids c_f at x; x_v for a vertex without faces.
 inline Vector_3d fitted_position(Ring_complex::Index v, const std::vector<Vector_3d>& x,
-                                 const std::vector<Vector_3d>& N, const Face_adjacency& adj)
+                                 const std::vector<Field_normal>& N, const Face_adjacency& adj)
 {
   const Vertex_incidence& fans = adj.fans();
   const std::size_t m = fans.count(v);
@@ -37,8 +37,8 @@ inline Vector_3d fitted_position(Ring_complex::Index v, const std::vector<Vector
   {
     const Ring_complex::Index f = fans.incident[i];
     const auto& t = adj.triangles()[f];
-    const Vector_3d c = (x[t[0]] + x[t[1]] + x[t[2]]) / 3.;
-    d += N[f] * N[f].dot(c - x[v]);
+    const Vector_3d c = (x[t[0]] + x[t[1]] + x[t[2]]) / 3., n = N[f].cast<double>();
+    d += n * n.dot(c - x[v]);
   }
   return x[v] + d / double(m);
 }
@@ -53,21 +53,24 @@ public:
 
   Tangent_frame() = default;
 
-  Tangent_frame(Ring_complex::Index v, const std::vector<Vector_3d>& N, const Face_adjacency& adj,
+  Tangent_frame(Ring_complex::Index v, const std::vector<Field_normal>& N, const Face_adjacency& adj,
                 double crease_threshold)
   {
     const Vertex_incidence& fans = adj.fans();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for(Ring_complex::Index i = fans.first[v]; i < fans.first[v + 1]; ++i)
-      M += N[fans.incident[i]] * N[fans.incident[i]].transpose();
+    {
+      const Vector_3d n = N[fans.incident[i]].cast<double>();
+      M += n * n.transpose();
+    }
     if(fans.count(v) == 0)
       return;  // no face: a plane without a normal, every move allowed
     M /= double(fans.count(v));
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(M);  // ascending eigenvalues
     if(eigen.eigenvalues()(1) < crease_threshold)
-      kind_ = PLANE, direction_ = eigen.eigenvectors().col(2);  // the normal
+      kind_ = PLANE, direction_ = eigen.eigenvectors().col(2).cast<float>();  // the normal
     else if(eigen.eigenvalues()(0) < crease_threshold)
-      kind_ = CREASE, direction_ = eigen.eigenvectors().col(0);  // along the crease
+      kind_ = CREASE, direction_ = eigen.eigenvectors().col(0).cast<float>();  // along the crease
     else
       kind_ = CORNER;
   }
@@ -77,10 +80,11 @@ public:
   /// The part of the move `d` the frame allows.
   Vector_3d project(const Vector_3d& d) const
   {
+    const Vector_3d direction = direction_.cast<double>();
     switch(kind_)
     {
-      case PLANE: return d - direction_ * direction_.dot(d);
-      case CREASE: return direction_ * direction_.dot(d);
+      case PLANE: return d - direction * direction.dot(d);
+      case CREASE: return direction * direction.dot(d);
       case CORNER: break;
     }
     return Vector_3d::Zero();
@@ -88,7 +92,7 @@ public:
 
 private:
   Kind kind_ = PLANE;
-  Vector_3d direction_ = Vector_3d::Zero();
+  Eigen::Vector3f direction_ = Eigen::Vector3f::Zero();  // a unit vector, as the field's
 };
 
 } // namespace internal

@@ -39,20 +39,27 @@ class Residual_bias
 
 public:
   Residual_bias(const Ring_complex& rc, const Face_adjacency& adj)
-    : rc_(rc), adj_(adj), x0_(rc.x), normal_(rc.x.size()), r_(rc.x.size()), mean_(rc.x.size())
+    : rc_(rc), adj_(adj), x0_(rc.x.size()), r_(rc.x.size()), mean_(rc.x.size())
   {
+    if(rc.x.empty())
+      return;
+    Vector_3d lo = rc.x[0], hi = rc.x[0];
+    for(const Vector_3d& p : rc.x)
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    centre_ = (lo + hi) / 2.;
+    for(std::size_t v = 0; v < x0_.size(); ++v)
+      x0_[v] = (rc.x[v] - centre_).cast<float>();
   }
 
   /// The residuals at `x` along the field `N`, and their means.
-  void measure(const std::vector<Vector_3d>& x, const std::vector<Vector_3d>& N,
+  void measure(const std::vector<Vector_3d>& x, const std::vector<Field_normal>& N,
                const Sweep_executor<ConcurrencyTag>& executor)
   {
     executor.for_each(x.size(), [&](std::size_t v) {
-      normal_[v] = vertex_normal(Index(v), x, N);
-      r_[v] = (x0_[v] - x[v]).dot(normal_[v]);
+      r_[v] = float((centre_ + x0_[v].cast<double>() - x[v]).dot(vertex_normal(Index(v), x, N)));
     });
     mean_ = r_;
-    std::vector<double> next(r_.size());
+    std::vector<float> next(r_.size());
     for(unsigned int sweep = 0; sweep < residual_mean_sweeps; ++sweep)
     {
       executor.for_each(x.size(), [&](std::size_t v) { next[v] = ring_mean(Index(v)); });
@@ -67,29 +74,35 @@ public:
     return r > 0. ? rms(mean_) / r : 0.;
   }
 
-  /// Moves each moving surface vertex of `x` along its normal by its mean
-  /// residual less `threshold` times the RMS of the residuals (none within it).
-  void remove(std::vector<Vector_3d>& x, double threshold) const
+  /// Moves each moving surface vertex of `x`, as last measured with `N`, along
+  /// its normal by its mean residual less `threshold` times the RMS of the
+  /// residuals (none within it).
+  void remove(std::vector<Vector_3d>& x, const std::vector<Field_normal>& N, double threshold) const
   {
     const double tau = threshold * rms(r_);
-    for(Index v : rc_.surface_moving)
+    // x must not change while the normals are read; a step is noise-sized
+    std::vector<Eigen::Vector3f> step(rc_.surface_moving.size(), Eigen::Vector3f::Zero());
+    for(std::size_t i = 0; i < step.size(); ++i)
     {
+      const Index v = rc_.surface_moving[i];
       const double m = mean_[v];
       if(std::fabs(m) > tau)
-        x[v] += (m > 0. ? m - tau : m + tau) * normal_[v];
+        step[i] = ((m > 0. ? m - tau : m + tau) * vertex_normal(v, x, N)).template cast<float>();
     }
+    for(std::size_t i = 0; i < step.size(); ++i)
+      x[rc_.surface_moving[i]] += step[i].cast<double>();
   }
 
 private:
   // The unit sum of the area-weighted field normals of the faces at v.
-  Vector_3d vertex_normal(Index v, const std::vector<Vector_3d>& x, const std::vector<Vector_3d>& N) const
+  Vector_3d vertex_normal(Index v, const std::vector<Vector_3d>& x, const std::vector<Field_normal>& N) const
   {
     const Vertex_incidence& fans = adj_.fans();
     Vector_3d s = Vector_3d::Zero();
     for(Index i = fans.first[v]; i < fans.first[v + 1]; ++i)
     {
       const auto& t = adj_.triangles()[fans.incident[i]];
-      s += (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm() * N[fans.incident[i]];
+      s += (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm() * N[fans.incident[i]].cast<double>();
     }
     const double l = s.norm();
     return l > 0. ? Vector_3d(s / l) : Vector_3d::Zero();
@@ -106,19 +119,19 @@ private:
     return s / double(1 + rc_.ring_begin[v + 1] - rc_.ring_begin[v]);
   }
 
-  double rms(const std::vector<double>& a) const
+  double rms(const std::vector<float>& a) const
   {
     double s = 0.;
     for(Index v : rc_.surface_moving)
-      s += a[v] * a[v];
+      s += double(a[v]) * a[v];
     return rc_.surface_moving.empty() ? 0. : std::sqrt(s / double(rc_.surface_moving.size()));
   }
 
   const Ring_complex& rc_;
   const Face_adjacency& adj_;
-  std::vector<Vector_3d> x0_;      // the input points, engine units
-  std::vector<Vector_3d> normal_;  // of the last measure
-  std::vector<double> r_, mean_;
+  Vector_3d centre_ = Vector_3d::Zero();  // of the input's bounding box
+  std::vector<Eigen::Vector3f> x0_;       // the input points from centre_: single precision holds a noise-sized residual
+  std::vector<float> r_, mean_;
 };
 
 } // namespace internal
