@@ -86,8 +86,7 @@ Fairing_settings settings_of(const Preset& preset, const Requested_settings& r, 
   s.schedule = r.schedule.value_or(value_in(preset, SMF::fairing_np::fairing_schedule, SMF::Fairing_schedule()));
   s.safety = !r.no_safety && value_in(preset, CGAL::internal_np::use_safety_constraints, true);
   s.constrain_boundary = r.constrain_boundary;
-  // The cad preset is made for feature curves: it detects them unless told.
-  s.feature_angle = r.feature_angle.value_or(r.preset == "cad" ? SMF::default_feature_angle : 0.);
+  s.feature_angle = r.feature_angle.value_or(0.);
   s.store_estimates = r.store_estimates;
   s.threads = threads;
   return s;

@@ -224,7 +224,7 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
        r.constrain_boundary);
   value("--features", "auto|DEG", "detect feature curves with detect_feature_curves() and fair them as curves: "
                                   "auto at its default angle (" + to_text(SMF::default_feature_angle) +
-                                  " degrees), DEG at that dihedral angle (default: none; the cad preset: auto)",
+                                  " degrees), DEG at that dihedral angle (default: none)",
         [&](const std::string& v) {
           r.feature_angle = v == "auto" ? SMF::default_feature_angle : to_angle("--features", v);
         });
