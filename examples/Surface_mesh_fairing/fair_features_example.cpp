@@ -46,13 +46,13 @@ int main(int argc, char* argv[])
   }
 
   /// [features]
-  // Feature curves from noisy input, then the preset for noisy mechanical parts.
+  // Feature curves from noisy input, faired at the noise preset's rates long enough for them to settle.
   Mesh::Property_map<Mesh::Edge_index, bool> is_feature =
       mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   const SMF::Feature_curves_report found = SMF::detect_feature_curves(mesh, is_feature);
 
   const SMF::Fairing_statistics stats =
-      SMF::fair_mesh(mesh, SMF::presets::cad().edge_is_constrained_map(is_feature));
+      SMF::fair_mesh(mesh, SMF::presets::noise().number_of_iterations(200).edge_is_constrained_map(is_feature));
   /// [features]
 
   std::cout << found.feature_edges << " feature edges detected, " << found.corners << " corners; "
