@@ -123,6 +123,38 @@ struct Check
   std::string why;
 };
 
+/// What the targets of presets::cad() compare, for one noisy mesh.
+struct Target_row
+{
+  std::string mesh;
+  Metrics input, guided, noise, cad;
+};
+
+std::string mark(bool ok) { return ok ? "yes" : "**no**"; }
+
+/// presets::cad() against its targets: normal error and distance at most
+/// guided filtering's, no more flipped faces than the input (none on fandisk
+/// and block at 0.3 E), volume within 0.5 %, edge-length CV at most the noise preset's.
+void print_targets(const std::vector<Target_row>& rows)
+{
+  std::cout << "### presets::cad() against its targets\n\n";
+  md_header({"mesh, σ", "normal err ° cad / guided", "≤", "d/E cad / guided", "≤", "flipped cad / input", "ok",
+             "volume", "ok", "CV cad / noise", "≤"});
+  for(const Target_row& r : rows)
+  {
+    const bool zero = r.mesh == "fandisk, 0.3 E" || r.mesh == "block, 0.3 E";
+    const bool flips = r.cad.flipped_faces <= r.input.flipped_faces && (!zero || r.cad.flipped_faces == 0);
+    md_row({r.mesh, fixed(r.cad.normal_error_deg, 2) + " / " + fixed(r.guided.normal_error_deg, 2),
+            mark(r.cad.normal_error_deg <= r.guided.normal_error_deg),
+            fixed(r.cad.mean_distance, 4) + " / " + fixed(r.guided.mean_distance, 4),
+            mark(r.cad.mean_distance <= r.guided.mean_distance),
+            std::to_string(r.cad.flipped_faces) + " / " + std::to_string(r.input.flipped_faces), mark(flips),
+            fixed(r.cad.volume_ratio, 4), mark(std::abs(r.cad.volume_ratio - 1.) <= 0.005),
+            fixed(r.cad.edge_cv, 3) + " / " + fixed(r.noise.edge_cv, 3), mark(r.cad.edge_cv <= r.noise.edge_cv)});
+  }
+  std::cout << "\n";
+}
+
 void row(const std::string& mesh, const std::string& method, const std::string& how, const Metrics& r, double time)
 {
   md_row({mesh, method, how, fixed(r.normal_error_deg, 2), fixed(r.mean_distance, 4), std::to_string(r.flipped_faces),
@@ -147,7 +179,8 @@ std::pair<Metrics, unsigned int> best_count(const Mesh& noisy, const Reference& 
   return best;
 }
 
-void run_input(const Cad_input& in, const Mesh& clean, Noise_model model, bool quick, Check& check)
+void run_input(const Cad_input& in, const Mesh& clean, Noise_model model, bool quick, Check& check,
+               std::vector<Target_row>& targets)
 {
   const Reference eval(clean);
   const double E = smf_test::mean_edge_length(clean);
@@ -156,6 +189,7 @@ void run_input(const Cad_input& in, const Mesh& clean, Noise_model model, bool q
   const std::string mesh = in.name + ", " + fixed(in.sigma, 1) + " E";
   const Metrics input = eval(noisy);
   row(mesh, "noisy input", in.note.empty() ? "—" : in.note, input, -1.);
+  Target_row target{mesh, input, {}, {}, {}};
   std::vector<Method> methods = peer_methods();
   for(const Method& m : fairing_methods()) methods.push_back(m);
   for(const Method& method : methods)
@@ -166,9 +200,13 @@ void run_input(const Cad_input& in, const Mesh& clean, Noise_model model, bool q
     const double time = seconds_since(t);
     const Metrics r = eval(m);
     row(mesh, method.name, how, r, time);
+    if(method.name == "guided normal filtering") target.guided = r;
+    if(method.name == "presets::noise()") target.noise = r;
+    if(method.name == "presets::cad() (use_normal_guidance)") target.cad = r;
     if(!(r.normal_error_deg < input.normal_error_deg) || !std::isfinite(r.mean_distance))
       check.ok = false, check.why += " " + in.name + "/" + method.name;
   }
+  targets.push_back(target);
   if(quick) return;
   const auto noise = best_count(noisy, eval, SMF::presets::noise(), false);
   row(mesh, "presets::noise(), best count", std::to_string(noise.second) + " it. (no stop rule)", noise.first, -1.);
@@ -379,6 +417,7 @@ int main(int argc, char* argv[])
   const std::vector<Cad_input> inputs = cad_inputs(data);
   for(Noise_model model : {Noise_model::along_normal, Noise_model::per_coordinate})
   {
+    std::vector<Target_row> targets;
     std::cout << "## Noise " << noise_model_name(model) << "\n\n";
     if(model == Noise_model::per_coordinate)
       std::cout << "Fandisk at 0.7 E is left out: per coordinate, noise that large tangles the mesh.\n\n";
@@ -393,9 +432,10 @@ int main(int argc, char* argv[])
         md_row({in.name, "not found", "—", "—", "—", "—", "—", "—", "—", "—"});
         continue;
       }
-      run_input(in, clean, model, quick, check);
+      run_input(in, clean, model, quick, check, targets);
     }
     std::cout << "\n";
+    print_targets(targets);
   }
   if(!check.ok)
   {

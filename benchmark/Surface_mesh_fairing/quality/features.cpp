@@ -103,9 +103,9 @@ struct Cad_run
       fair(names[i], properties[i], "presets::noise()", SMF::presets::noise());
     }
     Mesh m = noisy;
-    const SMF::Fairing_statistics s = SMF::fair_mesh(m, SMF::presets::cad().edge_is_constrained_map(
+    const SMF::Fairing_statistics s = SMF::fair_mesh(m, SMF::presets::noise().number_of_iterations(200).edge_is_constrained_map(
                                                             smf_test::existing_property_map<Mesh::Edge_index, bool>(m, "e:detected")));
-    method("presets::cad(), curves (b), its own stop").add("stopped at " + std::to_string(s.number_of_iterations) + " it.", eval(m));
+    method("presets::noise(), 200 it., curves (b), its own stop").add("stopped at " + std::to_string(s.number_of_iterations) + " it.", eval(m));
     std::vector<Peer> peers = {taubin_peer()};
     for(double sigma_s : bilateral_sigma_s) peers.push_back(bilateral_peer(sigma_s));
     for(const Peer& p : peers)
@@ -168,7 +168,7 @@ int main(int argc, char* argv[])
                "much of the noise). *best d/E*: the smallest distance over "
                "the same grid. (a): `PMP::detect_sharp_edges` on the clean model at 60°; (b): "
                "`detect_feature_curves()` on the noisy mesh at its defaults (the tool's `--features auto`); "
-               "presets::cad() with (b) runs to its own stop (`fair-mesh --preset cad`).\n\n";
+               "presets::noise() with (b) and at most 200 iterations runs to its own stop (`fair-mesh --preset noise --iterations 200 --features auto`).\n\n";
   const std::vector<std::pair<std::string, std::string> > models = {
       {"fandisk", cgal_mesh("fandisk.off")},           {"block", data_mesh(data, "block.off")},
       {"casting", data_mesh(data, "casting.off")},     {"trim_star", data_mesh(data, "trim_star.off")},
