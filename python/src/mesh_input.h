@@ -18,6 +18,8 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 namespace smf_python {
 
@@ -30,40 +32,146 @@ inline std::string face_text(std::size_t f, const std::array<std::size_t, 3>& t)
          std::to_string(t[2]) + ")";
 }
 
-/// The mesh of `vertices` and `faces`.
-/// \throws ValueError for a face that repeats a vertex or makes the mesh non-manifold or
-/// inconsistently oriented, with what to do about it
-inline Mesh mesh_of_arrays(const Coordinates& vertices, const py::handle& faces)
+/// The faces of `faces` (checked: indices in [0, n), three distinct a face) as a flat array.
+inline std::vector<Mesh::size_type> face_array(const py::handle& faces, std::size_t n)
 {
-  Mesh mesh;
-  const std::size_t n = vertices.size();
-  const py::array f = as_array(faces);
-  mesh.reserve(Mesh::size_type(n), Mesh::size_type(f.ndim() == 2 ? 3 * f.shape(0) / 2 + 3 : 0),
-               Mesh::size_type(f.ndim() == 2 ? f.shape(0) : 0));
-  std::array<double, 3> p{};
-  for_each_coordinate(vertices, [&](std::size_t, std::size_t j, double x) {
-    p[j] = x;
-    if(j == 2)
-      mesh.add_vertex(K::Point_3(p[0], p[1], p[2]));
-  });
-  std::array<std::size_t, 3> t{};
+  std::vector<Mesh::size_type> f;
+  const py::array a = as_array(faces);
+  f.reserve(a.ndim() == 2 ? std::size_t(3 * a.shape(0)) : 0);
   for_each_index(faces, "faces", 3, "(m, 3)", n, [&](std::size_t i, std::size_t j, std::size_t v) {
-    t[j] = v;
-    if(j < 2)
-      return;
-    if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      throw py::value_error(face_text(i, t) + " repeats a vertex");
-    const Mesh::Face_index added = mesh.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])),
-                                                 Mesh::Vertex_index(Mesh::size_type(t[1])),
-                                                 Mesh::Vertex_index(Mesh::size_type(t[2])));
-    if(added == Mesh::null_face())
-      throw py::value_error(face_text(i, t) +
+    f.push_back(Mesh::size_type(v));
+    if(j == 2 && (f[3 * i] == f[3 * i + 1] || f[3 * i + 1] == f[3 * i + 2] || f[3 * i] == f[3 * i + 2]))
+      throw py::value_error(face_text(i, {f[3 * i], f[3 * i + 1], f[3 * i + 2]}) + " repeats a vertex");
+  });
+  return f;
+}
+
+/// The faces `f` added one by one with `add_face()`, as a C++ user does; ValueError for one it refuses.
+inline void add_faces_one_by_one(Mesh& mesh, const std::vector<Mesh::size_type>& f)
+{
+  for(std::size_t i = 0; 3 * i < f.size(); ++i)
+    if(mesh.add_face(Mesh::Vertex_index(f[3 * i]), Mesh::Vertex_index(f[3 * i + 1]),
+                     Mesh::Vertex_index(f[3 * i + 2])) == Mesh::null_face())
+      throw py::value_error(face_text(i, {f[3 * i], f[3 * i + 1], f[3 * i + 2]}) +
                             " makes the mesh non-manifold or inconsistently oriented (an edge on more than two "
                             "faces, a vertex where surface sheets meet, or a neighbour's orientation opposite): "
                             "repair the mesh first (CGAL's Polygon_mesh_processing::repair_polygon_soup and "
                             "orient_polygon_soup, or PyMeshLab), or fair it as a soup with fair_triangle_soup()");
-  });
-  return mesh;
+}
+
+/// The faces `f` linked at once into the halfedge structure that adding them one by one with `add_face()` makes
+/// (the same edges, halfedges and faces in the same order, so that everything read from it is the same), in time
+/// linear in the size of the mesh. Returns false, with `mesh` to be rebuilt, where that structure is not unique
+/// or `add_face()` would refuse a face: an edge on more than two faces or twice in one direction, a vertex where
+/// boundaries or surface sheets meet.
+inline bool link_faces(Mesh& mesh, const std::vector<Mesh::size_type>& f)
+{
+  typedef Mesh::size_type Index;
+  const Index none = Index(-1);
+  const std::size_t nv = mesh.number_of_vertices(), nc = f.size();  // nc face corners, corner c = 3 face + k
+  auto next_corner = [](std::size_t c) { return c - c % 3 + (c % 3 + 1) % 3; };
+  // The corners of each edge, by its smaller vertex (a counting sort); the twin of a corner is the other
+  // corner of its edge.
+  std::vector<Index> first(nv + 1, 0), by_vertex(nc), twin(nc, none);
+  for(std::size_t c = 0; c < nc; ++c)
+    ++first[std::min(f[c], f[next_corner(c)]) + 1];
+  for(std::size_t v = 0; v < nv; ++v)
+    first[v + 1] += first[v];
+  std::vector<Index> fill(first.begin(), first.end() - 1);
+  for(std::size_t c = 0; c < nc; ++c)
+    by_vertex[fill[std::min(f[c], f[next_corner(c)])]++] = Index(c);
+  for(std::size_t v = 0; v < nv; ++v)
+    for(Index i = first[v]; i < first[v + 1]; ++i)
+      for(Index j = first[v]; j < i; ++j)
+      {
+        const Index a = by_vertex[i], b = by_vertex[j];
+        if(std::max(f[a], f[next_corner(a)]) != std::max(f[b], f[next_corner(b)]))
+          continue;
+        if(twin[b] != none || f[a] == f[b])
+          return false;  // a third face on the edge, or the same direction twice
+        twin[a] = b;
+        twin[b] = a;
+      }
+  // add_face() numbers edges as it meets them, its face's halfedge first.
+  std::vector<Index> halfedge_of(nc, none);
+  for(std::size_t c = 0; c < nc; ++c)
+    if(halfedge_of[c] == none)
+    {
+      const Mesh::Halfedge_index h = mesh.add_edge(Mesh::Vertex_index(f[c]), Mesh::Vertex_index(f[next_corner(c)]));
+      halfedge_of[c] = Index(h);
+      if(twin[c] != none)
+        halfedge_of[twin[c]] = Index(mesh.opposite(h));
+    }
+  std::vector<Mesh::Halfedge_index> border_out(nv);  // the border halfedge leaving each vertex
+  for(std::size_t c = 0; c < nc; c += 3)
+  {
+    const Mesh::Face_index face = mesh.add_face();
+    mesh.set_halfedge(face, Mesh::Halfedge_index(halfedge_of[c + 2]));
+    for(std::size_t k = c; k < c + 3; ++k)
+    {
+      const Mesh::Halfedge_index h(halfedge_of[k]);
+      mesh.set_face(h, face);
+      mesh.set_next(h, Mesh::Halfedge_index(halfedge_of[next_corner(k)]));
+      mesh.set_halfedge(mesh.target(h), h);
+      if(twin[k] != none)
+        continue;
+      const Mesh::Halfedge_index b = mesh.opposite(h);
+      mesh.set_face(b, Mesh::null_face());
+      if(border_out[f[next_corner(k)]] != Mesh::null_halfedge())
+        return false;  // boundaries meet at the vertex
+      border_out[f[next_corner(k)]] = b;
+    }
+  }
+  for(Mesh::Halfedge_index h : mesh.halfedges())
+    if(mesh.is_border(h))
+    {
+      mesh.set_next(h, border_out[std::size_t(mesh.target(h))]);
+      mesh.set_halfedge(mesh.target(h), h);
+    }
+  // One fan a vertex: turning around it meets all its incoming halfedges.
+  std::vector<Index> degree(nv, 0);
+  for(Mesh::Halfedge_index h : mesh.halfedges())
+    ++degree[std::size_t(mesh.target(h))];
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    const Mesh::Halfedge_index h = mesh.halfedge(v);
+    if(h == Mesh::null_halfedge())
+      continue;
+    Index around = 0;
+    for(Mesh::Halfedge_index g = h; around == 0 || g != h; g = mesh.opposite(mesh.next(g)))
+      if(++around > degree[std::size_t(v)])
+        return false;
+    if(around != degree[std::size_t(v)])
+      return false;  // surface sheets meet at the vertex
+  }
+  return true;
+}
+
+/// The mesh of `vertices` and `faces`, the vertices in the order of the array, the faces as `add_face()` adds
+/// them in the order of the array.
+/// \throws ValueError for a face that repeats a vertex or makes the mesh non-manifold or inconsistently oriented,
+/// with what to do about it
+inline Mesh mesh_of_arrays(const Coordinates& vertices, const py::handle& faces)
+{
+  const std::size_t n = vertices.size();
+  const std::vector<Mesh::size_type> f = face_array(faces, n);
+  auto points = [&](Mesh& mesh) {
+    mesh.reserve(Mesh::size_type(n), Mesh::size_type(f.size() / 2 + 3), Mesh::size_type(f.size() / 3));
+    std::array<double, 3> p{};
+    for_each_coordinate(vertices, [&](std::size_t, std::size_t j, double x) {
+      p[j] = x;
+      if(j == 2)
+        mesh.add_vertex(K::Point_3(p[0], p[1], p[2]));
+    });
+  };
+  Mesh mesh;
+  points(mesh);
+  if(link_faces(mesh, f))
+    return mesh;
+  Mesh one_by_one;  // where the structure is not unique, or to say which face add_face() refuses
+  points(one_by_one);
+  add_faces_one_by_one(one_by_one, f);
+  return one_by_one;
 }
 
 /// The edge of `mesh` between the vertices `u` and `v`.
