@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Python module surface_mesh_fairing (pybind11, numpy arrays in and out)
 # and its pytest suite, run from ctest.
-pybind11_add_module(surface_mesh_fairing_python MODULE src/module.cpp)
+pybind11_add_module(surface_mesh_fairing_python MODULE NO_EXTRAS src/module.cpp)
 set_target_properties(surface_mesh_fairing_python PROPERTIES OUTPUT_NAME surface_mesh_fairing
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/site)
 target_link_libraries(surface_mesh_fairing_python PRIVATE Surface_mesh_fairing)

@@ -67,81 +67,102 @@ inline void add_faces_one_by_one(Mesh& mesh, const std::vector<Mesh::size_type>&
 inline bool link_faces(Mesh& mesh, const std::vector<Mesh::size_type>& f)
 {
   typedef Mesh::size_type Index;
+  typedef Mesh::Halfedge_index Halfedge;
   const Index none = Index(-1);
   const std::size_t nv = mesh.number_of_vertices(), nc = f.size();  // nc face corners, corner c = 3 face + k
-  auto next_corner = [](std::size_t c) { return c - c % 3 + (c % 3 + 1) % 3; };
+  auto next_corner = [](std::size_t c) { return c % 3 == 2 ? c - 2 : c + 1; };
   // The corners of each edge, by its smaller vertex (a counting sort); the twin of a corner is the other
   // corner of its edge.
-  std::vector<Index> first(nv + 1, 0), by_vertex(nc), twin(nc, none);
+  std::vector<Index> first(nv + 1, 0), by_vertex(nc), larger(nc), twin(nc, none);
   for(std::size_t c = 0; c < nc; ++c)
     ++first[std::min(f[c], f[next_corner(c)]) + 1];
   for(std::size_t v = 0; v < nv; ++v)
     first[v + 1] += first[v];
   std::vector<Index> fill(first.begin(), first.end() - 1);
   for(std::size_t c = 0; c < nc; ++c)
-    by_vertex[fill[std::min(f[c], f[next_corner(c)])]++] = Index(c);
+  {
+    const Index a = f[c], b = f[next_corner(c)], slot = fill[std::min(a, b)]++;
+    by_vertex[slot] = Index(c);
+    larger[slot] = std::max(a, b);
+  }
+  std::size_t ne = 0;
   for(std::size_t v = 0; v < nv; ++v)
     for(Index i = first[v]; i < first[v + 1]; ++i)
+    {
+      ++ne;
       for(Index j = first[v]; j < i; ++j)
-      {
-        const Index a = by_vertex[i], b = by_vertex[j];
-        if(std::max(f[a], f[next_corner(a)]) != std::max(f[b], f[next_corner(b)]))
-          continue;
-        if(twin[b] != none || f[a] == f[b])
-          return false;  // a third face on the edge, or the same direction twice
-        twin[a] = b;
-        twin[b] = a;
-      }
-  // add_face() numbers edges as it meets them, its face's halfedge first.
+        if(larger[i] == larger[j])
+        {
+          const Index a = by_vertex[i], b = by_vertex[j];
+          if(twin[b] != none || f[a] == f[b])
+            return false;  // a third face on the edge, or the same direction twice
+          twin[a] = b;
+          twin[b] = a;
+          --ne;
+        }
+    }
+  mesh.resize(Index(nv), Index(ne), Index(nc / 3));
+  // add_face() numbers edges as it meets them, its face's halfedge first, from the corner's vertex.
   std::vector<Index> halfedge_of(nc, none);
+  Index e = 0;
   for(std::size_t c = 0; c < nc; ++c)
     if(halfedge_of[c] == none)
     {
-      const Mesh::Halfedge_index h = mesh.add_edge(Mesh::Vertex_index(f[c]), Mesh::Vertex_index(f[next_corner(c)]));
+      const Halfedge h(2 * e++);
+      mesh.set_target(h, Mesh::Vertex_index(f[next_corner(c)]));
+      mesh.set_target(mesh.opposite(h), Mesh::Vertex_index(f[c]));
       halfedge_of[c] = Index(h);
       if(twin[c] != none)
         halfedge_of[twin[c]] = Index(mesh.opposite(h));
+      else
+        mesh.set_face(mesh.opposite(h), Mesh::null_face());
     }
-  std::vector<Mesh::Halfedge_index> border_out(nv);  // the border halfedge leaving each vertex
-  for(std::size_t c = 0; c < nc; c += 3)
+  std::vector<Halfedge> border_out(nv);  // the border halfedge leaving each vertex
+  for(std::size_t c = 0; c < nc; ++c)
   {
-    const Mesh::Face_index face = mesh.add_face();
-    mesh.set_halfedge(face, Mesh::Halfedge_index(halfedge_of[c + 2]));
-    for(std::size_t k = c; k < c + 3; ++k)
-    {
-      const Mesh::Halfedge_index h(halfedge_of[k]);
-      mesh.set_face(h, face);
-      mesh.set_next(h, Mesh::Halfedge_index(halfedge_of[next_corner(k)]));
-      mesh.set_halfedge(mesh.target(h), h);
-      if(twin[k] != none)
-        continue;
-      const Mesh::Halfedge_index b = mesh.opposite(h);
-      mesh.set_face(b, Mesh::null_face());
-      if(border_out[f[next_corner(k)]] != Mesh::null_halfedge())
-        return false;  // boundaries meet at the vertex
-      border_out[f[next_corner(k)]] = b;
-    }
+    const Halfedge h(halfedge_of[c]);
+    const Mesh::Vertex_index v(f[next_corner(c)]);
+    mesh.set_face(h, Mesh::Face_index(Index(c / 3)));
+    mesh.set_next(h, Halfedge(halfedge_of[next_corner(c)]));
+    mesh.set_halfedge(v, h);
+    if(twin[c] != none)
+      continue;
+    if(border_out[std::size_t(v)] != Mesh::null_halfedge())
+      return false;  // boundaries meet at the vertex
+    border_out[std::size_t(v)] = mesh.opposite(h);
   }
-  for(Mesh::Halfedge_index h : mesh.halfedges())
-    if(mesh.is_border(h))
+  for(std::size_t c = 0; c < nc; c += 3)
+    mesh.set_halfedge(Mesh::Face_index(Index(c / 3)), Halfedge(halfedge_of[c + 2]));
+  for(std::size_t c = 0; c < nc; ++c)
+    if(twin[c] == none)
     {
-      mesh.set_next(h, border_out[std::size_t(mesh.target(h))]);
-      mesh.set_halfedge(mesh.target(h), h);
+      const Halfedge b = mesh.opposite(Halfedge(halfedge_of[c]));  // the border halfedge towards f[c]
+      mesh.set_next(b, border_out[f[c]]);
+      mesh.set_halfedge(Mesh::Vertex_index(f[c]), b);
     }
-  // One fan a vertex: turning around it meets all its incoming halfedges.
+  // One fan a vertex: turning around it meets all its incoming halfedges, one a corner of the vertex's
+  // face before it and one a border edge.
   std::vector<Index> degree(nv, 0);
-  for(Mesh::Halfedge_index h : mesh.halfedges())
-    ++degree[std::size_t(mesh.target(h))];
-  for(Mesh::Vertex_index v : mesh.vertices())
+  for(std::size_t c = 0; c < nc; ++c)
   {
-    const Mesh::Halfedge_index h = mesh.halfedge(v);
+    ++degree[f[next_corner(c)]];
+    if(twin[c] == none)
+      ++degree[f[c]];
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    const Halfedge h = mesh.halfedge(Mesh::Vertex_index(Index(v)));
     if(h == Mesh::null_halfedge())
       continue;
     Index around = 0;
-    for(Mesh::Halfedge_index g = h; around == 0 || g != h; g = mesh.opposite(mesh.next(g)))
-      if(++around > degree[std::size_t(v)])
+    Halfedge g = h;
+    do
+    {
+      g = mesh.opposite(mesh.next(g));
+      if(++around > degree[v])
         return false;
-    if(around != degree[std::size_t(v)])
+    } while(g != h);
+    if(around != degree[v])
       return false;  // surface sheets meet at the vertex
   }
   return true;
@@ -156,12 +177,12 @@ inline Mesh mesh_of_arrays(const Coordinates& vertices, const py::handle& faces)
   const std::size_t n = vertices.size();
   const std::vector<Mesh::size_type> f = face_array(faces, n);
   auto points = [&](Mesh& mesh) {
-    mesh.reserve(Mesh::size_type(n), Mesh::size_type(f.size() / 2 + 3), Mesh::size_type(f.size() / 3));
+    mesh.resize(Mesh::size_type(n), 0, 0);
     std::array<double, 3> p{};
-    for_each_coordinate(vertices, [&](std::size_t, std::size_t j, double x) {
+    for_each_coordinate(vertices, [&](std::size_t i, std::size_t j, double x) {
       p[j] = x;
       if(j == 2)
-        mesh.add_vertex(K::Point_3(p[0], p[1], p[2]));
+        mesh.point(Mesh::Vertex_index(Mesh::size_type(i))) = K::Point_3(p[0], p[1], p[2]);
     });
   };
   Mesh mesh;
