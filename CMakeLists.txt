@@ -70,9 +70,11 @@ if(SMF_IS_TOP_LEVEL)
     add_subdirectory(test/Surface_mesh_fairing)
   endif()
   add_subdirectory(doc/Surface_mesh_fairing)
-  # The Python module (python/), built when pybind11, Python's headers and numpy are found.
-  option(SMF_BUILD_PYTHON "Build the Python module surface_mesh_fairing if its dependencies are found" ON)
-  if(SMF_BUILD_PYTHON)
+  # The Python module (python/): AUTO builds it when pybind11, Python's headers and numpy are found, ON
+  # requires them (CI).
+  set(SMF_BUILD_PYTHON AUTO CACHE STRING "Build the Python module surface_mesh_fairing: AUTO, ON or OFF")
+  set_property(CACHE SMF_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+  if(SMF_BUILD_PYTHON)  # AUTO or ON
     find_package(Python3 3.7 QUIET COMPONENTS Interpreter Development.Module NumPy)
     if(Python3_FOUND)
       find_package(pybind11 2.6 CONFIG QUIET)
@@ -80,9 +82,15 @@ if(SMF_IS_TOP_LEVEL)
     if(Python3_FOUND AND pybind11_FOUND)
       add_subdirectory(python)
     else()
-      message(STATUS "The Python module is not built: it needs Python 3 with numpy and its headers, and pybind11 "
-                     "(Debian: python3-dev python3-numpy pybind11-dev; for another interpreter than the first "
-                     "python3 on the PATH: -DPython3_EXECUTABLE=/usr/bin/python3)")
+      set(_smf_python_missing "the Python module needs Python 3 with numpy and its headers, and pybind11 (Debian: "
+          "python3-dev python3-numpy pybind11-dev; for another interpreter than the first python3 on the PATH: "
+          "-DPython3_EXECUTABLE=/usr/bin/python3)")
+      string(CONCAT _smf_python_missing ${_smf_python_missing})
+      if(SMF_BUILD_PYTHON STREQUAL "AUTO")
+        message(STATUS "Not built: ${_smf_python_missing}")
+      else()
+        message(FATAL_ERROR "SMF_BUILD_PYTHON=ON: ${_smf_python_missing}")
+      endif()
     endif()
   endif()
   option(SMF_BUILD_BENCHMARKS "Build the speed and quality benchmarks" OFF)

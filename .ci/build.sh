@@ -14,5 +14,7 @@ if [ $# -gt 0 ] && [[ "$1" != -* ]]; then
   cgal=(-DCGAL_DIR="$(bash .ci/fetch_cgal.sh "$1")")
   shift
 fi
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_WARNINGS_AS_ERRORS=ON "${cgal[@]}" "$@"
+# The Python module is required, for Debian's interpreter, which has the packages installed above.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMF_WARNINGS_AS_ERRORS=ON "${cgal[@]}" \
+      -DSMF_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
 cmake --build "$build" -j"$(nproc)"

@@ -25,7 +25,8 @@ cmake -S . -B "$build" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="$san" \
-  -DSMF_BUILD_FUZZER=ON
+  -DSMF_BUILD_FUZZER=ON \
+  -DSMF_BUILD_PYTHON=OFF  # an ASan module would need the runtime preloaded into python; Release tests it
 cmake --build "$build" -j"$jobs"
 
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1"

@@ -4,9 +4,11 @@
 // The C++ side of the Python tests and of the overhead benchmark: reads a
 // mesh into a Surface_mesh as a C++ user does, writes its arrays, fairs it
 // with fair_mesh() and writes the result and the time the call took.
-//   smf_python_reference INPUT OUTDIR ITERATIONS LAMBDA LAMBDA_U [auto|none]
+//   smf_python_reference INPUT OUTDIR ITERATIONS LAMBDA LAMBDA_U [auto|none [REPEATS]]
 // OUTDIR gets vertices.f64 and faces.i64 (the input), faired.f64, and
-// stats.txt: iterations, last average move, mean edge length (%.17g), seconds.
+// stats.txt: iterations, last average move, mean edge length (%.17g), and the
+// median of the seconds of REPEATS calls (default 1), each on a copy of the
+// mesh read, in this process (as the benchmark times the Python calls).
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 
@@ -14,6 +16,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -66,20 +69,28 @@ int main(int argc, char* argv[])
   write_raw(dir + "/vertices.f64", coordinates(mesh));
   write_raw(dir + "/faces.i64", f);
 
-  auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-  const auto start = std::chrono::steady_clock::now();
-  if(argc > 6 && std::string(argv[6]) == "auto")
-    SMF::detect_feature_curves(mesh, sharp);
-  const SMF::Fairing_statistics s = SMF::fair_mesh(
-      mesh, SMF::parameters::number_of_iterations(unsigned(std::atoi(argv[3])))
-                .curvature_diffusion_rate(std::atof(argv[4]))
-                .irregularity_diffusion_rate(std::atof(argv[5]))
-                .edge_is_constrained_map(sharp));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Mesh input = mesh;
+  const int repeats = argc > 7 ? std::max(1, std::atoi(argv[7])) : 1;
+  std::vector<double> seconds;
+  SMF::Fairing_statistics s;
+  for(int r = 0; r < repeats; ++r)
+  {
+    mesh = input;
+    auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    const auto start = std::chrono::steady_clock::now();
+    if(argc > 6 && std::string(argv[6]) == "auto")
+      SMF::detect_feature_curves(mesh, sharp);
+    s = SMF::fair_mesh(mesh, SMF::parameters::number_of_iterations(unsigned(std::atoi(argv[3])))
+                                 .curvature_diffusion_rate(std::atof(argv[4]))
+                                 .irregularity_diffusion_rate(std::atof(argv[5]))
+                                 .edge_is_constrained_map(sharp));
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
   write_raw(dir + "/faired.f64", coordinates(mesh));
   std::FILE* out = std::fopen((dir + "/stats.txt").c_str(), "w");
   std::fprintf(out, "%zu %.17g %.17g %.9f\n", s.number_of_iterations, s.last_average_move, s.mean_edge_length,
-               seconds);
+               seconds[seconds.size() / 2]);
   std::fclose(out);
   return 0;
 }
