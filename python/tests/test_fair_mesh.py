@@ -169,3 +169,28 @@ def test_float32_as_the_tool_on_a_float_ply(tmp_path, sphere):
     by_tool = np.frombuffer(body[: 12 * len(v)], dtype="<f4").reshape(-1, 3)
     out, _ = smf.fair_mesh(v, f)
     assert out.dtype == np.float32 and out.tobytes() == by_tool.astype(np.float32).tobytes()
+
+
+def write_off(path, v, f):
+    with open(path, "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(v), len(f)))
+        out.writelines("%r %r %r\n" % tuple(p) for p in v.tolist())
+        out.writelines("3 %d %d %d\n" % tuple(t) for t in f.tolist())
+
+
+def test_bit_identical_to_cpp_where_boundaries_touch(tmp_path):
+    """Two patches sharing one corner: where add_face()'s structure depends on the order, the module adds
+    the faces one by one as C++ does; elsewhere it links them at once, to the same structure."""
+    v, f = grid(8)
+    w = v.copy()
+    w[:, :2] += v[-1, :2] - v[0, :2]  # the second patch's first corner on the first's last
+    both_v = np.vstack([v, w[1:]])
+    g = np.where(f == 0, len(v) - 1, f + len(v) - 1)
+    both_f = np.vstack([f, g])
+    for name, (vertices, faces) in {"pinched": (both_v, both_f), "open": (v, f)}.items():
+        write_off(tmp_path / (name + ".off"), vertices, faces)
+        ref = Reference(str(tmp_path / (name + ".off")), tmp_path, iterations=8, rate=0.3, irregularity_rate=0.1)
+        assert np.array_equal(ref.vertices, vertices) and np.array_equal(ref.faces, faces)
+        out, stats = smf.fair_mesh(vertices, faces, iterations=8, curvature_rate=0.3, irregularity_rate=0.1)
+        assert out.tobytes() == ref.faired.tobytes() and not np.array_equal(out, vertices)
+        assert stats.number_of_boundary_loops == (2 if name == "pinched" else 1)
