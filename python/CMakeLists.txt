@@ -22,6 +22,6 @@ if(BUILD_TESTING)
   target_link_libraries(smf_python_reference PRIVATE Surface_mesh_fairing CGAL::Data)
   add_test(NAME python_module
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_module PROPERTIES
+  set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 900
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/site;SMF_PYTHON_REFERENCE=$<TARGET_FILE:smf_python_reference>;CGAL_DATA_DIR=${CGAL_DATA_DIR};SMF_FAIR_MESH_TOOL=$<TARGET_FILE:fair-mesh>;SMF_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/Surface_mesh_fairing")
 endif()

@@ -129,7 +129,7 @@ inline const std::vector<Setting_keyword>& setting_keywords()
        [](Run_settings& s, const py::handle& v) { s.engine.measure_fairing_criteria = to_bool("measure_criteria", v); },
        SMF_PYTHON_FIELD(measure_fairing_criteria)},
       {"report_both_criteria", "report_both_criteria",
-       "every report has H_avg and U_avg (default: True with a callback)",
+       "every report has H_avg and U_avg; True when a callback is given",
        [](Run_settings& s, const py::handle& v) {
          s.engine.report_both_criteria = to_bool("report_both_criteria", v);
        },
@@ -217,12 +217,14 @@ inline void read_setting_keywords(py::dict& kwargs, Run_settings& s)
     }
 }
 
-/// The docstring lines of the setting keywords.
+/// The docstring lines of the setting keywords, with their defaults.
 inline std::string setting_keywords_doc()
 {
+  const Run_settings defaults = presets().front().settings;
   std::string d;
   for(const Setting_keyword& k : setting_keywords())
-    d += std::string("    ") + k.name + ": " + k.doc + " (C++ " + k.named_parameter + ")\n";
+    d += std::string("    ") + k.name + "=" + std::string(py::repr(k.get(defaults))) + ": " + k.doc + " (C++ " +
+         k.named_parameter + ")\n";
   return d;
 }
 

@@ -225,7 +225,11 @@ py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const p
     const I::Face_graph_input<decltype(get(CGAL::vertex_point, mesh)), K, decltype(vcm), decltype(ecm),
                               std::decay_t<decltype(rigidity_map)> >
         input{get(CGAL::vertex_point, mesh), K(), vcm, ecm, fair_region_border, rigidity_map};
-    I::Face_graph_complex<Mesh> complex = I::read_face_graph(faired, mesh, input);
+    I::Face_graph_complex<Mesh> complex;
+    {
+      py::gil_scoped_release no_gil;  // other Python threads run while the mesh is read
+      complex = I::read_face_graph(faired, mesh, input);
+    }
     const SMF::Fairing_statistics s = run(complex.rc, call.settings, *call.visitor, call.threads);
     write_moved(complex.rc, out, 3);
     return s;
@@ -406,6 +410,8 @@ PYBIND11_MODULE(surface_mesh_fairing, m)
   m.doc() = "Mesh fairing of Kostliva, Sara and Matyskova (ISVC 2008), the CGAL package Surface_mesh_fairing:\n"
             "numpy arrays in, numpy arrays out. import surface_mesh_fairing as smf; help(smf.fair_mesh).";
   m.attr("__version__") = CGAL_SURFACE_MESH_FAIRING_VERSION;
+  py::options options;
+  options.disable_function_signatures();  // each docstring opens with its Python signature
 
   py::register_exception_translator([](std::exception_ptr p) {
     try
@@ -465,7 +471,7 @@ PYBIND11_MODULE(surface_mesh_fairing, m)
       .def_property_readonly("U_avg", [](const Report& r) { return r.report.U_avg; })
       .def_property_readonly("average_move", [](const Report& r) { return r.report.average_move; })
       .def("position", &Report::position, py::arg("i"),
-           "the position of vertex i after this iteration; during the callback only (no copy of the mesh)")
+           "position(i): the position of vertex i after this iteration, read during the callback only (no copy)")
       .def("__repr__", [](const Report& r) {
         return "Report(iteration=" + std::to_string(r.report.iteration) + ", criterion=" +
                (r.report.criterion == SMF::Fairing_criterion::CURVATURE ? "'curvature'" : "'irregularity'") +
