@@ -14,7 +14,7 @@ runs=0
 for build in "$@"; do
   out="$work/$(basename "$build")"
   mkdir -p "$out"
-  tool="$build/examples/Surface_mesh_fairing/fair-mesh"
+  tool="$build/examples/Surface_mesh_fairing/tool/fair-mesh"
   data="$build/cgal_data/data/meshes"
   for mesh in bunny00 fandisk elephant; do
     for threads in 1 2; do

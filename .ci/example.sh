@@ -34,4 +34,4 @@ for arg in "$@"; do
   if [ "$arg" = --progress ]; then progress=(); fi
 done
 echo "example.sh: built in $((SECONDS - start)) s; running fair-mesh ${progress[*]} $*"
-exec "$repo/build/examples/Surface_mesh_fairing/fair-mesh" "${progress[@]}" "$@"
+exec "$repo/build/examples/Surface_mesh_fairing/tool/fair-mesh" "${progress[@]}" "$@"

@@ -1,16 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The examples, each a single file that needs CGAL alone, and the fair-mesh
-# tool (cli/ holds its parts), whose command line is CLI11's and report
-# nlohmann::json's. CGAL::Data gives them CGAL's bunny00 as their default input.
+# tool (tool/).
 include(GNUInstallDirs)
-find_package(CLI11 2.1 CONFIG REQUIRED)
-find_package(nlohmann_json 3.11 REQUIRED)
-
-add_executable(fair-mesh fair_mesh_tool.cpp fair_mesh_tool_io.cpp fair_mesh_tool_memory.cpp)
-target_link_libraries(fair-mesh PRIVATE Surface_mesh_fairing CGAL::Data CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(SMF_INSTALL)
-  install(TARGETS fair-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
+add_subdirectory(tool)
 
 # fair_mesh_example and fair_polyhedron_example take INPUT [OUTPUT [ITERATIONS]]
 # (test/Surface_mesh_fairing/cli checks them); the others are the user manual's

@@ -8,10 +8,10 @@
 #ifndef SMF_FAIR_MESH_TOOL_IO_H
 #define SMF_FAIR_MESH_TOOL_IO_H
 
-#include "cli/attribute_file.h"
-#include "cli/mesh_repair.h"
-#include "cli/pending_file.h"
-#include "cli/rigidity.h"
+#include "attribute_file.h"
+#include "mesh_repair.h"
+#include "pending_file.h"
+#include "rigidity.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

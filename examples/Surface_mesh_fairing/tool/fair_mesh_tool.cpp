@@ -7,16 +7,16 @@
 #include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
-#include "fair_mesh_tool_io.h"
+#include "mesh_io.h"
 
-#include "cli/errors.h"
-#include "cli/fairing_log.h"
-#include "cli/file_checks.h"
-#include "cli/peak_memory.h"
-#include "cli/pending_file.h"
-#include "cli/report.h"
-#include "cli/summary.h"
-#include "cli/tool_options.h"
+#include "errors.h"
+#include "fairing_log.h"
+#include "file_checks.h"
+#include "peak_memory.h"
+#include "pending_file.h"
+#include "report.h"
+#include "summary.h"
+#include "tool_options.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>

@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // fair-mesh's reading and writing, in a translation unit of its own.
-#include "fair_mesh_tool_io.h"
+#include "mesh_io.h"
 
-#include "cli/file_checks.h"
-#include "cli/obj_file.h"
-#include "cli/off_file.h"
-#include "cli/ply_file.h"
+#include "file_checks.h"
+#include "obj_file.h"
+#include "off_file.h"
+#include "ply_file.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
