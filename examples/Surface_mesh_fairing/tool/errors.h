@@ -47,6 +47,20 @@ struct File_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// What the program is doing ("reading scan.ply"), for the message of a
+/// failure that says nothing to a user by itself, such as running out of memory.
+inline std::string& current_step()
+{
+  static std::string step;
+  return step;
+}
+
+/// " while STEP", or nothing.
+inline std::string while_step()
+{
+  return current_step().empty() ? "" : " while " + current_step();
+}
+
 /// Runs `body`, which returns an exit code, and turns every exception into
 /// one line on stderr and the exit code of its kind.
 template <typename Body>
@@ -76,11 +90,11 @@ int run_program(const std::string& program, Body&& body)
   }
   catch(const std::bad_alloc&)
   {
-    std::cerr << program << ": out of memory" << std::endl;
+    std::cerr << program << ": out of memory" << while_step() << std::endl;
   }
-  catch(const std::exception& e)
+  catch(const std::exception& e)  // from the standard library: not a message for users alone
   {
-    std::cerr << program << ": " << e.what() << std::endl;
+    std::cerr << program << ": internal error" << while_step() << " (" << e.what() << ")" << std::endl;
   }
   return EXIT_FILE_ERROR;
 }

@@ -4,7 +4,6 @@
 // fair-mesh: fairs a triangle mesh file from the command line and says in
 // plain words what it did. `fair-mesh --help` lists the options.
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
-#include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 
 #include "mesh_io.h"
@@ -15,6 +14,7 @@
 #include "peak_memory.h"
 #include "pending_file.h"
 #include "report.h"
+#include "tool_presets.h"
 #include "summary.h"
 #include "tool_options.h"
 
@@ -57,18 +57,20 @@ Mesh::Property_map<Mesh::Edge_index, bool> feature_edges(Mesh& mesh, const smf_c
   return sharp;
 }
 
-/// How far each vertex is from its input position `input[i]`.
+/// How far each vertex is from its input position `input[i]`: the distances
+/// without their squares, and their mean as a running mean, neither of which
+/// overflows at 1e300 nor underflows at 1e-300.
 smf_cli::Displacement displacement(const std::vector<K::Point_3>& input, const Mesh& mesh)
 {
   smf_cli::Displacement d;
   std::size_t i = 0;
   for(Mesh::Vertex_index v : vertices(mesh))
   {
-    const double distance = std::sqrt(CGAL::squared_distance(input[i++], mesh.point(v)));
-    d.mean += distance;
+    const K::Vector_3 m = mesh.point(v) - input[i++];
+    const double distance = std::hypot(m.x(), m.y(), m.z());
+    d.mean += (distance - d.mean) / double(i);
     d.max = std::max(d.max, distance);
   }
-  d.mean /= double(std::max<std::size_t>(i, 1));
   return d;
 }
 
@@ -134,10 +136,16 @@ int fair_mesh_tool(int argc, char* argv[])
     return smf_cli::EXIT_DONE;
   }
   // Every file is checked before the input, which may be large, is read.
+  // Both outputs are written under temporary names of their own, made now,
+  // and renamed only once both are complete: a failure leaves neither.
   smf_cli::check_input(o.input);
   smf_cli::check_mesh_output(o.output);
   if(!o.report.empty())
     smf_cli::check_writable(o.report);
+  smf_cli::Pending_file output(o.output);
+  std::optional<smf_cli::Pending_file> report;
+  if(!o.report.empty())
+    report.emplace(o.report);
 
   const smf_cli::Interrupt_handler interrupts;
   smf_cli::Progress progress(o.progress);
@@ -146,6 +154,7 @@ int fair_mesh_tool(int argc, char* argv[])
   r.output = o.output;
   Mesh mesh;
   progress.note("reading " + o.input);
+  smf_cli::current_step() = "reading " + o.input;
   const smf_cli::Stopwatch reading;
   const Tool_input input = read_tool_mesh(o.input, o.no_repair, mesh);
   r.repairs = input.repairs;
@@ -166,26 +175,22 @@ int fair_mesh_tool(int argc, char* argv[])
     input.file->release();
   else
     start.assign(mesh.points().begin(), mesh.points().end());
-  SMF::presets::with_preset(o.requested.preset,
-                            [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
+  smf_cli::current_step() = "fairing " + o.input;
+  smf_cli::with_preset(o.requested.preset, [&](const auto& preset) { fair(mesh, preset, o, rigidity, progress, r); });
   smf_cli::stop_if_interrupted("after " + smf_cli::count_text(r.stats.number_of_iterations, "iteration"));
   const smf_cli::Stopwatch measuring;
   r.moved = displacement(input.file != nullptr ? input_positions(input, mesh) : start, mesh);
   r.time.measure = measuring.seconds();
 
-  // Both files are written under temporary names and renamed only once
-  // both are complete: a failure leaves neither.
   progress.note("writing " + o.output);
+  smf_cli::current_step() = "writing " + o.output;
   const smf_cli::Stopwatch writing;
-  smf_cli::Pending_file output(o.output);
   r.attributes = write_tool_mesh(output, mesh, input);
   r.time.write = writing.seconds();
   r.peak_memory = smf_cli::peak_memory_bytes();
   r.time.total = total.seconds();
-  std::optional<smf_cli::Pending_file> report;
-  if(!o.report.empty())
+  if(report)
   {
-    report.emplace(o.report);
     std::ostringstream json;
     smf_cli::write_report(json, r);
     smf_cli::write_text(*report, json.str());

@@ -12,7 +12,6 @@
 
 #include <CGAL/Surface_mesh_fairing/Fairing_visitor_base.h>
 
-#include <csignal>
 #include <cstddef>
 #include <vector>
 
@@ -38,8 +37,6 @@ public:
     last_ = now;
     records_.push_back(record);
     progress_.update(r.iteration, max_iterations_, now);
-    if(r.iteration == raise_after_)
-      std::raise(SIGINT);
     return !interrupt_requested;
   }
 
@@ -51,7 +48,6 @@ private:
   Stopwatch clock_;
   double last_ = 0.;
   std::vector<Iteration_record> records_;
-  std::size_t raise_after_ = test_interrupt_iteration();
 };
 
 } // namespace smf_cli

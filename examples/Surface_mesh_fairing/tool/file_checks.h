@@ -77,8 +77,23 @@ inline void check_input(const std::string& path)
   check_mesh_format(path);
 }
 
-/// Refuses an output file that could not be created: missing directory,
-/// a directory in its place, no permission. Leaves the file system as it was.
+/// Whether `a` and `b` name the same file: the same file of the file system
+/// (through symbolic and hard links), or, for files that do not exist yet, the same path.
+inline bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  if(fs::equivalent(a, b, ec) && !ec)
+    return true;
+  std::error_code ea, eb;
+  const fs::path pa = fs::weakly_canonical(fs::absolute(a, ea), ea);
+  const fs::path pb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  return !ea && !eb && pa == pb;
+}
+
+/// Refuses an output file that could not be created or replaced: missing
+/// directory, a directory in its place, a special file (a FIFO, a device, a
+/// socket: the output replaces it by a rename, and opening a FIFO waits for
+/// a reader), no permission. Leaves the file system as it was.
 inline void check_writable(const std::string& path)
 {
   const fs::path p(path);
@@ -88,14 +103,17 @@ inline void check_writable(const std::string& path)
     throw File_error("the output directory " + dir.string() + " of " + path + " does not exist");
   if(!fs::is_directory(dir, ec))
     throw File_error("the output directory " + dir.string() + " of " + path + " is not a directory");
-  if(fs::is_directory(p, ec))
+  const fs::file_status st = fs::status(p, ec);
+  if(fs::is_directory(st))
     throw File_error("the output " + path + " is a directory");
-  const bool existed = fs::exists(p, ec);
+  if(!fs::exists(st))
+    return;  // Pending_file creates it, or says why it cannot
+  if(!fs::is_regular_file(st))
+    throw File_error("the output " + path + " is not a regular file (a FIFO, a device or a socket), which " +
+                     "fair-mesh would replace: it writes a file whole and then renames it");
   errno = 0;
   const bool opened = bool(std::ofstream(path, std::ios::app));  // app: the content stays
   const int error = errno;
-  if(!existed)
-    fs::remove(p, ec);
   if(!opened)
     throw File_error("cannot write the output " + path + ": " + std::strerror(error));
 }

@@ -8,7 +8,6 @@
 #define SMF_CLI_INTERRUPT_H
 
 #include <csignal>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -47,14 +46,6 @@ inline void stop_if_interrupted(const std::string& what)
 {
   if(interrupt_requested)
     throw Interrupted("interrupted " + what + "; nothing was written");
-}
-
-/// The iteration after which the tests raise SIGINT themselves, from the
-/// environment variable SMF_FAIR_MESH_RAISE_SIGINT_AFTER; 0 for none.
-inline std::size_t test_interrupt_iteration()
-{
-  const char* value = std::getenv("SMF_FAIR_MESH_RAISE_SIGINT_AFTER");
-  return value == nullptr ? 0 : std::size_t(std::strtoull(value, nullptr, 10));
 }
 
 } // namespace smf_cli

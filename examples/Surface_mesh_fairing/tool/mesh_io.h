@@ -3,14 +3,14 @@
 //
 // The mesh type of fair-mesh and its reading and writing. CGAL's readers,
 // writers and repairs take most of the tool's build time, so they are
-// compiled apart (fair_mesh_tool_io.cpp), beside the fairing.
+// compiled apart (mesh_io.cpp), beside the fairing.
 
-#ifndef SMF_FAIR_MESH_TOOL_IO_H
-#define SMF_FAIR_MESH_TOOL_IO_H
+#ifndef SMF_CLI_MESH_IO_H
+#define SMF_CLI_MESH_IO_H
 
-#include "attribute_file.h"
-#include "mesh_repair.h"
+#include "mesh_file.h"
 #include "pending_file.h"
+#include "repair_counts.h"
 #include "rigidity.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -28,9 +28,15 @@ struct Tool_input
 {
   std::string path;
   /// Null for a format read by CGAL, which keeps no attribute.
-  std::shared_ptr<const smf_cli::Attribute_file> file;
+  std::unique_ptr<const smf_cli::Mesh_file> file;
   smf_cli::Repair_counts repairs;
+  std::vector<std::size_t> merged_into;  // see smf_cli::Output_mesh
 };
+
+/// The tool's own reader of the format of `path` (PLY, OBJ, OFF), which
+/// reads the file's `bytes` into `soup`; null for a format read by CGAL.
+std::unique_ptr<const smf_cli::Mesh_file> read_mesh_file(const std::string& path, std::string bytes,
+                                                         smf_cli::Soup& soup);
 
 /// Reads the mesh at `path`, repaired unless `no_repair` (see `smf_cli::build_mesh()`).
 Tool_input read_tool_mesh(const std::string& path, bool no_repair, Mesh& mesh);
@@ -43,7 +49,7 @@ Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& i
 std::vector<K::Point_3> input_positions(const Tool_input& input, Mesh& mesh);
 
 /// Writes `mesh` with the attributes of `input` where the output is of the
-/// input's format; returns what was kept, recomputed and dropped.
+/// input's format; returns what was kept, recomputed, changed and dropped.
 smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input);
 
-#endif // SMF_FAIR_MESH_TOOL_IO_H
+#endif // SMF_CLI_MESH_IO_H

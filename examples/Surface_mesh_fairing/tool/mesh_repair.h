@@ -8,8 +8,8 @@
 #ifndef SMF_CLI_MESH_REPAIR_H
 #define SMF_CLI_MESH_REPAIR_H
 
-#include "attribute_file.h"
 #include "errors.h"
+#include "mesh_file.h"
 #include "repair_counts.h"
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -18,17 +18,14 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <array>
+#include <algorithm>
 #include <cstddef>
-#include <cstring>
-#include <functional>
-#include <iterator>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <set>
-#include <utility>
 #include <string>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace smf_cli {
@@ -52,80 +49,78 @@ struct Orientation_counter : PMP::Default_orientation_visitor
   std::shared_ptr<std::set<std::pair<std::size_t, std::size_t> > > edges;  // shared by the visitor's copies
 };
 
-/// The input indices of the points of a repaired soup, found by their coordinates:
-/// of input points at the same place, the first.
-class Point_sources
+/// A point of the soup with the input vertex it comes from: CGAL's repair
+/// copies it with its coordinates, so each point of the result knows its
+/// source (of input points merged into one, the first).
+struct Sourced_point : File_point
 {
-public:
-  explicit Point_sources(const std::vector<File_point>& input)
-  {
-    first_.reserve(input.size());
-    for(std::size_t i = 0; i < input.size(); ++i)
-      first_.emplace(key(input[i]), i);
-  }
-  std::size_t operator()(const File_point& p) const
-  {
-    const auto it = first_.find(key(p));
-    return it == first_.end() ? no_source : it->second;
-  }
-
-private:
-  typedef std::array<std::uint64_t, 3> Key;
-  struct Hash
-  {
-    std::size_t operator()(const Key& k) const
-    {
-      return std::hash<std::uint64_t>()(k[0] ^ (k[1] * 0x9E3779B97F4A7C15ull) ^ (k[2] * 0xC2B2AE3D27D4EB4Full));
-    }
-  };
-  static Key key(const File_point& p)
-  {
-    Key k;
-    const double xyz[3] = {p.x(), p.y(), p.z()};
-    std::memcpy(k.data(), xyz, sizeof(xyz));
-    return k;
-  }
-  std::unordered_map<Key, std::size_t, Hash> first_;
+  Sourced_point() = default;
+  Sourced_point(const File_point& p, std::size_t s) : File_point(p), source(s) {}
+  std::size_t source = no_source;
 };
 
-/// A face's input vertices, canonical and sorted: the key to find its input face again after a repair.
-inline std::vector<std::size_t> face_key(const std::vector<std::size_t>& polygon, const std::vector<File_point>& points,
-                                         const Point_sources& sources)
+/// A repaired soup, and where each of its points and polygons comes from.
+struct Repaired_soup
+{
+  std::vector<File_point> points;
+  File_polygons polygons;
+  std::vector<std::size_t> vertex_source;
+  std::vector<std::size_t> face_source;
+  std::vector<std::size_t> merged_into;  // see Output_mesh
+};
+
+/// The input vertices of a polygon, sorted: the key that finds its input polygon after the repair.
+inline std::vector<std::size_t> sources_of(const std::vector<std::size_t>& polygon,
+                                           const std::vector<Sourced_point>& points)
 {
   std::vector<std::size_t> k;
   for(std::size_t v : polygon)
-    k.push_back(sources(points[v]));
+    k.push_back(points[v].source);
   std::sort(k.begin(), k.end());
   return k;
 }
 
-/// Repairs the soup in place; `vertex_source` and `face_source` get the input record of each point and polygon.
-inline void repair_soup(std::vector<File_point>& points, File_polygons& polygons, Repair_counts& c,
-                        std::vector<std::size_t>& vertex_source, std::vector<std::size_t>& face_source)
+/// Repairs `soup` with CGAL, counting the repairs in `c`.
+inline Repaired_soup repair_soup(const Soup& soup, Repair_counts& c)
 {
-  const Point_sources sources(points);
-  std::map<std::vector<std::size_t>, std::size_t> input_face;
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    input_face.emplace(face_key(polygons[f], points, sources), f);
-  const std::vector<File_point> input = points;
-
+  std::vector<Sourced_point> points;
+  points.reserve(soup.points.size());
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+    points.emplace_back(soup.points[i], i);
+  File_polygons polygons = soup.polygons.to_vectors();
+  // A polygon through every point records where the merge puts each.
+  polygons.emplace_back(points.size());
+  std::iota(polygons.back().begin(), polygons.back().end(), std::size_t(0));
   c.duplicate_points = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  Repaired_soup r;
+  for(std::size_t p : polygons.back())
+    r.merged_into.push_back(points[p].source);
+  polygons.pop_back();
+  // Merged points have the source of the first of them: an input polygon's
+  // key is now the key of what the repair makes of it.
+  std::map<std::vector<std::size_t>, std::size_t> input_polygon;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    input_polygon.emplace(sources_of(polygons[f], points), f);
+
   const std::size_t merged_points = points.size(), merged_polygons = polygons.size();
   PMP::repair_polygon_soup(points, polygons);
   c.isolated_points = merged_points - points.size();
   c.removed_polygons = merged_polygons - polygons.size();
   PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(Orientation_counter(c)));
 
-  vertex_source.resize(points.size());
-  for(std::size_t i = 0; i < points.size(); ++i)
-    vertex_source[i] = sources(points[i]);
-  face_source.resize(polygons.size());
-  for(std::size_t f = 0; f < polygons.size(); ++f)
+  for(const Sourced_point& p : points)
   {
-    const auto it = input_face.find(face_key(polygons[f], points, sources));
-    face_source[f] = it == input_face.end() ? no_source : it->second;
-    c.faces_without_source += it == input_face.end();
+    r.points.push_back(p);
+    r.vertex_source.push_back(p.source);
   }
+  for(const std::vector<std::size_t>& polygon : polygons)
+  {
+    const auto it = input_polygon.find(sources_of(polygon, points));
+    r.face_source.push_back(it == input_polygon.end() ? no_source : it->second);
+    c.faces_without_source += it == input_polygon.end();
+  }
+  r.polygons = std::move(polygons);
+  return r;
 }
 
 /// Gives the faces that triangulate_faces() makes the input face of the face they split.
@@ -165,12 +160,13 @@ void triangulate(const std::string& path, Mesh& mesh, bool repair, Face_map face
 /// Builds `mesh` face by face as CGAL's readers do, which keeps the vertices
 /// where boundaries touch; false if a face does not fit.
 template <typename Mesh>
-bool add_faces(const std::vector<File_point>& points, const Polygon_list& polygons, Mesh& mesh)
+bool add_faces(const Soup& soup, Mesh& mesh)
 {
   typedef typename Mesh::Vertex_index Vertex;
-  mesh.reserve(typename Mesh::size_type(points.size()), typename Mesh::size_type(3 * polygons.size() / 2),
+  const Polygon_list& polygons = soup.polygons;
+  mesh.reserve(typename Mesh::size_type(soup.points.size()), typename Mesh::size_type(3 * polygons.size() / 2),
                typename Mesh::size_type(polygons.size()));
-  for(const File_point& p : points)
+  for(const File_point& p : soup.points)
     mesh.add_vertex(p);
   std::vector<Vertex> face;
   for(std::size_t f = 0; f < polygons.size(); ++f)
@@ -187,32 +183,41 @@ bool add_faces(const std::vector<File_point>& points, const Polygon_list& polygo
   return true;
 }
 
+/// What build_mesh() did.
+struct Built_mesh
+{
+  Repair_counts repairs;
+  std::vector<std::size_t> merged_into;  // see Output_mesh
+};
+
 /// Builds `mesh` from the soup, repairing it unless `no_repair`, and adds to
 /// it, if it repaired anything, the maps `v:input` and `f:input` of each
 /// element's input record (without repairs, the records are in the mesh's order).
 template <typename Mesh>
-Repair_counts build_mesh(const std::string& path, std::vector<File_point>& points, Polygon_list& polygons,
-                         bool repair, Mesh& mesh)
+Built_mesh build_mesh(const std::string& path, Soup& soup, bool repair, Mesh& mesh)
 {
-  Repair_counts c;
-  c.input_vertices = points.size();
-  c.input_faces = polygons.size();
+  Built_mesh b;
+  Repair_counts& c = b.repairs;
+  c.input_vertices = soup.points.size();
+  c.input_faces = soup.polygons.size();
   std::vector<std::size_t> vertex_source, face_source;
-  if(!add_faces(points, polygons, mesh))
+  if(!add_faces(soup, mesh))
   {
     if(!repair)
-      throw not_a_mesh(path, polygons);
-    File_polygons soup = polygons.to_vectors();
-    repair_soup(points, soup, c, vertex_source, face_source);
-    if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
-      throw not_a_mesh(path, polygons);
-    PMP::polygon_soup_to_polygon_mesh(points, soup, mesh);
+      throw not_a_mesh(path, soup.polygons);
+    Repaired_soup r = repair_soup(soup, c);
+    if(!PMP::is_polygon_soup_a_polygon_mesh(r.polygons))
+      throw not_a_mesh(path, soup.polygons);
+    PMP::polygon_soup_to_polygon_mesh(r.points, r.polygons, mesh);
+    vertex_source = std::move(r.vertex_source);
+    face_source = std::move(r.face_source);
+    b.merged_into = std::move(r.merged_into);
   }
-  polygons = Polygon_list();
+  soup = Soup();
   if(faces(mesh).empty())
     throw File_error("the input " + path + " has no face");
   if(!c.soup_repaired() && CGAL::is_triangle_mesh(mesh))
-    return c;
+    return b;
   auto vertex_input = mesh.template add_property_map<typename Mesh::Vertex_index, std::size_t>("v:input").first;
   auto face_input = mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:input").first;
   for(auto v : vertices(mesh))
@@ -220,7 +225,7 @@ Repair_counts build_mesh(const std::string& path, std::vector<File_point>& point
   for(auto f : faces(mesh))
     face_input[f] = face_source.empty() ? std::size_t(f) : face_source[std::size_t(f)];
   triangulate(path, mesh, repair, face_input, c);
-  return c;
+  return b;
 }
 
 } // namespace smf_cli

@@ -4,33 +4,49 @@
 // An ASCII OFF file kept as it came: the header, comments and every value
 // after a vertex's coordinates or a face's vertices (colours, texture
 // coordinates) are written back unchanged; stored normals (NOFF) are
-// replaced by the faired surface's.
+// replaced by the faired surface's. Homogeneous coordinates (4OFF) are
+// written with w = 1. Binary OFF is refused: CGAL 5.5's reader and writer
+// of it disagree on its layout (the writer adds a colour count after each
+// face that the reader does not skip), so no layout can be assumed.
 
 #ifndef SMF_CLI_OFF_FILE_H
 #define SMF_CLI_OFF_FILE_H
 
-#include "attribute_file.h"
-#include "text_lines.h"
+#include "mesh_file.h"
+#include "text_file.h"
 
-#include <algorithm>
 #include <cstddef>
-#include <fstream>
-#include <memory>
-#include <sstream>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace smf_cli {
 
-class Off_file : public Attribute_file
+class Off_file : public Mesh_file
 {
 public:
-  /// Reads `path`, or returns null for a variant it does not know (binary, other dimensions).
-  static std::unique_ptr<Off_file> read(const std::string& path, std::vector<File_point>& points,
-                                        Polygon_list& polygons)
+  /// Reads the file `path`, whose content is `bytes`, into `soup`.
+  Off_file(const std::string& path, std::string bytes, Soup& soup) : path_(path), text_(std::move(bytes))
   {
-    std::unique_ptr<Off_file> f(new Off_file(path));
-    return f->parse(points, polygons) ? std::move(f) : nullptr;
+    const std::size_t counts = parse_header();
+    std::size_t l = counts_line_;
+    soup.points.reserve(vertices_);
+    for(std::size_t v = 0; v < vertices_; ++v)
+    {
+      vertex_lines_.push_back(l = next_record(l + 1, "vertex"));
+      std::size_t rest = 0;
+      soup.points.push_back(point_of(l, &rest));
+      vertex_values_ = vertex_values_ || !text_.tokens(l, rest).done();
+    }
+    soup.polygons.reserve(counts, 3 * counts);
+    std::vector<std::size_t> polygon;
+    for(std::size_t f = 0; f < counts; ++f)
+    {
+      face_lines_.push_back(l = next_record(l + 1, "face"));
+      parse_face(l, polygon);
+      std::copy(polygon.begin(), polygon.end(), soup.polygons.add(polygon.size()));
+    }
+    end_ = l + 1;
   }
 
   bool has_normals() const override { return normals_; }
@@ -39,12 +55,208 @@ public:
   {
     std::vector<File_point> points;
     points.reserve(vertices_);
-    for(std::size_t v = 0; v < vertices_; ++v)
-      point_of(text_.lines()[vertex_lines_[v]], points.emplace_back());
+    for(std::size_t l : vertex_lines_)
+      points.push_back(point_of(l));
     return points;
   }
 
-  Attribute_notes notes() const override
+  Attribute_notes write(std::ostream& os, const Output_mesh& m) const override
+  {
+    Line_output out(os, text_.line_end());
+    out.raw(text_.bom());
+    for(std::size_t l = 0; l < text_.size(); ++l)
+    {
+      if(l == counts_line_ && !m.same_elements)
+        write_counts(out, m);
+      else if(!vertex_lines_.empty() && l == vertex_lines_.front())
+        write_vertices(out, m);
+      else if(!face_lines_.empty() && l == face_lines_.front() && !m.same_elements)
+        write_faces(out, m);
+      else if(!is_record(l) || (m.same_elements && is_face_line(l)))
+        out.line(text_.content(l), text_.terminator(l));
+    }
+    out.flush();
+    return notes();
+  }
+
+private:
+  File_error bad(std::size_t l, const std::string& why) const { return line_error(path_, l, why); }
+
+  /// A line without values: blank, or a comment.
+  bool is_blank(std::size_t l) const
+  {
+    const std::string_view k = text_.keyword(l);
+    return k.empty() || k[0] == '#';
+  }
+  bool is_face_line(std::size_t l) const { return !face_lines_.empty() && l >= face_lines_.front() && !is_blank(l); }
+  bool is_record(std::size_t l) const
+  {
+    return !vertex_lines_.empty() && l >= vertex_lines_.front() && l < end_ && !is_blank(l);
+  }
+
+  /// The next line with values from `l` on, which must be there for the `what` it holds.
+  std::size_t next_record(std::size_t l, const char* what) const
+  {
+    while(l < text_.size() && is_blank(l))
+      ++l;
+    if(l == text_.size())
+      throw File_error("cannot read " + path_ + ": the file ends before its last " + what);
+    return l;
+  }
+
+  /// The keyword, `[ST][C][N][4][n]OFF`, if any, and the counts; returns the number of faces.
+  std::size_t parse_header()
+  {
+    std::size_t l = next_record(0, "header");
+    Tokens t = text_.tokens(l);
+    Token first = t.next();
+    const std::string keyword = first.text();
+    if(keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0)
+    {
+      parse_keyword(l, keyword.substr(0, keyword.size() - 3));
+      const Token next = t.next();
+      if(next.text() == "BINARY")
+        throw bad(l, "binary OFF is not read by fair-mesh (convert it to ASCII OFF, or to PLY)");
+      if(next.empty())
+        t = text_.tokens(l = next_record(l + 1, "header"));
+      else
+        t = text_.tokens(l, text_.offset(next.begin));
+      if(dimension_)
+        read_dimension(l, t);
+    }
+    else
+      t = text_.tokens(l);
+    counts_line_ = l;
+    std::uint64_t n[2];
+    for(std::uint64_t& c : n)
+    {
+      const Token token = t.next();
+      if(&c == n)
+        counts_at_ = text_.offset(token.begin);
+      if(!parse_count(token, c, max_vertices))
+        throw bad(l, "the count '" + token.text() + "' of the OFF header is not a whole number of vertices or faces");
+    }
+    if(n[0] + n[1] > text_.size() - l)
+      throw bad(l, "the header declares " + std::to_string(n[0]) + " vertices and " + std::to_string(n[1]) +
+                       " faces, more than the " + std::to_string(text_.size() - l - 1) + " lines after it");
+    vertices_ = std::size_t(n[0]);
+    return std::size_t(n[1]);
+  }
+
+  void parse_keyword(std::size_t l, const std::string& prefix)
+  {
+    for(char c : prefix)
+    {
+      if(std::string("STCN4n").find(c) == std::string::npos)
+        throw bad(l, "unknown OFF keyword '" + prefix + "OFF' (known: [ST][C][N][4][n]OFF)");
+      normals_ = normals_ || c == 'N';
+      homogeneous_ = homogeneous_ || c == '4';
+      dimension_ = dimension_ || c == 'n';
+    }
+  }
+
+  /// The dimension of `nOFF`, which must be 3.
+  void read_dimension(std::size_t& l, Tokens& t)
+  {
+    Token d = t.next();
+    if(d.empty())
+    {
+      t = text_.tokens(l = next_record(l + 1, "header"));
+      d = t.next();
+    }
+    if(d.text() != "3")
+      throw bad(l, "the dimension '" + d.text() + "' of nOFF is not 3: fair-mesh reads surfaces in 3D");
+    if(t.done())
+      t = text_.tokens(l = next_record(l + 1, "header"));
+  }
+
+  /// The values of a vertex line before those kept (colours, texture coordinates).
+  std::size_t coordinates() const { return (homogeneous_ ? 4 : 3) + (normals_ ? 3 : 0); }
+
+  /// The point of vertex line `l`; `rest` gets where its coordinates (and normal) end.
+  File_point point_of(std::size_t l, std::size_t* rest = nullptr) const
+  {
+    Tokens t = text_.tokens(l);
+    double x[7];
+    for(std::size_t c = 0; c < coordinates(); ++c)
+    {
+      const Token token = t.next();
+      if(!parse_real(token, x[c]))
+        throw bad(l, "the vertex value '" + token.text() + "' is not a finite number");
+    }
+    if(homogeneous_ && x[3] == 0.)
+      throw bad(l, "the homogeneous coordinate w of the vertex is 0");
+    if(rest != nullptr)
+      *rest = text_.offset(t.position());
+    const double w = homogeneous_ ? x[3] : 1.;
+    return File_point(x[0] / w, x[1] / w, x[2] / w);
+  }
+
+  void parse_face(std::size_t l, std::vector<std::size_t>& polygon)
+  {
+    Tokens t = text_.tokens(l);
+    const Token count = t.next();
+    std::uint64_t n = 0;
+    if(!parse_count(count, n) || n > t.left())
+      throw bad(l, "the vertex count '" + count.text() + "' of the face is not a whole number of the values it lists");
+    polygon.resize(std::size_t(n));
+    for(std::size_t& v : polygon)
+    {
+      const Token token = t.next();
+      std::uint64_t i = 0;
+      if(!parse_count(token, i) || i >= vertices_)
+        throw bad(l, "the face's vertex '" + token.text() + "' is not a vertex number from 0 to " +
+                         std::to_string(std::int64_t(vertices_) - 1));
+      v = std::size_t(i);
+    }
+    face_values_ = face_values_ || !t.done();
+    face_rest_.push_back(text_.offset(t.position()));
+  }
+
+  void write_counts(Line_output& out, const Output_mesh& m) const
+  {
+    const Text_file::Line& line = text_[counts_line_];
+    std::string& o = out.begin();
+    o.append(text_.text(), line.begin, counts_at_ - line.begin);  // the keyword, when the counts follow it
+    o += std::to_string(m.points.size()) + " " + std::to_string(m.faces.size()) + " 0";
+    out.end(text_.terminator(counts_line_));
+  }
+
+  void write_vertices(Line_output& out, const Output_mesh& m) const
+  {
+    for(std::size_t i = 0; i < m.points.size(); ++i)
+    {
+      const std::size_t l = vertex_lines_[m.same_elements ? i : m.vertex_source[i]];
+      std::size_t rest = 0;
+      point_of(l, &rest);
+      const File_point& p = m.points[i];
+      std::string& o = out.begin();
+      append_number(o, p.x()), o += ' ', append_number(o, p.y()), o += ' ', append_number(o, p.z());
+      if(homogeneous_)
+        o += " 1";
+      for(int c = 0; c < 3 && normals_; ++c)
+        o += ' ', append_number(o, m.normals.empty() ? 0. : m.normals[i][c]);
+      o.append(text_.text(), rest, text_[l].end - rest);
+      out.end(text_.terminator(l).empty() ? text_.line_end() : text_.terminator(l));
+    }
+  }
+
+  void write_faces(Line_output& out, const Output_mesh& m) const
+  {
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+    {
+      std::string& o = out.begin();
+      o += std::to_string(m.faces[f].size());
+      for(std::size_t v : m.faces[f])
+        o += ' ' + std::to_string(v);
+      const std::size_t source = m.face_source[f];
+      if(source != no_source)
+        o.append(text_.text(), face_rest_[source], text_[face_lines_[source]].end - face_rest_[source]);
+      out.end(text_.line_end());
+    }
+  }
+
+  Attribute_notes notes() const
   {
     Attribute_notes n;
     n.kept.push_back("the OFF header and comments");
@@ -54,192 +266,17 @@ public:
       n.kept.push_back("the values after each face's vertices (colours)");
     if(normals_)
       n.recomputed.push_back("vertex normals");
+    if(homogeneous_)
+      n.changed.push_back("the homogeneous coordinate w of each vertex, to 1");
     return n;
   }
 
-  void write(const std::string& path, const Output_mesh& m) const override
-  {
-    std::ofstream os(path, std::ios::binary);
-    std::string out;
-    const auto& lines = text_.lines();
-    for(std::size_t l = 0; l < lines.size(); ++l)
-    {
-      if(l == counts_line_ && !m.same_elements)
-        out += std::to_string(m.points.size()) + " " + std::to_string(m.faces.size()) + " 0" + text_.line_end();
-      else if(l == vertex_lines_.front())
-        write_vertices(os, out, m);
-      else if(l == face_lines_.front() && !m.same_elements)
-        write_faces(os, out, m);
-      else if(!is_record(l) || (m.same_elements && is_face_line(l)))
-      {
-        text_.append(out, lines[l].begin, lines[l].end);
-        if(l + 1 < lines.size() || text_.text().back() == '\n')
-          out += text_.line_end();
-      }
-      write_chunk(os, out);
-    }
-    write_chunk(os, out, true);
-    if(!os.flush())
-      throw File_error("cannot write the output " + path);
-  }
-
-private:
-  explicit Off_file(const std::string& path) : path_(path), text_(path) {}
-
-  File_error bad(const std::string& why) const { return File_error("cannot read " + path_ + ": " + why); }
-
-  bool is_blank(std::size_t l) const
-  {
-    const Text_lines::Line& line = text_.lines()[l];
-    const std::size_t i = text_.skip_blanks(line, line.begin);
-    return i == line.end || text_.text()[i] == '#';
-  }
-
-  bool is_face_line(std::size_t l) const { return l >= face_lines_.front() && !is_blank(l); }
-  bool is_record(std::size_t l) const { return l >= vertex_lines_.front() && !is_blank(l) && l < end_; }
-
-  /// The next line that is not blank nor a comment, from `l` on.
-  std::size_t next_line(std::size_t l) const
-  {
-    while(l < text_.lines().size() && is_blank(l))
-      ++l;
-    if(l == text_.lines().size())
-      throw bad("it ends early");
-    return l;
-  }
-
-  /// The header keyword and the counts; false for a variant left to CGAL.
-  bool parse_header(std::size_t& nv, std::size_t& nf)
-  {
-    std::size_t l = next_line(0);
-    const Text_lines::Line* line = &text_.lines()[l];
-    std::size_t i = text_.skip_blanks(*line, line->begin);
-    std::string keyword(text_.at(i), text_.token_end(*line, i) - i);
-    if(keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0)
-    {
-      const std::string prefix = keyword.substr(0, keyword.size() - 3);
-      if(prefix.find_first_not_of("STCN") != std::string::npos)
-        return false;
-      normals_ = prefix.find('N') != std::string::npos;
-      i = text_.skip_blanks(*line, text_.token_end(*line, i));
-      if(i == line->end)
-        line = &text_.lines()[l = next_line(l + 1)], i = line->begin;
-      else if(std::string(text_.at(i), text_.token_end(*line, i) - i) == "BINARY")
-        return false;
-    }
-    counts_line_ = l;
-    double counts[2];
-    if(text_.numbers(*line, i, counts, 2) == std::string::npos || counts[0] < 0 || counts[1] < 0)
-      throw bad("it is not a valid .off file");
-    nv = std::size_t(counts[0]);
-    nf = std::size_t(counts[1]);
-    return true;
-  }
-
-  bool parse(std::vector<File_point>& points, Polygon_list& polygons)
-  {
-    std::size_t nv = 0, nf = 0;
-    if(!parse_header(nv, nf))
-      return false;
-    std::size_t l = counts_line_;
-    vertices_ = nv;
-    points.reserve(nv);
-    for(std::size_t v = 0; v < nv; ++v)
-    {
-      const Text_lines::Line& line = text_.lines()[l = next_line(l + 1)];
-      vertex_lines_.push_back(l);
-      std::size_t end = point_of(line, points.emplace_back());
-      if(end == std::string::npos)
-        throw bad("it is not a valid .off file");
-      double n[3];
-      if(normals_ && (end = text_.numbers(line, end, n, 3)) == std::string::npos)
-        throw bad("it is not a valid .off file");
-      vertex_values_ = vertex_values_ || text_.skip_blanks(line, end) != line.end;
-    }
-    std::vector<std::size_t> polygon;
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      parse_face(l = next_line(l + 1), nv, polygon);
-      std::copy(polygon.begin(), polygon.end(), polygons.add(polygon.size()));
-    }
-    if(vertex_lines_.empty())
-      vertex_lines_.push_back(counts_line_ + 1);
-    if(face_lines_.empty())
-      face_lines_.push_back(text_.lines().size());
-    end_ = l + 1;
-    return true;
-  }
-
-  /// Reads the point that starts the vertex line `line` into `p`; returns
-  /// where its coordinates end, or npos if they are not three numbers.
-  std::size_t point_of(const Text_lines::Line& line, File_point& p) const
-  {
-    double xyz[3] = {0., 0., 0.};
-    const std::size_t end = text_.numbers(line, line.begin, xyz, 3);
-    p = File_point(xyz[0], xyz[1], xyz[2]);
-    return end;
-  }
-
-  void parse_face(std::size_t l, std::size_t nv, std::vector<std::size_t>& polygon)
-  {
-    const Text_lines::Line& line = text_.lines()[l];
-    face_lines_.push_back(l);
-    double n;
-    std::size_t at = text_.numbers(line, line.begin, &n, 1);
-    if(at == std::string::npos || n < 0)
-      throw bad("it is not a valid .off file");
-    polygon.resize(std::size_t(n));
-    for(std::size_t& v : polygon)
-    {
-      double x;
-      if((at = text_.numbers(line, at, &x, 1)) == std::string::npos)
-        throw bad("it is not a valid .off file");
-      if(!(x >= 0. && x < double(nv)))
-        throw bad("a face refers to vertex " + std::to_string((long long)x) + " of " + std::to_string(nv));
-      v = std::size_t(x);
-    }
-    face_values_ = face_values_ || text_.skip_blanks(line, at) != line.end;
-    face_rest_.push_back(at);
-  }
-
-  void write_vertices(std::ofstream& os, std::string& out, const Output_mesh& m) const
-  {
-    for(std::size_t i = 0; i < m.points.size(); ++i)
-    {
-      const Text_lines::Line& line = text_.lines()[vertex_lines_[m.same_elements ? i : m.vertex_source[i]]];
-      const File_point& p = m.points[i];
-      double skipped[6];
-      const std::size_t rest = text_.numbers(line, line.begin, skipped, normals_ ? 6 : 3);
-      append_number(out, p.x()), out += ' ', append_number(out, p.y()), out += ' ', append_number(out, p.z());
-      if(normals_)
-        for(int c = 0; c < 3; ++c)
-          out += ' ', append_number(out, m.normals.empty() ? 0. : m.normals[i][c]);
-      text_.append(out, rest, line.end);
-      out += text_.line_end();
-      write_chunk(os, out);
-    }
-  }
-
-  void write_faces(std::ofstream& os, std::string& out, const Output_mesh& m) const
-  {
-    for(std::size_t f = 0; f < m.faces.size(); ++f)
-    {
-      out += std::to_string(m.faces[f].size());
-      for(std::size_t v : m.faces[f])
-        out += ' ' + std::to_string(v);
-      if(m.face_source[f] != no_source)
-        text_.append(out, face_rest_[m.face_source[f]], text_.lines()[face_lines_[m.face_source[f]]].end);
-      out += text_.line_end();
-      write_chunk(os, out);
-    }
-  }
-
   std::string path_;
-  Text_lines text_;
-  bool normals_ = false;
-  bool vertex_values_ = false;
-  bool face_values_ = false;
+  Text_file text_;
+  bool normals_ = false, homogeneous_ = false, dimension_ = false;
+  bool vertex_values_ = false, face_values_ = false;
   std::size_t counts_line_ = 0;
+  std::size_t counts_at_ = 0;  // where the counts start on their line
   std::size_t vertices_ = 0;
   std::size_t end_ = 0;  // the line after the last face
   std::vector<std::size_t> vertex_lines_;

@@ -57,7 +57,7 @@ namespace smf_cli {
 SMF_JSON_MEMBERS(Repair_counts, input_vertices, input_faces, triangulated_polygons, duplicate_points,
                                    removed_polygons, isolated_points, non_manifold_edges, non_manifold_vertices,
                                    duplicated_vertices, reoriented_polygons, faces_without_source)
-SMF_JSON_MEMBERS(Attribute_notes, kept, recomputed, dropped)
+SMF_JSON_MEMBERS(Attribute_notes, kept, recomputed, changed, dropped)
 SMF_JSON_MEMBERS(Timings, read, measure, detect, fair, write, total)
 
 inline void to_json(nlohmann::ordered_json& j, const Iteration_record& it)

@@ -7,7 +7,7 @@
 #ifndef SMF_CLI_RIGIDITY_H
 #define SMF_CLI_RIGIDITY_H
 
-#include "attribute_file.h"
+#include "mesh_file.h"
 #include "errors.h"
 
 #include <algorithm>
@@ -29,7 +29,7 @@ struct Rigidity_source
 
 /// The rigidity of each input vertex: `values` mapped from [min, max] to
 /// [0, 1] (or [1, 0] with `invert`), the extreme exactly 1.
-inline std::vector<double> rigidities(const Attribute_file& file, const std::string& input, Rigidity_source& s)
+inline std::vector<double> rigidities(const Mesh_file& file, const std::string& input, Rigidity_source& s)
 {
   std::vector<double> values;
   if(!file.vertex_values(s.property, values))

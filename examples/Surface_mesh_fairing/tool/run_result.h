@@ -6,7 +6,7 @@
 #ifndef SMF_CLI_RUN_RESULT_H
 #define SMF_CLI_RUN_RESULT_H
 
-#include "attribute_file.h"
+#include "mesh_file.h"
 #include "repair_counts.h"
 #include "rigidity.h"
 #include "settings.h"

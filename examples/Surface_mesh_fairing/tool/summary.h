@@ -106,6 +106,8 @@ inline std::string attributes_text(const Attribute_notes& n)
     text += "kept " + list_text(n.kept);
   if(!n.recomputed.empty())
     text += (text.empty() ? "" : "; ") + std::string("recomputed for the faired surface ") + list_text(n.recomputed);
+  if(!n.changed.empty())
+    text += (text.empty() ? "" : "; ") + std::string("changed ") + list_text(n.changed);
   if(!n.dropped.empty())
     text += (text.empty() ? "" : "; ") + std::string("dropped ") + list_text(n.dropped);
   return text.empty() ? "" : "Attributes: " + text + ".\n";

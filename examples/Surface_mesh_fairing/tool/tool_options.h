@@ -11,8 +11,8 @@
 #include "file_checks.h"
 #include "settings.h"
 #include "text.h"
+#include "tool_presets.h"
 
-#include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/version.h>
 
 #include <CLI/CLI.hpp>
@@ -132,15 +132,6 @@ inline std::string default_output(const std::string& input)
   return "faired_" + std::filesystem::path(input).filename().string();
 }
 
-/// The list of the presets' names: "paper, noise, regularity".
-inline std::string preset_list()
-{
-  std::string list;
-  for(const char* name : SMF::presets::names())
-    list += (list.empty() ? "" : ", ") + std::string(name);
-  return list;
-}
-
 inline std::string to_text(double x)
 {
   std::ostringstream os;
@@ -233,7 +224,7 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
   value("--preset", "NAME", "start from the parameters of a preset: " + preset_list() +
                                 " (default paper); the options above override it",
         [&](const std::string& v) {
-          if(!SMF::presets::with_preset(v, [](const auto&) {}))
+          if(!with_preset(v, [](const auto&) {}))
             throw Usage_error("unknown preset '" + v + "' (choose from " + preset_list() + ")");
           r.preset = v;
         });
@@ -281,17 +272,16 @@ inline std::string long_name(const CLI::Option* o)
   return "--" + o->get_lnames().front();
 }
 
-/// Whether `a` and `b` name the same file, which need not exist.
-inline bool same_file_name(const std::string& a, const std::string& b)
-{
-  std::error_code ec;
-  return std::filesystem::weakly_canonical(std::filesystem::absolute(a), ec) ==
-         std::filesystem::weakly_canonical(std::filesystem::absolute(b), ec);
-}
-
 inline void Tool_command_line::parse(int argc, char* argv[], Tool_options& o)
 {
-  app_.parse(argc, argv);
+  try
+  {
+    app_.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    throw Usage_error(e.what());
+  }
   // CLI11 leaves aside what it does not know: an unknown option, a third
   // file name, and the `--` before file names.
   std::vector<std::string> extras = app_.remaining();
@@ -328,7 +318,13 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
 {
   Tool_options o;
   Tool_command_line(o).parse(argc, argv, o);
-  if(!o.report.empty() && same_file_name(o.report, o.output))
+  // fair-mesh never replaces its input, nor one output by the other.
+  if(same_file(o.output, o.input))
+    throw Usage_error("OUTPUT " + o.output + " is the INPUT " + o.input +
+                      " (the same file): fair-mesh does not replace its input; give another OUTPUT");
+  if(!o.report.empty() && same_file(o.report, o.input))
+    throw Usage_error("--report " + o.report + " is the INPUT " + o.input + " (the same file)");
+  if(!o.report.empty() && same_file(o.report, o.output))
     throw Usage_error("--report " + o.report + " is the OUTPUT too");
   if(!o.rigidity.empty() && extension_of(o.input) != "ply")
     throw Usage_error("--rigidity needs a .ply INPUT, whose vertex property it reads");
@@ -367,15 +363,14 @@ inline void print_options(std::ostream& os, const CLI::App& app)
 /// One line per preset with the values it runs with.
 inline void print_presets(std::ostream& os)
 {
-  for(const char* name : SMF::presets::names())
-    SMF::presets::with_preset(name, [&](const auto& preset) {
-      Requested_settings r;
-      r.preset = name;
-      const Fairing_settings s = settings_of(preset, r, 1);
-      os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
-         << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
-         << ", min decrease " << s.min_decrease << "\n";
-    });
+  for_each_preset([&](const char* name, const auto& preset) {
+    Requested_settings r;
+    r.preset = name;
+    const Fairing_settings s = settings_of(preset, r, 1);
+    os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
+       << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
+       << ", min decrease " << s.min_decrease << "\n";
+  });
 }
 
 inline std::string Tool_help::make_help(const CLI::App* app, std::string, CLI::AppFormatMode) const

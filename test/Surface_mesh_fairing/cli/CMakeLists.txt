@@ -28,9 +28,19 @@ endforeach()
 set_tests_properties(cli_fair_mesh_help cli_fair_mesh_errors cli_fair_mesh_run cli_fair_mesh_example_arguments
                      cli_fair_polyhedron_example_arguments PROPERTIES LABELS "cli")
 
-# Scanner-like files (make_scan_files): attributes kept, messy input repaired, Ctrl-C, --rigidity.
+# Ctrl-C, as a real SIGINT from timeout(1) (coreutils).
+find_program(SMF_TIMEOUT_PROGRAM timeout DOC "coreutils timeout(1), to send fair-mesh a SIGINT")
+mark_as_advanced(SMF_TIMEOUT_PROGRAM)
+if(SMF_TIMEOUT_PROGRAM)
+  add_test(NAME cli_fair_mesh_interrupt
+           COMMAND ${CMAKE_COMMAND} ${cli_common} -DTIMEOUT=${SMF_TIMEOUT_PROGRAM}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/interrupt -P ${cli_dir}/fair_mesh_interrupt.cmake)
+  set_tests_properties(cli_fair_mesh_interrupt PROPERTIES LABELS "cli")
+endif()
+
+# Scanner-like files (make_scan_files): attributes kept, messy input repaired, --rigidity.
 add_executable(make_scan_files make_scan_files.cpp)
-foreach(script attributes repair interrupt rigidity)
+foreach(script attributes repair rigidity)
   add_test(NAME cli_fair_mesh_${script}
            COMMAND ${CMAKE_COMMAND} ${cli_common} -DMAKE_SCAN_FILES=$<TARGET_FILE:make_scan_files>
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${script} -P ${cli_dir}/fair_mesh_${script}.cmake)

@@ -156,7 +156,7 @@ function(smf_make_inputs data_dir)
        "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n")
   file(WRITE ${WORK_DIR}/empty.off "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
   # Binary STL, which stores raw floats: one triangle with a NaN coordinate,
-  # which only fair_mesh() itself refuses.
+  # which CGAL's reader takes and fair-mesh refuses.
   file(COPY_FILE ${data_dir}/nan_coordinate.stl ${WORK_DIR}/nan.stl)
   file(WRITE ${WORK_DIR}/existing.off "keep\n")
 endfunction()

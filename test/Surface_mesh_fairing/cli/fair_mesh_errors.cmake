@@ -61,16 +61,17 @@ usage("--iterations must be a whole number" missing.off out.off --iterations abc
 file_error("cannot find the input missing.off" missing.off out.off)
 file_error("the input dir.off is not a regular file" dir.off out.off)
 file_error("unknown mesh format '.xyz' of points.xyz \\(known: off, obj, ply, stl, ts" points.xyz out.off)
-file_error("cannot read malformed.off: it is not a valid .off file" malformed.off out.off)
+file_error("cannot read malformed.off: line 2: the header declares 3 vertices and 1 faces, more than the 2 lines"
+           malformed.off out.off)
 # By default these two are repaired (fair_mesh_repair.cmake); --no-repair refuses them.
 file_error("cannot read nonmanifold.off as a surface: its 3 faces do not form a manifold" --no-repair nonmanifold.off
            out.off)
 file_error("the input quad.off is not a triangle mesh: 1 of its 1 faces have more than 3 sides" --no-repair quad.off
            out.off)
 file_error("the input empty.off has no face" empty.off out.off)
-file_error("fair_mesh\\(\\) rejected the input nan.stl: the input has a NaN or infinite coordinate" nan.stl out.off)
+file_error("cannot read nan.stl: vertex 3 has a coordinate that is not a finite number" nan.stl out.off)
 # An existing output stays as it was when the input is refused.
-file_error("rejected the input nan.stl" nan.stl existing.off)
+file_error("cannot read nan.stl" nan.stl existing.off)
 # Outputs, checked before the input is read (malformed.off would fail later).
 file_error("the output directory nodir of nodir/out.off does not exist" malformed.off nodir/out.off)
 file_error("the output directory good.off of good.off/out.off is not a directory" good.off good.off/out.off)

@@ -3,11 +3,11 @@
 //
 // A mesh file read so that it can be written back with new vertex positions
 // and nothing else changed: the formats' readers (ply_file.h, obj_file.h,
-// off_file.h) keep every record as it came and parse only the coordinates
-// and the faces' vertex indices.
+// off_file.h) keep every record as it came and parse only what the fairing
+// needs, the coordinates and the faces' vertex indices.
 
-#ifndef SMF_CLI_ATTRIBUTE_FILE_H
-#define SMF_CLI_ATTRIBUTE_FILE_H
+#ifndef SMF_CLI_MESH_FILE_H
+#define SMF_CLI_MESH_FILE_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,11 @@ namespace smf_cli {
 typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 File_point;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel::Vector_3 File_vector;
 
-/// No input record: a face a repair made up.
+/// No input record: a face a repair made up, a vertex gone.
 constexpr std::size_t no_source = std::numeric_limits<std::size_t>::max();
+
+/// The most vertices a mesh of fair-mesh holds (its indices are 32 bits).
+constexpr std::size_t max_vertices = std::numeric_limits<std::uint32_t>::max() - 1;
 
 /// Polygons as the indices of their points, one vector each: CGAL's soup functions take them.
 typedef std::vector<std::vector<std::size_t> > File_polygons;
@@ -36,6 +40,7 @@ class Polygon_list
 {
 public:
   std::size_t size() const { return starts_.size() - 1; }
+  /// Room for `polygons` of `corners` in all: counts a reader checked against the bytes that hold them.
   void reserve(std::size_t polygons, std::size_t corners)
   {
     starts_.reserve(polygons + 1);
@@ -71,19 +76,45 @@ private:
   std::vector<std::size_t> starts_ = std::vector<std::size_t>(1, 0);
 };
 
-/// The mesh to write, in the indices of the output: vertex `i` takes the
-/// record of the input vertex `vertex_source[i]` with the position
-/// `points[i]`, face `f` the record of the input face `face_source[f]`
-/// (or `no_source`) with the vertices `faces[f]`.
+/// What a reader gives the mesh builder.
+struct Soup
+{
+  std::vector<File_point> points;
+  Polygon_list polygons;
+};
+
+/// The mesh to write, in the indices of the output. Without repairs
+/// (`same_elements`), its vertices and faces are the input's, in their order;
+/// after a repair, vertex `i` takes the record of the input vertex
+/// `vertex_source[i]`, face `f` the record of the input face
+/// `face_source[f]` (or none, `no_source`) with the vertices `faces[f]`.
 struct Output_mesh
 {
-  /// The input's vertices and faces, in their order: records are copied unchanged.
   bool same_elements = true;
-  std::vector<std::size_t> vertex_source;
-  std::vector<std::size_t> face_source;
-  File_polygons faces;  // empty when `same_elements`
   std::vector<File_point> points;
   std::vector<File_vector> normals;  // the faired surface's, when the file stores normals
+  std::vector<std::size_t> vertex_source;
+  std::vector<std::size_t> face_source;
+  File_polygons faces;
+  /// The input vertex each input vertex was merged into (itself if it was
+  /// not), by input vertex; empty when no vertex was merged.
+  std::vector<std::size_t> merged_into;
+
+  /// The input vertex whose record input vertex `v` took.
+  std::size_t representative(std::size_t v) const { return merged_into.empty() ? v : merged_into[v]; }
+
+  /// The output vertex of each of the `input_vertices` input vertices, or `no_source`
+  /// for those the repair removed; a vertex it copied maps to its first copy.
+  std::vector<std::size_t> output_vertices(std::size_t input_vertices) const
+  {
+    std::vector<std::size_t> first(input_vertices, no_source);
+    for(std::size_t i = vertex_source.size(); i-- > 0;)
+      first[vertex_source[i]] = i;
+    std::vector<std::size_t> out(input_vertices);
+    for(std::size_t v = 0; v < input_vertices; ++v)
+      out[v] = first[representative(v)];
+    return out;
+  }
 };
 
 /// What the output keeps of the input's attributes, for the summary.
@@ -91,6 +122,7 @@ struct Attribute_notes
 {
   std::vector<std::string> kept;
   std::vector<std::string> recomputed;
+  std::vector<std::string> changed;
   std::vector<std::string> dropped;
 };
 
@@ -102,14 +134,15 @@ inline void append_number(std::string& out, double x, int digits = 17)
   out.append(text, std::size_t(n));
 }
 
-/// A file read by one of the attribute-keeping readers.
-class Attribute_file
+/// A file read by one of the attribute-keeping readers. Each reader's
+/// constructor reads the file's bytes into a `Soup`, or throws `File_error`
+/// with the line (or byte) and what is wrong there.
+class Mesh_file
 {
 public:
-  virtual ~Attribute_file() = default;
+  virtual ~Mesh_file() = default;
   /// Whether the file stores vertex normals, which the output recomputes.
   virtual bool has_normals() const = 0;
-  virtual Attribute_notes notes() const = 0;
   /// The values of the scalar vertex property `name`, by input vertex; false if there is none.
   virtual bool vertex_values(const std::string& name, std::vector<double>& values) const
   {
@@ -117,17 +150,18 @@ public:
     (void)values;
     return false;
   }
+  /// The names of the vertex properties, for messages.
+  virtual std::string vertex_property_names() const { return ""; }
   /// Frees what can be read again from the file when `write()` needs it.
   virtual void release() const {}
   /// The positions of the input vertices as read, by input vertex: read again,
   /// after `release()`, so that nobody keeps a copy while the mesh is faired.
   virtual std::vector<File_point> input_points() const = 0;
-  /// The names of the vertex properties, for messages.
-  virtual std::string vertex_property_names() const { return ""; }
-  /// Writes the mesh with every record of the input; throws `File_error`.
-  virtual void write(const std::string& path, const Output_mesh& mesh) const = 0;
+  /// Writes the mesh with every record of the input to `os`; says what the
+  /// output kept, recomputed, changed and dropped. Throws `File_error`.
+  virtual Attribute_notes write(std::ostream& os, const Output_mesh& mesh) const = 0;
 };
 
 } // namespace smf_cli
 
-#endif // SMF_CLI_ATTRIBUTE_FILE_H
+#endif // SMF_CLI_MESH_FILE_H
