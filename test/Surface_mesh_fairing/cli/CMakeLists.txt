@@ -10,6 +10,9 @@ add_test(NAME cli_fair_mesh_help
 add_test(NAME cli_fair_mesh_errors
          COMMAND ${CMAKE_COMMAND} ${cli_common} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/errors
                  -P ${cli_dir}/fair_mesh_errors.cmake)
+add_test(NAME cli_fair_mesh_files
+         COMMAND ${CMAKE_COMMAND} ${cli_common} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/files
+                 -P ${cli_dir}/fair_mesh_files.cmake)
 find_program(SMF_SCRIPT_PROGRAM script DOC "util-linux script(1), to run fair-mesh on a terminal")
 mark_as_advanced(SMF_SCRIPT_PROGRAM)
 set(script_arg "")
@@ -25,7 +28,7 @@ foreach(example fair_mesh_example fair_polyhedron_example)
            COMMAND ${CMAKE_COMMAND} ${cli_common} -DEXAMPLE=$<TARGET_FILE:${example}> -DNAME=${example}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${example} -P ${cli_dir}/examples_arguments.cmake)
 endforeach()
-set_tests_properties(cli_fair_mesh_help cli_fair_mesh_errors cli_fair_mesh_run cli_fair_mesh_example_arguments
+set_tests_properties(cli_fair_mesh_help cli_fair_mesh_errors cli_fair_mesh_files cli_fair_mesh_run cli_fair_mesh_example_arguments
                      cli_fair_polyhedron_example_arguments PROPERTIES LABELS "cli")
 
 # Ctrl-C, as a real SIGINT from timeout(1) (coreutils).
@@ -37,6 +40,24 @@ if(SMF_TIMEOUT_PROGRAM)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/interrupt -P ${cli_dir}/fair_mesh_interrupt.cmake)
   set_tests_properties(cli_fair_mesh_interrupt PROPERTIES LABELS "cli")
 endif()
+
+# Hostile files (make_hostile_files): refused in time, in little memory, with a message each.
+add_executable(make_hostile_files make_hostile_files.cpp)
+set(memory_arg "")
+if(UNIX AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # sanitizers reserve terabytes of address space
+  set(memory_arg -DMEMORY_KB=500000)
+endif()
+add_test(NAME cli_fair_mesh_hostile
+         COMMAND ${CMAKE_COMMAND} ${cli_common} -DMAKE_HOSTILE_FILES=$<TARGET_FILE:make_hostile_files> ${memory_arg}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hostile -P ${cli_dir}/fair_mesh_hostile.cmake)
+set_tests_properties(cli_fair_mesh_hostile PROPERTIES LABELS "cli")
+
+# Outputs once unreadable or wrong (make_round_trip_files): they read back, with their attributes.
+add_executable(make_round_trip_files make_round_trip_files.cpp)
+add_test(NAME cli_fair_mesh_round_trip
+         COMMAND ${CMAKE_COMMAND} ${cli_common} -DMAKE_ROUND_TRIP_FILES=$<TARGET_FILE:make_round_trip_files>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/round_trip -P ${cli_dir}/fair_mesh_round_trip.cmake)
+set_tests_properties(cli_fair_mesh_round_trip PROPERTIES LABELS "cli")
 
 # Scanner-like files (make_scan_files): attributes kept, messy input repaired, --rigidity.
 add_executable(make_scan_files make_scan_files.cpp)

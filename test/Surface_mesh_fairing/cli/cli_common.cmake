@@ -4,10 +4,20 @@
 cmake_policy(VERSION 3.14)  # as the project: IN_LIST, ...
 
 # Runs PROGRAM with the other arguments in ${WORK_DIR}; sets <prefix>_rc,
-# <prefix>_out and <prefix>_err.
+# <prefix>_out and <prefix>_err. A run is stopped after SMF_RUN_TIMEOUT
+# seconds (default 300; its rc then says so), and with SMF_RUN_MEMORY_KB
+# set (POSIX sh), it runs with that much virtual memory at most.
 function(smf_run prefix program)
-  execute_process(COMMAND ${program} ${ARGN}
-                  WORKING_DIRECTORY ${WORK_DIR}
+  set(timeout 300)
+  if(SMF_RUN_TIMEOUT)
+    set(timeout ${SMF_RUN_TIMEOUT})
+  endif()
+  set(command ${program} ${ARGN})
+  if(SMF_RUN_MEMORY_KB)
+    set(command sh -c "ulimit -v ${SMF_RUN_MEMORY_KB} && exec \"$0\" \"$@\"" ${program} ${ARGN})
+  endif()
+  execute_process(COMMAND ${command}
+                  WORKING_DIRECTORY ${WORK_DIR} TIMEOUT ${timeout}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${prefix}_rc "${rc}" PARENT_SCOPE)
   set(${prefix}_out "${out}" PARENT_SCOPE)

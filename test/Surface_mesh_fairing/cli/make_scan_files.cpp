@@ -6,9 +6,14 @@
 // noisy n x n grid as PLY (ASCII, binary little- and big-endian) with
 // colours, a confidence, a face label, a comment and obj_info; as a
 // textured OBJ of quads with groups and materials; as COFF with colours;
-// quads; a non-manifold edge; holes touching at a vertex.
-// Usage: make_scan_files DIR
+// quads; a non-manifold edge; holes touching at a vertex. N (default 12)
+// sets the cells per side: small grids are the fuzz targets' seeds.
+// Usage: make_scan_files DIR [N]
+#include "test_files.h"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -20,41 +25,18 @@
 
 namespace {
 
-const int n = 12;  // cells per side
-const int rows = n + 1;
+using test_files::height;
+using test_files::put;
 
-int index(int i, int j) { return j * rows + i; }
+int n = 12;  // cells per side
+int rows = n + 1;
 
-/// A fixed pseudo-random height of up to a fifth of an edge.
-double height(int i, int j) { return double((i * 73856093 ^ j * 19349663) % 1000) * 2e-4 - 0.1; }
+int index(int i, int j) { return test_files::Grid{n}.index(i, j); }
 
 /// The confidence of vertex (i, j): 1 on the band i < 3, which must not move, less elsewhere.
 double confidence(int i, int j) { return i < 3 ? 1. : 0.25 + 0.5 * double((i + 2 * j) % 5) / 4.; }
 
-std::vector<std::vector<int> > triangles()
-{
-  std::vector<std::vector<int> > t;
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i)
-    {
-      t.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
-      t.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
-    }
-  return t;
-}
-
-template <typename T>
-void put(std::string& out, T x, bool big_endian)
-{
-  char b[sizeof(T)];
-  std::memcpy(b, &x, sizeof(T));
-  const std::uint16_t one = 1;
-  const bool little_machine = *reinterpret_cast<const unsigned char*>(&one) == 1;
-  if(big_endian == little_machine)
-    for(std::size_t k = 0; k < sizeof(T) / 2; ++k)
-      std::swap(b[k], b[sizeof(T) - 1 - k]);
-  out.append(b, sizeof(T));
-}
+std::vector<std::vector<int> > triangles() { return test_files::Grid{n}.triangles(); }
 
 void write_ply(const std::string& path, const std::string& format)
 {
@@ -147,10 +129,15 @@ void write_off(const std::string& path, const std::vector<std::vector<int> >& fa
 
 int main(int argc, char* argv[])
 {
-  if(argc != 2)
+  if(argc != 2 && argc != 3)
   {
-    std::cerr << "usage: make_scan_files DIR" << std::endl;
+    std::cerr << "usage: make_scan_files DIR [N]" << std::endl;
     return 2;
+  }
+  if(argc == 3)
+  {
+    n = std::atoi(argv[2]);
+    rows = n + 1;
   }
   const std::string dir = std::string(argv[1]) + "/";
   write_ply(dir + "scan_ascii.ply", "ascii");
@@ -158,18 +145,15 @@ int main(int argc, char* argv[])
   write_ply(dir + "scan_be.ply", "binary_big_endian");
   write_obj(dir + "textured.obj");
   write_off(dir + "coloured.off", triangles(), true);
-  std::vector<std::vector<int> > quads;
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i)
-      quads.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)});
-  write_off(dir + "quads.off", quads, false);
+  write_off(dir + "quads.off", test_files::Grid{n}.quads(), false);
+  const int a = std::max(n / 2 - 1, 1);  // 5 for the default grid
   std::vector<std::vector<int> > fin = triangles();
-  fin.push_back({index(5, 5), index(6, 6), index(5, 7)});  // a third face on the edge (5,5)-(6,6)
+  fin.push_back({index(a, a), index(a + 1, a + 1), index(a, a + 2)});  // a third face on the edge (a,a)-(a+1,a+1)
   write_off(dir + "nonmanifold.off", fin, false);
-  std::vector<std::vector<int> > pinched;  // the holes of cells (4,4) and (5,5) touch at vertex (5,5)
+  std::vector<std::vector<int> > pinched;  // the holes of cells (a-1,a-1) and (a,a) touch at vertex (a,a)
   const std::vector<std::vector<int> > all = triangles();
   for(std::size_t f = 0; f < all.size(); ++f)
-    if(f / 2 != std::size_t(4 * n + 4) && f / 2 != std::size_t(5 * n + 5))
+    if(f / 2 != std::size_t((a - 1) * n + a - 1) && f / 2 != std::size_t(a * n + a))
       pinched.push_back(all[f]);
   write_off(dir + "pinched.off", pinched, false);
   return 0;

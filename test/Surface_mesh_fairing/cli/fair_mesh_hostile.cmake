@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# fair-mesh on the files of make_hostile_files: each is refused (exit code
+# 1) within 20 s, with one line that names the file, the line or byte, and
+# what is wrong there, and nothing is written. With MEMORY_KB (builds
+# without sanitizers) each runs in that much virtual memory: a count in a
+# header that is believed ends as "out of memory", not as its message.
+#   cmake -DFAIR_MESH=... -DMAKE_HOSTILE_FILES=... -DWORK_DIR=... [-DMEMORY_KB=...] -P fair_mesh_hostile.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(COMMAND ${MAKE_HOSTILE_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
+smf_expect_equal("make_hostile_files" "${rc}" 0)
+set(SMF_RUN_TIMEOUT 20)
+set(SMF_RUN_MEMORY_KB ${MEMORY_KB})
+
+function(refused file regex)
+  get_filename_component(ext ${file} EXT)
+  smf_expect_failure(${FAIR_MESH} fair-mesh 1 "cannot read ${file}: ${regex}" --quiet ${file} out${ext})
+endfunction()
+
+# Crashes (a heap overflow, an invalid free, a segfault in Euler::add_face).
+refused(negative_count.ply "line 13: the item count '-1' of its list vertex_indices is not a whole number")
+refused(huge_count.ply "line 13: the item count '3999999999999999999996' of its list vertex_indices")
+refused(negative_char_count.ply "face 0 \\(counted from 0\\) at byte [0-9]+: the item count of its list vertex_indices is negative \\(-1\\)")
+refused(negative_int_count.ply "face 0 \\(counted from 0\\) at byte [0-9]+: the item count of its list vertex_indices is negative \\(-5\\)")
+refused(index_99.ts "face 1 refers to a vertex that the file does not have")
+refused(index_0.ts "face 1 refers to a vertex that the file does not have")
+# Hangs and gigabytes from a count.
+refused(huge_element.ply "its header declares 18446744073709551615 junk records, more than the [0-9]+ bytes after it can hold")
+refused(huge_vertex_count.ply "its header declares 4000000000 vertex records, more than the [0-9]+ bytes")
+refused(huge_face.off "line 6: the vertex count '1000000000' of the face is not a whole number of the values it lists")
+refused(huge_counts.off "line 2: the header declares 1000000000 vertices and 1000000000 faces, more than the 4 lines after it")
+refused(binary.off "line 1: binary OFF is not read by fair-mesh \\(convert it to ASCII OFF, or to PLY\\)")
+# Not numbers, or not whole ones.
+refused(coordinate_abc.ply "line 10: its x 'abc' is not a finite number of the type float")
+refused(fractional_index.ply "line 13: its vertex_indices '1.5' is not a whole number of the type int")
+refused(fractional_count.ply "line 13: the item count '2.5' of its list vertex_indices is not a whole number")
+refused(fractional_element.ply "line 3: 'element vertex 3.5' is not 'element NAME COUNT' with a whole number COUNT")
+refused(count_inf.off "line 2: the count 'inf' of the OFF header is not a whole number")
+refused(fractional_index.off "line 6: the face's vertex '1.5' is not a vertex number from 0 to 2")
+refused(coordinate_abc.off "line 3: the vertex value 'abc' is not a finite number")
+refused(fractional_index.obj "line 4: the vertex reference '2.5' is not a vertex number")
+refused(coordinate_nan.obj "line 1: the vertex coordinate 'nan' is not a finite number")
+smf_finish()

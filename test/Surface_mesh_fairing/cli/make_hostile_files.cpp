@@ -1,0 +1,106 @@
+// Copyright (c) 2026 Surface_mesh_fairing developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Writes into a directory the files a hostile user feeds fair-mesh, one per
+// class of failure it once had (fair_mesh_hostile.cmake says what each must
+// give): counts that crash, hang or allocate gigabytes, and values that are
+// not numbers. Each is a triangle with one thing wrong.
+// Usage: make_hostile_files DIR
+#include "test_files.h"
+
+#include <cstdint>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::string dir;
+
+void write(const std::string& name, const std::string& bytes)
+{
+  std::ofstream(dir + name, std::ios::binary) << bytes;
+}
+
+using test_files::bytes_of;
+
+const std::string vertices3 = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+const std::string ascii_points = "0 0 0\n1 0 0\n0 1 0\n";
+
+std::string ascii_ply(const std::string& face_list, const std::string& points, const std::string& face)
+{
+  return "ply\nformat ascii 1.0\n" + vertices3 + "element face 1\nproperty list " + face_list +
+         " vertex_indices\nend_header\n" + points + face;
+}
+
+std::string binary_points(bool big)
+{
+  std::string s;
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  for(float x : xyz)
+    s += bytes_of(x, big);
+  return s;
+}
+
+std::string binary_ply(bool big, const std::string& face_list, const std::string& before_vertex)
+{
+  return std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") + " 1.0\n" +
+         before_vertex + vertices3 + "element face 1\nproperty list " + face_list + " vertex_indices\nend_header\n" +
+         binary_points(big);
+}
+
+std::string triangle(bool big)
+{
+  return std::string(1, char(3)) + bytes_of(std::int32_t(0), big) + bytes_of(std::int32_t(1), big) +
+         bytes_of(std::int32_t(2), big);
+}
+
+const std::string off_points = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+const std::string obj_points = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+const std::string ts_header = "GOCAD TSurf 1\nHEADER {\nname:hostile\n}\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\n";
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if(argc != 2)
+  {
+    std::cerr << "usage: make_hostile_files DIR" << std::endl;
+    return 2;
+  }
+  dir = std::string(argv[1]) + "/";
+  // Crashes: list counts out of range, and indices CGAL's readers pass on unchecked.
+  write("negative_count.ply", ascii_ply("uchar int", ascii_points, "-1 0 1 2\n"));
+  write("huge_count.ply", ascii_ply("uchar int", ascii_points, "3999999999999999999996 0 1 2\n"));
+  write("negative_char_count.ply", binary_ply(false, "char int", "") + bytes_of(std::int8_t(-1), false));
+  write("negative_int_count.ply", binary_ply(true, "int int", "") + bytes_of(std::int32_t(-5), true) +
+                                      bytes_of(std::int32_t(0), true) + bytes_of(std::int32_t(1), true));
+  write("index_99.ts", ts_header + "TRGL 1 2 99\nEND\n");
+  write("index_0.ts", ts_header + "TRGL 0 1 2\nEND\n");
+  // Counts that ask for more than the file holds: hangs and gigabytes.
+  write("huge_element.ply", "ply\nformat ascii 1.0\nelement junk 18446744073709551615\nproperty int a\n" + vertices3 +
+                                "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + ascii_points +
+                                "3 0 1 2\n");
+  write("huge_vertex_count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                                 "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                                 "property list uchar int vertex_indices\nend_header\n" + binary_points(false) +
+                                     triangle(false));
+  write("huge_face.off", off_points + "1000000000 0 1 2\n");
+  write("huge_counts.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write("binary.off", "OFF BINARY\n" + bytes_of(std::int32_t(3), true) + bytes_of(std::int32_t(1), true) +
+                          bytes_of(std::int32_t(0), true) + binary_points(true) +
+                          bytes_of(std::int32_t(2147483647), true) + bytes_of(std::int32_t(0), true));
+  // Values that are not numbers, or not whole ones.
+  write("coordinate_abc.ply", ascii_ply("uchar int", "abc 0 0\n1 0 0\n0 1 0\n", "3 0 1 2\n"));
+  write("fractional_index.ply", ascii_ply("uchar int", ascii_points, "3 0 1.5 2\n"));
+  write("fractional_count.ply", ascii_ply("uchar int", ascii_points, "2.5 0 1 2\n"));
+  write("fractional_element.ply", "ply\nformat ascii 1.0\nelement vertex 3.5\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                  "end_header\n" + ascii_points + "3 0 1 2\n");
+  write("count_inf.off", "OFF\ninf 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write("fractional_index.off", off_points + "3 0 1.5 2\n");
+  write("coordinate_abc.off", "OFF\n3 1 0\n0 abc 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write("fractional_index.obj", obj_points + "f 1 2.5 3\n");
+  write("coordinate_nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  return 0;
+}
