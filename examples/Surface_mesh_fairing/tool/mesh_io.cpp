@@ -43,7 +43,9 @@ void read_with_cgal(const std::string& path, smf_cli::Soup& soup)
                                   " has a coordinate that is not a finite number");
 }
 
-smf_cli::Output_mesh output_of(Mesh& mesh, const Tool_input& input)
+} // namespace
+
+smf_cli::Output_mesh output_mesh(Mesh& mesh, const Tool_input& input)
 {
   smf_cli::Output_mesh m;
   m.same_elements = !input.repairs.any();
@@ -71,8 +73,6 @@ smf_cli::Output_mesh output_of(Mesh& mesh, const Tool_input& input)
   }
   return m;
 }
-
-} // namespace
 
 std::unique_ptr<const smf_cli::Mesh_file> read_mesh_file(const std::string& path, std::string bytes,
                                                          smf_cli::Soup& soup)
@@ -140,7 +140,7 @@ smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh
   if(input.file != nullptr && ext == smf_cli::extension_of(input.path))
   {
     std::ofstream os(file.temporary(), std::ios::binary);
-    const smf_cli::Attribute_notes notes = input.file->write(os, output_of(mesh, input));
+    const smf_cli::Attribute_notes notes = input.file->write(os, output_mesh(mesh, input));
     file.check(os);
     return notes;
   }

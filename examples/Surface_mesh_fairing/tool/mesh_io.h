@@ -48,6 +48,10 @@ Mesh::Property_map<Mesh::Vertex_index, double> read_rigidity(const Tool_input& i
 /// The input position of each vertex of `mesh`, read again from the file (which `input.file` must hold).
 std::vector<K::Point_3> input_positions(const Tool_input& input, Mesh& mesh);
 
+/// The faired `mesh` as a writer of `input.file` takes it: its positions, its
+/// normals if the file stores some, and after a repair where each element comes from.
+smf_cli::Output_mesh output_mesh(Mesh& mesh, const Tool_input& input);
+
 /// Writes `mesh` with the attributes of `input` where the output is of the
 /// input's format; returns what was kept, recomputed, changed and dropped.
 smf_cli::Attribute_notes write_tool_mesh(const smf_cli::Pending_file& file, Mesh& mesh, const Tool_input& input);

@@ -12,10 +12,13 @@
 #include "mesh_file.h"
 #include "repair_counts.h"
 
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
@@ -142,6 +145,30 @@ inline File_error not_a_mesh(const std::string& path, const Polygon_list& polygo
                     " faces do not form a manifold, consistently oriented mesh");
 }
 
+/// Whether face `f` of more than 4 sides is a simple polygon in the plane of
+/// its normal, where triangulate_faces() triangulates it (a constrained
+/// Delaunay triangulation, which loops or dereferences null in CGAL 5.5 on
+/// sides that cross or corners that coincide there).
+template <typename Mesh>
+bool is_simple_in_its_plane(typename Mesh::Face_index f, const Mesh& mesh)
+{
+  typedef typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel K;
+  const typename K::Vector_3 normal = PMP::compute_face_normal(f, mesh);
+  if(normal == CGAL::NULL_VECTOR)
+    return false;
+  const CGAL::Projection_traits_3<K> plane(normal);
+  std::vector<typename K::Point_3> corners;
+  for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+    corners.push_back(mesh.point(v));
+  std::vector<typename K::Point_3> sorted = corners;
+  const auto less = plane.less_xy_2_object();
+  std::sort(sorted.begin(), sorted.end(), less);
+  for(std::size_t i = 1; i < sorted.size(); ++i)
+    if(!less(sorted[i - 1], sorted[i]))  // the same point in the plane
+      return false;
+  return CGAL::is_simple_2(corners.begin(), corners.end(), plane);
+}
+
 /// Triangulates the polygons of more than 3 sides, unless `repair` is false: then they are refused.
 template <typename Mesh, typename Face_map>
 void triangulate(const std::string& path, Mesh& mesh, bool repair, Face_map face_input, Repair_counts& c)
@@ -153,6 +180,10 @@ void triangulate(const std::string& path, Mesh& mesh, bool repair, Face_map face
   if(!repair)
     throw File_error("the input " + path + " is not a triangle mesh: " + std::to_string(c.triangulated_polygons) +
                      " of its " + std::to_string(faces(mesh).size()) + " faces have more than 3 sides");
+  for(auto f : faces(mesh))
+    if(degree(f, mesh) > 4 && !is_simple_in_its_plane(f, mesh))
+      throw File_error("cannot triangulate the polygons of " + path + ": the sides of a polygon of " +
+                       std::to_string(degree(f, mesh)) + " corners cross, or two of its corners coincide, in its plane");
   if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(Face_source_copier<Mesh>(face_input))))
     throw File_error("cannot triangulate the polygons of " + path);
 }
@@ -183,6 +214,25 @@ bool add_faces(const Soup& soup, Mesh& mesh)
   return true;
 }
 
+/// Whether a polygon of the mesh has a corner twice at the same place:
+/// CGAL's triangulation of it builds a degenerate triangulation (undefined
+/// behaviour in CGAL 5.5), so it goes through the soup's repair, which merges them.
+template <typename Mesh>
+bool has_pinched_polygon(const Mesh& mesh)
+{
+  std::vector<File_point> corners;
+  for(auto f : faces(mesh))
+  {
+    corners.clear();
+    for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      corners.push_back(mesh.point(v));
+    std::sort(corners.begin(), corners.end());
+    if(corners.size() > 3 && std::adjacent_find(corners.begin(), corners.end()) != corners.end())
+      return true;
+  }
+  return false;
+}
+
 /// What build_mesh() did.
 struct Built_mesh
 {
@@ -201,8 +251,9 @@ Built_mesh build_mesh(const std::string& path, Soup& soup, bool repair, Mesh& me
   c.input_vertices = soup.points.size();
   c.input_faces = soup.polygons.size();
   std::vector<std::size_t> vertex_source, face_source;
-  if(!add_faces(soup, mesh))
+  if(!add_faces(soup, mesh) || (repair && !CGAL::is_triangle_mesh(mesh) && has_pinched_polygon(mesh)))
   {
+    mesh.clear();
     if(!repair)
       throw not_a_mesh(path, soup.polygons);
     Repaired_soup r = repair_soup(soup, c);

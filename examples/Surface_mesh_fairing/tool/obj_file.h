@@ -28,6 +28,8 @@ public:
   /// Reads the file `path`, whose content is `bytes`, into `soup`.
   Obj_file(const std::string& path, std::string bytes, Soup& soup) : path_(path), text_(std::move(bytes))
   {
+    if(text_.stray_bom() < text_.size())
+      throw bad(text_.stray_bom(), "a byte order mark starts this line; one may only start the file");
     std::vector<std::size_t> polygon;
     std::vector<std::int64_t> corners, line_corners;  // from 0, checked once every vertex is known
     std::vector<std::size_t> sizes;
@@ -55,6 +57,9 @@ public:
       if(k == "v")
         vertex_lines_.push_back(l);
     }
+    if(max_texture_ > textures_)
+      throw bad(max_texture_line_, "the texture reference " + std::to_string(max_texture_) + " is past the " +
+                                       std::to_string(textures_) + " vt lines of the file");
     add_polygons(corners, sizes, soup);
     if(std::any_of(line_corners.begin(), line_corners.end(),
                    [&](std::int64_t v) { return v >= std::int64_t(soup.points.size()); }))
@@ -191,8 +196,26 @@ private:
     Tokens t = values(l);
     std::size_t n = 0;
     for(Token token = t.next(); !token.empty(); token = t.next(), ++n)
-      corners.push_back(vertex_of(l, corner(l, token), before));
+    {
+      const Corner c = corner(l, token);
+      corners.push_back(vertex_of(l, c, before));
+      check_texture(l, c);
+    }
     return n;
+  }
+
+  /// A texture reference back from the `textures_` vt lines so far stays
+  /// after the first; one forward is checked once every vt line is known.
+  void check_texture(std::size_t l, const Corner& c)
+  {
+    std::int64_t k = 0;
+    if(c.texture.empty() || !parse_integer(c.texture, k))
+      return;
+    if(k < 0 && -k > std::int64_t(textures_))
+      throw bad(l, "the texture reference '" + c.texture.text() + "' goes back past the first of the " +
+                       std::to_string(textures_) + " vt lines before it");
+    if(k > 0 && std::size_t(k) > max_texture_)
+      max_texture_ = std::size_t(k), max_texture_line_ = l;
   }
 
   /// The polygons, once every vertex is known: a face may refer to vertices after it.
@@ -319,6 +342,7 @@ private:
   std::vector<std::size_t> polyline_lines_;  // of each l and p line
   std::size_t normals_ = 0;
   std::size_t textures_ = 0;
+  std::size_t max_texture_ = 0, max_texture_line_ = 0;  // the largest texture reference, and its line
   std::vector<std::string> kept_;
 };
 

@@ -28,6 +28,8 @@ public:
   /// Reads the file `path`, whose content is `bytes`, into `soup`.
   Off_file(const std::string& path, std::string bytes, Soup& soup) : path_(path), text_(std::move(bytes))
   {
+    if(text_.stray_bom() < text_.size())
+      throw bad(text_.stray_bom(), "a byte order mark starts this line; one may only start the file");
     const std::size_t counts = parse_header();
     std::size_t l = counts_line_;
     soup.points.reserve(vertices_);
@@ -209,8 +211,8 @@ private:
                          std::to_string(std::int64_t(vertices_) - 1));
       v = std::size_t(i);
     }
+    face_rest_.push_back(text_.offset(t.position()));  // before done(), which moves past the blanks
     face_values_ = face_values_ || !t.done();
-    face_rest_.push_back(text_.offset(t.position()));
   }
 
   void write_counts(Line_output& out, const Output_mesh& m) const

@@ -29,6 +29,7 @@ public:
   {
     read_points(soup.points);
     read_faces(soup);
+    check_edges();
   }
 
   bool has_normals() const override { return layout_.normal[0] != none; }
@@ -147,6 +148,22 @@ private:
                                                  std::to_string(std::int64_t(vertices) - 1));
         polygon[k] = std::uint32_t(x);
       }
+    }
+  }
+
+  /// The vertices of the edges, which a repair renumbers: numbers of their type.
+  void check_edges() const
+  {
+    const std::size_t e = layout_.edge;
+    if(e == none)
+      return;
+    std::vector<Span> spans(records_.element(e).properties.size());
+    std::size_t at = records_.section(e);
+    for(std::size_t i = 0; i < records_.element(e).count; ++i)
+    {
+      at = records_.skip_record(e, i, at, spans.data());
+      for(std::size_t p : layout_.edge_vertex)
+        records_.value(e, i, records_.element(e).properties[p], spans[p]);
     }
   }
 

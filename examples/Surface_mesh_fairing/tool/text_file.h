@@ -88,6 +88,15 @@ public:
   }
 
   std::size_t size() const { return lines_.size(); }
+  /// A line but the first that starts with a byte order mark, which the
+  /// output may put first, where it would be taken for the file's; or `size()`.
+  std::size_t stray_bom() const
+  {
+    for(std::size_t l = 1; l < lines_.size(); ++l)
+      if(text_.compare(lines_[l].begin, 3, "\xEF\xBB\xBF") == 0)
+        return l;
+    return lines_.size();
+  }
   const Line& operator[](std::size_t l) const { return lines_[l]; }
   /// The byte order mark, if any.
   std::string_view bom() const { return std::string_view(text_.data(), lines_.empty() ? 0 : lines_[0].begin); }

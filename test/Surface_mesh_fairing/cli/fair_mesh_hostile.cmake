@@ -30,6 +30,8 @@ refused(huge_element.ply "its header declares 18446744073709551615 junk records,
 refused(huge_vertex_count.ply "its header declares 4000000000 vertex records, more than the [0-9]+ bytes")
 refused(huge_face.off "line 6: the vertex count '1000000000' of the face is not a whole number of the values it lists")
 refused(huge_counts.off "line 2: the header declares 1000000000 vertices and 1000000000 faces, more than the 4 lines after it")
+smf_expect_failure(${FAIR_MESH} fair-mesh 1 "cannot triangulate the polygons of crossing_polygon.off: the sides of a \
+polygon of 5 corners cross, or two of its corners coincide, in its plane" --quiet crossing_polygon.off out.off)
 refused(binary.off "line 1: binary OFF is not read by fair-mesh \\(convert it to ASCII OFF, or to PLY\\)")
 # Not numbers, or not whole ones.
 refused(coordinate_abc.ply "line 10: its x 'abc' is not a finite number of the type float")
@@ -41,4 +43,9 @@ refused(fractional_index.off "line 6: the face's vertex '1.5' is not a vertex nu
 refused(coordinate_abc.off "line 3: the vertex value 'abc' is not a finite number")
 refused(fractional_index.obj "line 4: the vertex reference '2.5' is not a vertex number")
 refused(coordinate_nan.obj "line 1: the vertex coordinate 'nan' is not a finite number")
+# Found by the fuzz targets.
+refused(edge_abc.ply "line 17: its vertex2 'abc' is not a whole number of the type int")
+refused(texture_back.obj "line 5: the texture reference '-2' goes back past the first of the 1 vt lines before it")
+refused(texture_past.obj "line 5: the texture reference 2 is past the 1 vt lines of the file")
+refused(stray_bom.obj "line 3: a byte order mark starts this line; one may only start the file")
 smf_finish()

@@ -186,6 +186,25 @@ fair(run homogeneous.off --iterations 0)
 file(STRINGS ${WORK_DIR}/out_homogeneous.off second REGEX "^1 0 ")
 smf_expect_match("homogeneous.off: x/w and w = 1" "${second}" "^1 0 [-0-9.e]+ 1$")
 
+# --- A face's values after a repair, as they came; a polygon on one place twice -----
+fair(run coloured_fin.off --iterations 0)
+reads_back(out_coloured_fin.off)
+file(STRINGS ${WORK_DIR}/out_coloured_fin.off faces REGEX "^3 ")
+foreach(colour "255 0 0" "0 255 0" "0 0 255")
+  set(found "")
+  foreach(f IN LISTS faces)
+    if(f MATCHES "^3 [0-9]+ [0-9]+ [0-9]+ ${colour}$")
+      set(found "${f}")
+    endif()
+  endforeach()
+  smf_expect(".off: the face of colour ${colour}" "${found}" MATCHES "${colour}$")
+endforeach()
+# Its corners 1 and 5 coincide: the soup's repair merges them (CGAL's
+# triangulation of it is undefined behaviour), which leaves a quad.
+fair(run pinched_pentagon.obj --iterations 0)
+reads_back(out_pinched_pentagon.obj)
+smf_expect_match("pinched_pentagon.obj: repaired" "${run_out}" "1 duplicate point merged")
+
 # --- The displacement at the ends of the doubles -------------------------------------
 foreach(input huge.off tiny.off)
   fair(run ${input} --iterations 5)
