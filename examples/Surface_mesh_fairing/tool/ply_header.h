@@ -102,7 +102,8 @@ struct Ply_header
 {
   Ply_encoding encoding = Ply_encoding::ASCII;
   std::vector<std::string> lines;  // as they came, `end_header` included, without their line ends
-  std::string line_end = "\n";
+  std::vector<std::string> ends;   // the line end of each, LF or CRLF
+  std::string line_end = "\n";    // the first line's, for the records a writer adds
   std::vector<Ply_element> elements;
   std::size_t comments = 0;  // comment and obj_info lines
   std::size_t size = 0;      // of the header in bytes: where the records start
@@ -215,13 +216,13 @@ inline Ply_header read_ply_header(const std::string& bytes, const std::string& p
     if(end == std::string::npos)
       break;
     std::string line = bytes.substr(at, end - at);
-    if(!line.empty() && line.back() == '\r')
-    {
+    const bool crlf = !line.empty() && line.back() == '\r';
+    if(crlf)
       line.pop_back();
-      if(h.lines.empty())
-        h.line_end = "\r\n";
-    }
+    if(crlf && h.lines.empty())
+      h.line_end = "\r\n";
     h.lines.push_back(line);
+    h.ends.push_back(crlf ? "\r\n" : "\n");
     at = end + 1;
     if(h.lines.size() == 1)
     {

@@ -79,8 +79,8 @@ private:
     if(index_type_ != list.type)
       lines[list.header_line] = std::string("property list ") + name_of(list.count_type) + " " +
                                 name_of(index_type_) + " " + list.name;
-    for(const std::string& line : lines)
-      out.line(line, r_.header().line_end);
+    for(std::size_t l = 0; l < lines.size(); ++l)
+      out.line(lines[l], r_.header().ends[l]);
   }
 
   /// Appends `x` encoded as a `t`, rounded and clamped to what `t` holds.

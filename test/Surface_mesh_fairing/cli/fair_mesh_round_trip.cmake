@@ -186,6 +186,13 @@ fair(run homogeneous.off --iterations 0)
 file(STRINGS ${WORK_DIR}/out_homogeneous.off second REGEX "^1 0 ")
 smf_expect_match("homogeneous.off: x/w and w = 1" "${second}" "^1 0 [-0-9.e]+ 1$")
 
+# --- A header's own line ends --------------------------------------------------------
+fair(run header_line_ends.ply --iterations 2)
+file(READ ${WORK_DIR}/header_line_ends.ply in LIMIT 60 HEX)
+file(READ ${WORK_DIR}/out_header_line_ends.ply out LIMIT 60 HEX)
+smf_expect_equal("header_line_ends.ply: the header's first lines as they came" "${out}" "${in}")
+reads_back(out_header_line_ends.ply)
+
 # --- A face's values after a repair, as they came; a polygon on one place twice -----
 fair(run coloured_fin.off --iterations 0)
 reads_back(out_coloured_fin.off)

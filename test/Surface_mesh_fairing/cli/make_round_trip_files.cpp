@@ -320,6 +320,10 @@ int main(int argc, char* argv[])
   std::string fin = "COFF\n5 3 0\n0 0 0 1 2 3 4\n1 0 0 1 2 3 4\n0.5 1 0 1 2 3 4\n0.5 -1 0 1 2 3 4\n0.5 0 1 1 2 3 4\n"
                     "3 0 1 2 255 0 0\n3 1 0 3 0 255 0\n3 0 1 4 0 0 255\n";
   write("coloured_fin.off", fin);
+  std::string mixed = quads_ply("\n", true);  // a header with line ends of its own, kept as they came
+  mixed.replace(0, 4, "ply\r\n");
+  mixed.replace(mixed.find("property float x\n"), 17, "property float x\r\r\n");
+  write("header_line_ends.ply", mixed);
   write("pinched_pentagon.obj", "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 0 0\nf 1 2 3 4 5\n");
   write("huge.off", grid_off(1e300, "OFF\n25 32 0"));
   write("tiny.off", grid_off(1e-300, "OFF\n25 32 0"));
