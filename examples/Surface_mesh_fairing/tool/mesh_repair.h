@@ -251,7 +251,9 @@ Built_mesh build_mesh(const std::string& path, Soup& soup, bool repair, Mesh& me
   c.input_vertices = soup.points.size();
   c.input_faces = soup.polygons.size();
   std::vector<std::size_t> vertex_source, face_source;
-  if(!add_faces(soup, mesh) || (repair && !CGAL::is_triangle_mesh(mesh) && has_pinched_polygon(mesh)))
+  bool built = add_faces(soup, mesh);
+  bool triangles = built && CGAL::is_triangle_mesh(mesh);
+  if(!built || (repair && !triangles && has_pinched_polygon(mesh)))
   {
     mesh.clear();
     if(!repair)
@@ -263,11 +265,12 @@ Built_mesh build_mesh(const std::string& path, Soup& soup, bool repair, Mesh& me
     vertex_source = std::move(r.vertex_source);
     face_source = std::move(r.face_source);
     b.merged_into = std::move(r.merged_into);
+    triangles = CGAL::is_triangle_mesh(mesh);
   }
   soup = Soup();
   if(faces(mesh).empty())
     throw File_error("the input " + path + " has no face");
-  if(!c.soup_repaired() && CGAL::is_triangle_mesh(mesh))
+  if(!c.soup_repaired() && triangles)
     return b;
   auto vertex_input = mesh.template add_property_map<typename Mesh::Vertex_index, std::size_t>("v:input").first;
   auto face_input = mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:input").first;

@@ -17,67 +17,46 @@
 #include <string>
 #include <system_error>
 
-#if defined(_WIN32)
-#include <fcntl.h>
-#include <io.h>
-#include <sys/stat.h>
-#else
-#include <fcntl.h>
-#include <unistd.h>
-#endif
-
 namespace smf_cli {
 
 namespace fs = std::filesystem;
 
-/// Creates `path` if, and only if, no file has that name; false (and `errno` set) otherwise.
-inline bool create_new_file(const std::string& path)
-{
-#if defined(_WIN32)
-  int fd = -1;
-  if(_sopen_s(&fd, path.c_str(), _O_WRONLY | _O_CREAT | _O_EXCL | _O_BINARY, _SH_DENYNO, _S_IREAD | _S_IWRITE) != 0)
-    return false;
-  _close(fd);
-#else
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);
-  if(fd < 0)
-    return false;
-  ::close(fd);
-#endif
-  return true;
-}
-
 /// A file written under a temporary name beside its final one and renamed
 /// to it by `commit()`; without a commit the temporary file is removed, and
-/// the final one was never touched. The temporary name,
-/// `.NAME.XXXXXX.partial.EXT`, is made unique as `mkstemp()` does: the file
-/// is created only if no file has that name, so no other file is ever
-/// written. It keeps the extension, from which CGAL takes the format.
+/// the final one was never touched. The temporary file is `NAME.EXT` in a
+/// directory of its own, `.NAME.EXT.XXXXXX.partial/` beside the final file,
+/// made unique as `mkdtemp()` does: the directory is created only if
+/// nothing has that name (std::filesystem::create_directory, on every
+/// system), so no other file is ever written, and the file in it is a new
+/// one (which ext4, unlike a file truncated before it is written, does not
+/// write back at its close). It keeps the extension, from which CGAL takes the format.
 class Pending_file
 {
 public:
-  /// Creates the temporary file; throws `File_error` naming `path` if it cannot.
+  /// Creates the directory; throws `File_error` naming `path` if it cannot.
   explicit Pending_file(const std::string& path) : path_(path)
   {
     const fs::path p(path);
     std::random_device seed;
     std::mt19937 random(seed());
     const char letters[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    std::error_code ec;
     for(int attempt = 0; attempt < 100; ++attempt)
     {
       std::string tag(6, 'x');
       for(char& c : tag)
         c = letters[random() % 36];
-      temporary_ = (p.parent_path() / ("." + p.stem().string() + "." + tag + ".partial" + p.extension().string()))
-                       .string();
-      errno = 0;
-      if(create_new_file(temporary_))
+      const fs::path dir = p.parent_path() / ("." + p.filename().string() + "." + tag + ".partial");
+      if(fs::create_directory(dir, ec))
+      {
+        directory_ = dir.string();
+        temporary_ = (dir / p.filename()).string();
         return;
-      if(errno != EEXIST)
+      }
+      if(ec && ec != std::errc::file_exists)
         break;
     }
-    const int error = errno;
-    throw File_error("cannot write the output " + path + ": " + std::strerror(error));
+    throw File_error("cannot write the output " + path + ": " + (ec ? ec.message() : "no free temporary name"));
   }
   Pending_file(const Pending_file&) = delete;
   Pending_file& operator=(const Pending_file&) = delete;
@@ -86,6 +65,7 @@ public:
     std::error_code ec;
     if(!committed_)
       fs::remove(temporary_, ec);
+    fs::remove(directory_, ec);
   }
 
   /// The final name.
@@ -108,10 +88,12 @@ public:
     if(ec)
       throw File_error("cannot write the output " + path_ + ": " + ec.message());
     committed_ = true;
+    fs::remove(directory_, ec);
   }
 
 private:
   std::string path_;
+  std::string directory_;
   std::string temporary_;
   bool committed_ = false;
 };

@@ -14,6 +14,9 @@
 #include "ply_records.h"
 #include "ply_writer.h"
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +28,8 @@ class Ply_file : public Mesh_file
 public:
   /// Reads the file `path`, whose content is `bytes`, into `soup`.
   Ply_file(const std::string& path, std::string bytes, Soup& soup)
-    : bytes_(std::move(bytes)), size_(bytes_.size()), records_(path, bytes_), layout_(records_)
+    : bytes_(std::move(bytes)), size_(bytes_.size()), fingerprint_(fingerprint(bytes_)), records_(path, bytes_),
+      layout_(records_)
   {
     read_points(soup.points);
     read_faces(soup);
@@ -86,18 +90,8 @@ private:
     if(!bytes_.empty() || size_ == 0)
       return;
     bytes_ = read_file_bytes(records_.path(), "the input");
-    const auto changed = [&] { return File_error("the input " + records_.path() + " changed while it was faired"); };
-    if(bytes_.size() != size_ || bytes_.compare(0, records_.header().size, layout_.header_bytes) != 0)
-      throw changed();
-    try  // its records must be where they were, for the writer to find them
-    {
-      if(!Ply_records(records_.path(), bytes_).same_sections(records_))
-        throw changed();
-    }
-    catch(const File_error&)
-    {
-      throw changed();
-    }
+    if(bytes_.size() != size_ || fingerprint(bytes_) != fingerprint_)  // what was checked is what is read
+      throw File_error("the input " + records_.path() + " changed while it was faired");
   }
 
   void read_points(std::vector<File_point>& points) const
@@ -108,6 +102,23 @@ private:
     std::vector<Span> spans(v.properties.size());
     std::size_t at = records_.section(e);
     double xyz[3];
+    if(layout_.fixed_vertex_size && !has_normals())  // most binary files: the coordinates read in place
+    {
+      const Ply_binary& b = records_.binary();
+      std::size_t offset[3];
+      Ply_type type[3];
+      for(int c = 0; c < 3; ++c)
+        offset[c] = layout_.offsets[layout_.point[c]], type[c] = v.properties[layout_.point[c]].type;
+      for(std::size_t i = 0; i < v.count; ++i, at += layout_.stride)
+      {
+        for(int c = 0; c < 3; ++c)
+          xyz[c] = b.get(&bytes_[at + offset[c]], type[c]);
+        if(!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+          throw records_.bad(e, i, at, "a coordinate is not a finite number");
+        points.emplace_back(xyz[0], xyz[1], xyz[2]);
+      }
+      return;
+    }
     for(std::size_t i = 0; i < v.count; ++i)
     {
       at = layout_.vertex_spans(i, at, spans);
@@ -133,15 +144,26 @@ private:
                                                 bytes / (records_.ascii() ? 2 : size_of(list.type))));
     std::vector<Span> spans(f.properties.size());
     std::size_t at = records_.section(e);
+    const Ply_records::One_list& o = records_.one_list(e);
+    const bool one_list = o.list == layout_.indices;
+    const Ply_binary& b = records_.binary();
+    const std::size_t count_size = size_of(list.count_type), item_size = size_of(list.type);
     for(std::size_t face = 0; face < f.count; ++face)
     {
       const std::size_t begin = at;
       Ply_records::List l;
-      at = layout_.face_list(face, at, spans, l);
+      if(one_list)  // binary faces whose only list is the indices, which Ply_records checked: read in place
+      {
+        l.n = std::size_t(b.get(&bytes_[at + o.before], list.count_type));
+        l.at = at + o.before + count_size;
+        at = l.at + l.n * item_size + o.after;
+      }
+      else
+        at = layout_.face_list(face, at, spans, l);
       std::uint32_t* polygon = soup.polygons.add(l.n);
       for(std::size_t k = 0; k < l.n; ++k)
       {
-        const double x = records_.item(e, face, list, l);
+        const double x = one_list ? b.get(&bytes_[l.at + k * item_size], list.type) : records_.item(e, face, list, l);
         if(!(x >= 0. && x < double(vertices)))
           throw records_.bad(e, face, begin, "it refers to vertex " + std::to_string(std::int64_t(x)) +
                                                  ", but the vertices are numbered from 0 to " +
@@ -167,8 +189,26 @@ private:
     }
   }
 
+  /// A 64-bit hash of `bytes`: FNV-1a on words, in four lanes (a pass costs what reading the memory does).
+  static std::uint64_t fingerprint(const std::string& bytes)
+  {
+    const std::uint64_t prime = 0x100000001b3ull;
+    std::uint64_t h[4] = {0xcbf29ce484222325ull, 1, 2, 3}, w[4];
+    std::size_t at = 0;
+    for(; at + 32 <= bytes.size(); at += 32)
+    {
+      std::memcpy(w, bytes.data() + at, 32);
+      for(int k = 0; k < 4; ++k)
+        h[k] = (h[k] ^ w[k]) * prime;
+    }
+    for(; at < bytes.size(); ++at)
+      h[0] = (h[0] ^ std::uint64_t(static_cast<unsigned char>(bytes[at]))) * prime;
+    return ((h[0] * prime ^ h[1]) * prime ^ h[2]) * prime ^ h[3];
+  }
+
   mutable std::string bytes_;  // the whole file, freed while the mesh is faired
   std::size_t size_;
+  std::uint64_t fingerprint_;
   Ply_records records_;
   Ply_layout layout_;
 };

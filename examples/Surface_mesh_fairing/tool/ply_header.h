@@ -55,6 +55,11 @@ inline double highest_of(Ply_type t)
 /// to an integer or to a float; `clamped` tells whether the range cut it.
 inline double to_type(Ply_type t, double x, bool& clamped)
 {
+  clamped = false;
+  if(t == Ply_type::FLOAT64)  // the positions' own type; and float, in range, first: they are most files'
+    return x;
+  if(t == Ply_type::FLOAT32 && std::abs(x) <= double(FLT_MAX))
+    return double(float(x));
   const double y = is_float(t) ? x : std::round(x);
   clamped = y < lowest_of(t) || y > highest_of(t);
   const double in_range = std::clamp(y, lowest_of(t), highest_of(t));

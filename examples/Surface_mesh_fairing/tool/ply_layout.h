@@ -2,9 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The properties of a PLY file that fair-mesh reads and writes (x, y, z,
-// normals, the faces' vertex indices, the edges' vertices), and the records
-// it reads in place, without their spans: binary vertices without lists,
-// binary faces whose only list is the indices.
+// normals, the faces' vertex indices, the edges' vertices), and the vertex
+// records it reads in place, without their spans: binary ones without lists.
 
 #ifndef SMF_CLI_PLY_LAYOUT_H
 #define SMF_CLI_PLY_LAYOUT_H
@@ -34,7 +33,6 @@ struct Ply_layout
     find_vertex_properties();
     find_face_properties();
     find_edge_properties();
-    header_bytes = r.bytes().substr(0, r.header().size);
   }
 
   /// The spans of the values of vertex `i` at `at`; returns where the next one starts.
@@ -50,17 +48,11 @@ struct Ply_layout
   /// The vertex index list of face `i` at `at` in `l`; returns where the next face starts.
   std::size_t face_list(std::size_t i, std::size_t at, std::vector<Span>& spans, Ply_records::List& l) const
   {
-    const Ply_property& list = records.element(face).properties[indices];
-    if(!simple_faces)
-    {
-      const std::size_t next = records.skip_record(face, i, at, spans.data());
-      l = records.list(face, i, list, spans[indices]);
-      return next;
-    }
-    l.at = at + before_indices + size_of(list.count_type);
-    l.n = std::size_t(records.binary().get(&records.bytes()[at + before_indices], list.count_type));
-    l.end = l.at + l.n * size_of(list.type);
-    return l.end + after_indices;
+    if(records.one_list(face).list == indices)
+      return records.skip_one_list(face, i, at, l);
+    const std::size_t next = records.skip_record(face, i, at, spans.data());
+    l = records.list(face, i, records.element(face).properties[indices], spans[indices]);
+    return next;
   }
 
   const Ply_records& records;
@@ -72,9 +64,6 @@ struct Ply_layout
   bool fixed_vertex_size = false;
   std::size_t stride = 0;            // of a binary vertex record without lists
   std::vector<std::size_t> offsets;  // of its properties
-  bool simple_faces = false;
-  std::size_t before_indices = 0, after_indices = 0;  // bytes of a simple face record around its indices
-  std::string header_bytes;  // to tell whether the file changed while it was faired
 
 private:
   /// The scalar property `name` of element `e`, or `none`.
@@ -111,13 +100,6 @@ private:
       indices = f.find("vertex_index");
     if(indices == f.properties.size() || !f.properties[indices].is_list || is_float(f.properties[indices].type))
       throw File_error("cannot read " + records.path() + ": its faces have no integer list vertex_indices");
-    simple_faces = !records.ascii();
-    for(std::size_t p = 0; p < f.properties.size(); ++p)
-      if(p != indices)
-      {
-        simple_faces = simple_faces && !f.properties[p].is_list;
-        (p < indices ? before_indices : after_indices) += size_of(f.properties[p].type);
-      }
   }
 
   /// The vertices of an `edge` element, which a repair renumbers.

@@ -32,6 +32,8 @@ public:
   Ply_records(const std::string& path, const std::string& bytes)
     : path_(path), bytes_(&bytes), header_(read_ply_header(bytes, path)), binary_(header_.encoding)
   {
+    for(const Ply_element& e : header_.elements)
+      one_lists_.push_back(one_list_of(e));
     std::size_t at = header_.size, line = header_.lines.size();
     for(std::size_t e = 0; e < header_.elements.size(); ++e)
     {
@@ -54,9 +56,6 @@ public:
   std::size_t section(std::size_t e) const { return sections_[e]; }
   /// The bytes after the last element.
   std::size_t trailing_bytes() const { return bytes_->size() - sections_.back(); }
-
-  /// Whether the records of `other` are where those of this file are.
-  bool same_sections(const Ply_records& other) const { return sections_ == other.sections_; }
 
   /// The element named `name`, or `none`.
   std::size_t find(const std::string& name) const
@@ -139,6 +138,33 @@ public:
     return text_value(e, i, p.name, p.type, token);
   }
 
+  /// A binary record whose only list is `list`: the bytes before and after it.
+  struct One_list
+  {
+    std::size_t list = none;
+    std::size_t before = 0, after = 0;
+  };
+  /// The layout of element `e` if its binary records have one list, else `list` is `none`.
+  const One_list& one_list(std::size_t e) const { return one_lists_[e]; }
+
+  /// The list of record `i` of element `e` at `at`, which has one list (see `one_list()`), in `l`;
+  /// returns the end of the record.
+  std::size_t skip_one_list(std::size_t e, std::size_t i, std::size_t at, List& l) const
+  {
+    const One_list& o = one_lists_[e];
+    const Ply_property& q = element(e).properties[o.list];
+    room(e, i, at, o.before + size_of(q.count_type));
+    const double count = binary_.get(&(*bytes_)[at + o.before], q.count_type);
+    if(count < 0.)
+      throw bad(e, i, at, "the item count of its list " + q.name + " is negative (" +
+                              std::to_string(std::int64_t(count)) + ")");
+    l.n = std::size_t(count);
+    l.at = at + o.before + size_of(q.count_type);
+    room(e, i, l.at, l.n * size_of(q.type) + o.after);
+    l.end = l.at + l.n * size_of(q.type);
+    return l.end + o.after;
+  }
+
   /// "line N" in ASCII, "NAME K (counted from 0) at byte B" in binary: where record `i` of `e` is.
   File_error bad(std::size_t e, std::size_t i, std::size_t at, const std::string& what) const
   {
@@ -162,9 +188,52 @@ private:
                        el.name + " records, more than the " + std::to_string(left) + " bytes after it can hold");
     if(!ascii() && !el.has_lists())
       return at + std::size_t(el.count) * least;
+    if(one_lists_[e].list != none)
+      return skip_one_list_element(e, at);
     for(std::size_t i = 0; i < el.count; ++i)
       at = skip_record(e, i, at);
     return at;
+  }
+
+  /// `skip_element()` of a binary element with one list, the faces of most files: a loop of its own.
+  std::size_t skip_one_list_element(std::size_t e, std::size_t at) const
+  {
+    const One_list& o = one_lists_[e];
+    const Ply_property& q = element(e).properties[o.list];
+    const std::size_t count_size = size_of(q.count_type), item_size = size_of(q.type), size = bytes_->size();
+    for(std::size_t i = 0; i < element(e).count; ++i)
+    {
+      if(o.before + count_size > size - at)
+        room(e, i, at, o.before + count_size);  // throws
+      const double count = binary_.get(&(*bytes_)[at + o.before], q.count_type);
+      if(count < 0.)
+        throw bad(e, i, at, "the item count of its list " + q.name + " is negative (" +
+                                std::to_string(std::int64_t(count)) + ")");
+      at += o.before + count_size;
+      const std::size_t rest = std::size_t(count) * item_size + o.after;
+      if(rest > size - at)
+        room(e, i, at, rest);  // throws
+      at += rest;
+    }
+    return at;
+  }
+
+  One_list one_list_of(const Ply_element& e) const
+  {
+    One_list o;
+    if(ascii())
+      return o;
+    for(std::size_t p = 0; p < e.properties.size(); ++p)
+    {
+      const Ply_property& q = e.properties[p];
+      if(q.is_list && o.list != none)
+        return One_list();
+      if(q.is_list)
+        o.list = p;
+      else
+        (o.list == none ? o.before : o.after) += size_of(q.type);
+    }
+    return o;
   }
 
   std::size_t skip_binary(std::size_t e, std::size_t i, std::size_t at, Span* spans) const
@@ -262,6 +331,7 @@ private:
   Ply_binary binary_;
   std::vector<std::size_t> sections_;
   std::vector<std::size_t> first_lines_;  // the line of each element's first record, for messages
+  std::vector<One_list> one_lists_;
 };
 
 } // namespace smf_cli

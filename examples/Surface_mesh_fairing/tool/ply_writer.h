@@ -107,16 +107,24 @@ private:
   {
     const Ply_element& el = r_.element(e);
     std::string& o = out.begin();
+    if(!r_.ascii())  // the record copied whole, its values written over it
+    {
+      const std::size_t start = o.size();
+      o.append(r_.bytes(), at, next - at);
+      for(std::size_t k = 0; k < n; ++k)
+        put(&o[start + spans[which[k]].begin - at], el.properties[which[k]].type, values[k]);
+      out.end("");
+      return;
+    }
     std::size_t copied = at;
-    const std::size_t end = r_.ascii() ? r_.content_end(at, next) : next;
+    const std::size_t end = r_.content_end(at, next);
     for(std::size_t k = 0; k < n; ++k)
     {
       const Ply_property& p = el.properties[which[k]];
       const Span& s = spans[which[k]];
       o.append(r_.bytes(), copied, s.begin - copied);
       bool clamped = false, unused = false;
-      if(r_.ascii() && to_type(p.type, r_.value(e, 0, p, s), unused) == to_type(p.type, values[k], clamped) &&
-         !clamped)
+      if(to_type(p.type, r_.value(e, 0, p, s), unused) == to_type(p.type, values[k], clamped) && !clamped)
         o.append(r_.bytes(), s.begin, s.end - s.begin);  // an unmoved value keeps its text
       else
         append_value(o, p.type, values[k]);
@@ -159,23 +167,44 @@ private:
     const Ply_element& v = r_.element(e);
     std::size_t which[6], rank[6];
     const std::size_t n = moved_properties(which, rank);
-    const std::vector<std::size_t> record = m_.same_elements ? std::vector<std::size_t>() : starts(e);
+    // Binary records without lists are where their index says, and are written in place.
+    const bool fixed = layout_.fixed_vertex_size;
+    const std::vector<std::size_t> record = m_.same_elements || fixed ? std::vector<std::size_t>() : starts(e);
     std::vector<Span> spans(v.properties.size());
     std::size_t at = r_.section(e);
+    double values[6], ordered[6];
     for(std::size_t i = 0; i < m_.points.size(); ++i)
     {
       const File_point& p = m_.points[i];
-      double values[6] = {p.x(), p.y(), p.z(), 0., 0., 0.}, ordered[6];
+      values[0] = p.x(), values[1] = p.y(), values[2] = p.z();
       for(std::size_t c = 0; n == 6 && c < 3; ++c)
         values[3 + c] = normal_value(v.properties[layout_.normal[c]].type, m_.normals[i][int(c)]);
       for(std::size_t k = 0; k < n; ++k)
         ordered[k] = values[rank[k]];
       const std::size_t source = m_.same_elements ? i : m_.vertex_source[i];
+      if(fixed)
+      {
+        std::string& o = out.begin();
+        const std::size_t start = o.size();
+        o.append(r_.bytes(), r_.section(e) + source * layout_.stride, layout_.stride);
+        for(std::size_t k = 0; k < n; ++k)
+          put(&o[start + layout_.offsets[which[k]]], v.properties[which[k]].type, ordered[k]);
+        out.end("");
+        continue;
+      }
       const std::size_t from = m_.same_elements ? at : record[source];
       const std::size_t next = layout_.vertex_spans(source, from, spans);
       write_record(out, e, from, next, spans, which, ordered, n);
       at = next;
     }
+  }
+
+  /// Writes `x` as a `t` at `p`, rounded and clamped to what `t` holds.
+  void put(char* p, Ply_type t, double x)
+  {
+    bool clamped = false;
+    r_.binary().put(p, t, to_type(t, x, clamped));
+    clamped_ += clamped;
   }
 
   /// Where each record of element `e` starts.

@@ -157,8 +157,9 @@ public:
   /// Ends the line with `terminator`, or leaves it open if there is none.
   void end(std::string_view terminator)
   {
-    out_.append(terminator.data(), terminator.size());
-    open_ = terminator.empty();
+    if(!terminator.empty())
+      out_.append(terminator.data(), terminator.size());
+    open_ = terminator.empty() && !line_end_.empty();  // binary records (no line end) never are
     if(out_.size() > (std::size_t(1) << 22))
       flush();
   }
