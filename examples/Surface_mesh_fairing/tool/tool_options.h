@@ -373,6 +373,17 @@ inline void print_presets(std::ostream& os)
   });
 }
 
+/// What fair-mesh reads, and what it does with its files: the long form is the manual's page.
+inline const char* files_help()
+{
+  return "Files: PLY (ASCII, binary of either byte order; every type, lists, any element), OBJ and ASCII OFF\n"
+         "([ST][C][N][4][n]OFF) are read by fair-mesh and written back with all they hold; STL and TS by CGAL.\n"
+         "A record is a line (LF or CRLF; a UTF-8 byte order mark may start the file); every count and index\n"
+         "must be a whole number the file holds. Refused: binary OFF, polygons whose sides cross.\n"
+         "OUTPUT and --report may be neither INPUT nor each other (the same file, through links too: exit\n"
+         "code 2), nor a FIFO or device. Each is written whole under a new name beside it, then renamed.\n";
+}
+
 inline std::string Tool_help::make_help(const CLI::App* app, std::string, CLI::AppFormatMode) const
 {
   std::ostringstream os;
@@ -382,7 +393,8 @@ inline std::string Tool_help::make_help(const CLI::App* app, std::string, CLI::A
      << "curves.\n\n"
      << "  INPUT   the triangle mesh to fair, default " << default_input() << "\n"
      << "  OUTPUT  where the result goes, default faired_INPUT in the working directory\n"
-     << "Formats (from the extension, for INPUT and OUTPUT): " << mesh_format_list() << "\n\n"
+     << "Formats (from the extension, for INPUT and OUTPUT): " << mesh_format_list() << "\n"
+     << files_help() << "\n"
      << "Options:\n";
   print_options(os, *app);
   os << "\nPresets:\n";
