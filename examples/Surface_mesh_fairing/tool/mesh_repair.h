@@ -183,7 +183,8 @@ void triangulate(const std::string& path, Mesh& mesh, bool repair, Face_map face
   for(auto f : faces(mesh))
     if(degree(f, mesh) > 4 && !is_simple_in_its_plane(f, mesh))
       throw File_error("cannot triangulate the polygons of " + path + ": the sides of a polygon of " +
-                       std::to_string(degree(f, mesh)) + " corners cross, or two of its corners coincide, in its plane");
+                       std::to_string(degree(f, mesh)) +
+                       " corners cross, or two of its corners coincide, in its plane");
   if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(Face_source_copier<Mesh>(face_input))))
     throw File_error("cannot triangulate the polygons of " + path);
 }

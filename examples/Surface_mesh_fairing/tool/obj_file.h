@@ -26,10 +26,9 @@ class Obj_file : public Mesh_file
 {
 public:
   /// Reads the file `path`, whose content is `bytes`, into `soup`.
-  Obj_file(const std::string& path, std::string bytes, Soup& soup) : path_(path), text_(std::move(bytes))
+  Obj_file(const std::string& path, std::string bytes, Soup& soup)
+    : path_(path), text_(read_text_file(path, std::move(bytes)))
   {
-    if(text_.stray_bom() < text_.size())
-      throw bad(text_.stray_bom(), "a byte order mark starts this line; one may only start the file");
     std::vector<std::size_t> polygon;
     std::vector<std::int64_t> corners, line_corners;  // from 0, checked once every vertex is known
     std::vector<std::size_t> sizes;

@@ -26,10 +26,9 @@ class Off_file : public Mesh_file
 {
 public:
   /// Reads the file `path`, whose content is `bytes`, into `soup`.
-  Off_file(const std::string& path, std::string bytes, Soup& soup) : path_(path), text_(std::move(bytes))
+  Off_file(const std::string& path, std::string bytes, Soup& soup)
+    : path_(path), text_(read_text_file(path, std::move(bytes)))
   {
-    if(text_.stray_bom() < text_.size())
-      throw bad(text_.stray_bom(), "a byte order mark starts this line; one may only start the file");
     const std::size_t counts = parse_header();
     std::size_t l = counts_line_;
     soup.points.reserve(vertices_);

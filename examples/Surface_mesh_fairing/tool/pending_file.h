@@ -77,7 +77,8 @@ public:
   void check(std::ostream& os) const
   {
     if(!os.flush())
-      throw File_error("cannot write the output " + path_ + (errno != 0 ? ": " + std::string(std::strerror(errno)) : ""));
+      throw File_error("cannot write the output " + path_ +
+                       (errno != 0 ? ": " + std::string(std::strerror(errno)) : ""));
   }
 
   /// Gives the file its final name.

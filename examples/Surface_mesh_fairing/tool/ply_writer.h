@@ -289,7 +289,8 @@ private:
       std::array<std::size_t, 2> ends;
       for(int k = 0; k < 2; ++k)
       {
-        const double v = r_.value(e, i, r_.element(e).properties[layout_.edge_vertex[k]], spans[layout_.edge_vertex[k]]);
+        const std::size_t p = layout_.edge_vertex[k];
+        const double v = r_.value(e, i, r_.element(e).properties[p], spans[p]);
         ends[k] = v >= 0. && v < double(output.size()) ? output[std::size_t(v)] : no_source;
       }
       if(ends[0] != no_source && ends[1] != no_source)

@@ -88,8 +88,7 @@ public:
   }
 
   std::size_t size() const { return lines_.size(); }
-  /// A line but the first that starts with a byte order mark, which the
-  /// output may put first, where it would be taken for the file's; or `size()`.
+  /// A line but the first that starts with a byte order mark, or `size()`.
   std::size_t stray_bom() const
   {
     for(std::size_t l = 1; l < lines_.size(); ++l)
@@ -134,6 +133,16 @@ private:
   std::vector<Line> lines_;
   std::string line_end_ = "\n";
 };
+
+/// The lines of the file `path`, whose content is `bytes`; refuses a byte
+/// order mark at the start of a line but the first, which an output may put first.
+inline Text_file read_text_file(const std::string& path, std::string bytes)
+{
+  Text_file text(std::move(bytes));
+  if(text.stray_bom() < text.size())
+    throw line_error(path, text.stray_bom(), "a byte order mark starts this line; one may only start the file");
+  return text;
+}
 
 /// Lines written in chunks of a few MiB. A line copied without its line end
 /// (the last line of a file without a final one) gets `line_end` once

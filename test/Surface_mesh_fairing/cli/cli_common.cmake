@@ -152,6 +152,14 @@ function(smf_expect_failure program name rc regex)
   smf_expect_equal("${what}: file contents" "${hashes_after}" "${hashes_before}")
 endfunction()
 
+# A fresh ${WORK_DIR} with the files that `generator` (make_scan_files, ...) writes into it.
+function(smf_generate generator)
+  file(REMOVE_RECURSE ${WORK_DIR})
+  file(MAKE_DIRECTORY ${WORK_DIR})
+  execute_process(COMMAND ${generator} ${WORK_DIR} RESULT_VARIABLE rc)
+  smf_expect_equal("${generator}" "${rc}" 0)
+endfunction()
+
 # A fresh ${WORK_DIR} holding good.off (a small noisy patch) and one file
 # for each way an input can be bad.
 function(smf_make_inputs data_dir)

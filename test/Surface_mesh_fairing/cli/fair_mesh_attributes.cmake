@@ -5,10 +5,7 @@
 # positions change.
 #   cmake -DFAIR_MESH=... -DMAKE_SCAN_FILES=... -DWORK_DIR=... -P fair_mesh_attributes.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${MAKE_SCAN_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
-smf_expect_equal("make_scan_files" "${rc}" 0)
+smf_generate(${MAKE_SCAN_FILES})
 set(vertices 169)  # a 12 x 12 grid
 set(faces 288)
 

@@ -6,10 +6,7 @@
 # header that is believed ends as "out of memory", not as its message.
 #   cmake -DFAIR_MESH=... -DMAKE_HOSTILE_FILES=... -DWORK_DIR=... [-DMEMORY_KB=...] -P fair_mesh_hostile.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${MAKE_HOSTILE_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
-smf_expect_equal("make_hostile_files" "${rc}" 0)
+smf_generate(${MAKE_HOSTILE_FILES})
 set(SMF_RUN_TIMEOUT 20)
 set(SMF_RUN_MEMORY_KB ${MEMORY_KB})
 

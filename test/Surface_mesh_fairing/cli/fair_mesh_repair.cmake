@@ -4,10 +4,7 @@
 # touch at a vertex need no repair; --no-repair refuses as before.
 #   cmake -DFAIR_MESH=... -DMAKE_SCAN_FILES=... -DWORK_DIR=... -P fair_mesh_repair.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${MAKE_SCAN_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
-smf_expect_equal("make_scan_files" "${rc}" 0)
+smf_generate(${MAKE_SCAN_FILES})
 
 # Runs fair-mesh with a report, which must succeed silently on stderr; sets <prefix>_out and <prefix>_json.
 function(fair prefix)

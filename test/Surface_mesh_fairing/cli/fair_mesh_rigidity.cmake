@@ -3,10 +3,7 @@
 # minimum with :invert) stay exactly in place, the others move.
 #   cmake -DFAIR_MESH=... -DMAKE_SCAN_FILES=... -DWORK_DIR=... -P fair_mesh_rigidity.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${MAKE_SCAN_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
-smf_expect_equal("make_scan_files" "${rc}" 0)
+smf_generate(${MAKE_SCAN_FILES})
 
 # Fairs scan_ascii.ply with `option`; checks that the vertex lines whose
 # confidence matches `rigid` are unchanged and that more than `moved` others moved.

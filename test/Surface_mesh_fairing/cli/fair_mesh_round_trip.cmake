@@ -8,10 +8,7 @@
 # the OFF keyword, a byte order mark; and the displacement at 1e300 and 1e-300.
 #   cmake -DFAIR_MESH=... -DMAKE_ROUND_TRIP_FILES=... -DWORK_DIR=... -P fair_mesh_round_trip.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${MAKE_ROUND_TRIP_FILES} ${WORK_DIR} RESULT_VARIABLE rc)
-smf_expect_equal("make_round_trip_files" "${rc}" 0)
+smf_generate(${MAKE_ROUND_TRIP_FILES})
 set(SMF_RUN_TIMEOUT 60)
 
 # Fairs `input` into out_<input> (more arguments go to fair-mesh), which must

@@ -57,7 +57,8 @@ std::string triangle(bool big)
 
 const std::string off_points = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
 const std::string obj_points = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
-const std::string ts_header = "GOCAD TSurf 1\nHEADER {\nname:hostile\n}\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\n";
+const std::string ts_header =
+    "GOCAD TSurf 1\nHEADER {\nname:hostile\n}\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\n";
 
 } // namespace
 
@@ -91,7 +92,8 @@ int main(int argc, char* argv[])
                           bytes_of(std::int32_t(0), true) + binary_points(true) +
                           bytes_of(std::int32_t(2147483647), true) + bytes_of(std::int32_t(0), true));
   // A pentagon whose corners 0 and 3 coincide in its plane: CGAL's triangulation of it loops.
-  write("crossing_polygon.off", "OFF\n5 1 0\n2 2 -0.5068\n1 1 -0.0612\n1 2 0.0574\n2 2 -0.0224\n0 0 -0.1\n5 0 1 2 3 4\n");
+  write("crossing_polygon.off",
+        "OFF\n5 1 0\n2 2 -0.5068\n1 1 -0.0612\n1 2 0.0574\n2 2 -0.0224\n0 0 -0.1\n5 0 1 2 3 4\n");
   // Values that are not numbers, or not whole ones.
   write("coordinate_abc.ply", ascii_ply("uchar int", "abc 0 0\n1 0 0\n0 1 0\n", "3 0 1 2\n"));
   write("fractional_index.ply", ascii_ply("uchar int", ascii_points, "3 0 1.5 2\n"));
@@ -105,7 +107,8 @@ int main(int argc, char* argv[])
   write("fractional_index.obj", obj_points + "f 1 2.5 3\n");
   write("coordinate_nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   // Found by fuzz_tool_*: values the writer parses, references out of range, a mark where the output may move it.
-  write("edge_abc.ply", "ply\nformat ascii 1.0\n" + vertices3 + "element face 1\nproperty list uchar int vertex_indices\n"
+  write("edge_abc.ply", "ply\nformat ascii 1.0\n" + vertices3 +
+                            "element face 1\nproperty list uchar int vertex_indices\n"
                         "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n" + ascii_points +
                         "3 0 1 2\n0 abc\n");
   write("texture_back.obj", obj_points + "vt 0 0\nf 1/-2 2/-2 3/-2\n");

@@ -42,7 +42,8 @@ std::string face_text(const std::vector<int>& f, int first = 0)
   return s;
 }
 
-/// An ASCII PLY of the quads of a 4 x 4 grid with a face label, lines ending with `eol`, the last one too if `final_eol`.
+/// An ASCII PLY of the quads of a 4 x 4 grid with a face label, lines ending
+/// with `eol`, the last one too if `final_eol`.
 std::string quads_ply(const std::string& eol, bool final_eol)
 {
   const Grid g{4};
