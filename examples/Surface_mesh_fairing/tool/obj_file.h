@@ -29,14 +29,16 @@ public:
   Obj_file(const std::string& path, std::string bytes, Soup& soup)
     : path_(path), text_(read_text_file(path, std::move(bytes)))
   {
-    std::vector<std::size_t> polygon;
     std::vector<std::int64_t> corners, line_corners;  // from 0, checked once every vertex is known
     std::vector<std::size_t> sizes;
     for(std::size_t l = 0; l < text_.size(); ++l)
     {
       const std::string_view k = text_.keyword(l);
       if(k == "v")
+      {
+        vertex_lines_.push_back(l);
         soup.points.push_back(point_of(l));
+      }
       else if(k == "f")
       {
         face_lines_.push_back(l);
@@ -53,8 +55,6 @@ public:
         ++textures_;
       else if(k == "g" || k == "o" || k == "usemtl" || k == "mtllib")
         kept_.emplace_back(k);
-      if(k == "v")
-        vertex_lines_.push_back(l);
     }
     if(max_texture_ > textures_)
       throw bad(max_texture_line_, "the texture reference " + std::to_string(max_texture_) + " is past the " +
