@@ -5,7 +5,7 @@
 // presets of the user manual, a preset chosen by name, a pack joined to one
 // of CGAL's, and one pack handed to a CGAL function as well. Measures
 // H_avg and U_avg before and after with fairing_criteria().
-// Usage: fair_parameters_example [INPUT [PRESET]]
+// Usage: fair_parameters_example [INPUT]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh.h>
@@ -35,7 +35,6 @@ void print(const char* what, const Mesh& mesh)
 int main(int argc, char* argv[])
 {
   const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/bunny00.off");
-  const std::string preset = argc > 2 ? argv[2] : "noise";
 
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(input, mesh) || !CGAL::is_triangle_mesh(mesh))
@@ -60,19 +59,6 @@ int main(int argc, char* argv[])
   SMF::fair_mesh(noisy_input, SMF::presets::noise().number_of_iterations(40));
   /// [preset]
   print("noise preset, 40 iterations", noisy_input);
-
-  Mesh named = mesh;
-  /// [with_preset]
-  if(!SMF::presets::with_preset(preset, [&](const auto& np) { SMF::fair_mesh(named, np); }))
-  {
-    std::cerr << "Unknown preset " << preset << "; known:";
-    for(const char* name : SMF::presets::names())
-      std::cerr << " " << name;
-    std::cerr << "\n";
-    return EXIT_FAILURE;
-  }
-  /// [with_preset]
-  print(("preset " + preset).c_str(), named);
 
   Mesh joined = mesh;
   /// [combine]

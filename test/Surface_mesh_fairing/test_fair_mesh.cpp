@@ -437,7 +437,7 @@ void every_parameter_has_an_effect()
 }
 
 // Each preset is the pack the manual gives, a later parameter overrides it,
-// and with_preset() knows exactly the names it lists.
+// and each moves the mesh.
 void presets_are_the_documented_packs()
 {
   auto run = [](const auto& np) {
@@ -452,13 +452,12 @@ void presets_are_the_documented_packs()
   SMF_CHECK(run(SMF::presets::paper().number_of_iterations(10)) == run(P::number_of_iterations(10)));
   SMF_CHECK(run(SMF::presets::noise().curvature_diffusion_rate(0.1).irregularity_diffusion_rate(0.01)
                     .number_of_iterations(10)) == run(P::number_of_iterations(10)));
-  std::size_t known = 0;
-  for(const char* name : SMF::presets::names())
-    known += SMF::presets::with_preset(name, [&](const auto& np) {
-      SMF_CHECK(run(np.number_of_iterations(2)) != run(P::number_of_iterations(0)));
-    });
-  SMF_CHECK(known == SMF::presets::names().size());
-  SMF_CHECK(!SMF::presets::with_preset("Noise", [](const auto&) {}));
+  auto moves = [&](const auto& np) { SMF_CHECK(run(np.number_of_iterations(2)) != run(P::number_of_iterations(0))); };
+  moves(SMF::presets::paper());
+  moves(SMF::presets::noise());
+  moves(SMF::presets::regularity());
+  moves(SMF::presets::accurate());
+  moves(SMF::presets::cad());
 }
 
 // fairing_criteria() measures what the first iteration reports, leaves the

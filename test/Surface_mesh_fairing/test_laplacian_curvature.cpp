@@ -151,8 +151,8 @@ void moves()
   }
 }
 
-// The preset is accepted by fair_mesh() and by with_preset("accurate"), keeps
-// the volume of a noisy sphere within 0.1 % and brings it closer to the sphere.
+// The preset keeps the volume of a noisy sphere within 0.1 % and brings it
+// closer to the sphere.
 void accurate_preset()
 {
   auto noisy = [] {
@@ -169,10 +169,6 @@ void accurate_preset()
             << ", volume change " << 100. * volume_change << " %" << std::endl;
   SMF_CHECK(std::abs(volume_change) < 1e-3);
   SMF_CHECK(rms_sphere_distance(m, 1.) < 0.5 * rms_sphere_distance(input, 1.));
-  Mesh byname = input;
-  SMF_CHECK(SMF::presets::with_preset("accurate", [&](const auto& np) { SMF::fair_mesh(byname, np); }));
-  SMF_CHECK(positions(byname) == positions(m));
-  SMF_CHECK(std::count(SMF::presets::names().begin(), SMF::presets::names().end(), std::string("accurate")) == 1);
 }
 
 int main()

@@ -10,12 +10,6 @@
 #include <CGAL/Surface_mesh_fairing/Laplacian_curvature_traits.h>
 #include <CGAL/Surface_mesh_fairing/parameters.h>
 
-#include <algorithm>
-#include <array>
-#include <cstddef>
-#include <string>
-#include <tuple>
-
 namespace CGAL {
 namespace Surface_mesh_fairing {
 
@@ -70,39 +64,6 @@ inline auto accurate()
 inline auto cad()
 {
   return noise().number_of_iterations(200);
-}
-
-/// \ingroup PkgSurfaceMeshFairingRef
-/// The names `with_preset()` takes, in the order of the manual.
-inline const std::array<const char*, 5>& names()
-{
-  static const std::array<const char*, 5> n = {{"paper", "noise", "regularity", "accurate", "cad"}};
-  return n;
-}
-
-#ifndef DOXYGEN_RUNNING
-namespace internal {
-// The presets in the order of names().
-inline auto all() { return std::make_tuple(paper(), noise(), regularity(), accurate(), cad()); }
-} // namespace internal
-#endif
-
-/// \ingroup PkgSurfaceMeshFairingRef
-/// Calls `f` with the preset named `name` (one of `names()`) and returns
-/// `true`, or returns `false` for an unknown name. The packs differ in type,
-/// so `f` is generic: `with_preset(name, [&](const auto& np) { fair_mesh(tm, np); })`.
-template <typename F>
-bool with_preset(const std::string& name, F&& f)
-{
-  const auto& n = names();
-  const std::size_t i = std::size_t(std::find(n.begin(), n.end(), name) - n.begin());
-  if(i == n.size())
-    return false;
-  std::apply([&](const auto&... preset) {
-    std::size_t k = 0;
-    ((k++ == i ? void(f(preset)) : void()), ...);
-  }, internal::all());
-  return true;
 }
 
 } // namespace presets
