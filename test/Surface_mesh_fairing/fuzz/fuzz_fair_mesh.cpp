@@ -32,6 +32,8 @@
 // Reproduce a finding: fuzz_fair_mesh FILE (runs it once). Seeds: corpus/
 // (make_corpus.py); known findings: crashes/ (see crashes/README.md).
 
+#include "fuzz_check.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/Surface_mesh.h>
@@ -82,12 +84,6 @@ std::string g_context;  // what the failing call was, printed on abort
   std::fflush(stderr);
   std::abort();
 }
-
-#define FUZZ_CHECK(cond)                                                                   \
-  do {                                                                                     \
-    if(!(cond))                                                                            \
-      fail(std::string("check failed: " #cond " (line ") + std::to_string(__LINE__) + ")"); \
-  } while(false)
 
 // SMF_FUZZ_VERBOSE=1: one line per call (to see what an input exercises).
 bool verbose_mode()

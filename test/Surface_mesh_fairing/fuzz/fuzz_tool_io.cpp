@@ -18,6 +18,7 @@
 // files of make_scan_files, make_round_trip_files and make_hostile_files
 // (.ci/sanitizers.sh). Reproduce a finding: fuzz_tool_EXT FILE.
 
+#include "fuzz_check.h"
 #include "mesh_io.h"
 #include "mesh_repair.h"
 
@@ -49,12 +50,6 @@ std::string last_written;  // printed with a failure
   std::fflush(stderr);
   std::abort();
 }
-
-#define FUZZ_CHECK(cond)                                                                   \
-  do {                                                                                     \
-    if(!(cond))                                                                            \
-      fail(std::string("check failed: " #cond " (line ") + std::to_string(__LINE__) + ")"); \
-  } while(false)
 
 /// Reads `bytes`, which must be readable if `must`; null if they are not.
 std::unique_ptr<const smf_cli::Mesh_file> read(const std::string& bytes, smf_cli::Soup& soup, bool must)
