@@ -5,10 +5,9 @@
 // fairing's, the file's bytes) may be backed by transparent huge pages. Where
 // the system leaves that to each program (`madvise` mode, Debian's default),
 // a large mesh otherwise spends much of its reading and writing in page
-// faults, one per 4 KiB page touched for the first time: without it, on the
-// tool benchmark's 2.1M-vertex mesh, reading, measuring and writing took 1.4
-// to 6 times as long and the whole run 1.27 times (fair-mesh --report, five
-// runs of each, interleaved). Elsewhere the standard operator is kept.
+// faults, one per 4 KiB page touched for the first time (on 2.1M vertices,
+// 16 times as many: benchmark/Surface_mesh_fairing/tool/results/huge_pages.md).
+// Elsewhere the standard operator is kept.
 
 #if defined(__linux__)
 
