@@ -25,8 +25,10 @@ endforeach()
 smf_expect_match("--help: formats" "${help_out}" "Formats [^\n]*: off, obj, ply, stl, ts")
 # The limits of the readers, and what happens to INPUT, OUTPUT and --report.
 smf_expect_match("--help: files read" "${help_out}" "\nFiles: PLY \\(ASCII, binary of either byte order[^\n]*\n")
+smf_expect_match("--help: list types" "${help_out}" "lists with any integer count[ \n]type")
 smf_expect_match("--help: what is refused" "${help_out}" "Refused: binary OFF")
 smf_expect_match("--help: OUTPUT is never INPUT" "${help_out}" "OUTPUT and --report may be neither INPUT nor each other")
+smf_expect_match("--help: no in-place mode" "${help_out}" "exit[ \n]code[ \n]2; there is no in-place mode")
 smf_expect_match("--help: presets" "${help_out}" "Presets:\n  paper .*\n  noise .*\n  regularity .*\n  accurate .*\n  cad ")
 smf_expect_match("--help: exit codes" "${help_out}"
                  "Exit codes: 0 done, 1 input or output error \\(nothing written\\), 2 bad command line")
