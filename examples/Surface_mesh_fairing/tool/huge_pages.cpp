@@ -3,9 +3,11 @@
 //
 // fair-mesh's operator new: on Linux, large blocks (the mesh's arrays, the
 // fairing's, the file's bytes) may be backed by transparent huge pages. Where
-// the system leaves that to each program (`madvise` mode), a large mesh
-// otherwise spends much of its reading and writing in page faults, one per
-// 4 KiB page touched for the first time. Elsewhere the standard operator is kept.
+// the system leaves that to each program (`madvise` mode, Debian's default),
+// a large mesh otherwise spends much of its reading and writing in page
+// faults, one per 4 KiB page touched for the first time (on 2.1M vertices,
+// 16 times as many: benchmark/Surface_mesh_fairing/tool/results/huge_pages.md).
+// Elsewhere the standard operator is kept.
 
 #if defined(__linux__)
 

@@ -11,8 +11,8 @@
 #include "file_checks.h"
 #include "settings.h"
 #include "text.h"
+#include "tool_presets.h"
 
-#include <CGAL/Surface_mesh_fairing/presets.h>
 #include <CGAL/Surface_mesh_fairing/version.h>
 
 #include <CLI/CLI.hpp>
@@ -132,15 +132,6 @@ inline std::string default_output(const std::string& input)
   return "faired_" + std::filesystem::path(input).filename().string();
 }
 
-/// The list of the presets' names: "paper, noise, regularity".
-inline std::string preset_list()
-{
-  std::string list;
-  for(const char* name : SMF::presets::names())
-    list += (list.empty() ? "" : ", ") + std::string(name);
-  return list;
-}
-
 inline std::string to_text(double x)
 {
   std::ostringstream os;
@@ -233,7 +224,7 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
   value("--preset", "NAME", "start from the parameters of a preset: " + preset_list() +
                                 " (default paper); the options above override it",
         [&](const std::string& v) {
-          if(!SMF::presets::with_preset(v, [](const auto&) {}))
+          if(!with_preset(v, [](const auto&) {}))
             throw Usage_error("unknown preset '" + v + "' (choose from " + preset_list() + ")");
           r.preset = v;
         });
@@ -281,17 +272,16 @@ inline std::string long_name(const CLI::Option* o)
   return "--" + o->get_lnames().front();
 }
 
-/// Whether `a` and `b` name the same file, which need not exist.
-inline bool same_file_name(const std::string& a, const std::string& b)
-{
-  std::error_code ec;
-  return std::filesystem::weakly_canonical(std::filesystem::absolute(a), ec) ==
-         std::filesystem::weakly_canonical(std::filesystem::absolute(b), ec);
-}
-
 inline void Tool_command_line::parse(int argc, char* argv[], Tool_options& o)
 {
-  app_.parse(argc, argv);
+  try
+  {
+    app_.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    throw Usage_error(e.what());
+  }
   // CLI11 leaves aside what it does not know: an unknown option, a third
   // file name, and the `--` before file names.
   std::vector<std::string> extras = app_.remaining();
@@ -328,7 +318,13 @@ inline Tool_options parse_tool_options(int argc, char* argv[])
 {
   Tool_options o;
   Tool_command_line(o).parse(argc, argv, o);
-  if(!o.report.empty() && same_file_name(o.report, o.output))
+  // fair-mesh never replaces its input, nor one output by the other.
+  if(same_file(o.output, o.input))
+    throw Usage_error("OUTPUT " + o.output + " is the INPUT " + o.input +
+                      " (the same file): fair-mesh does not replace its input; give another OUTPUT");
+  if(!o.report.empty() && same_file(o.report, o.input))
+    throw Usage_error("--report " + o.report + " is the INPUT " + o.input + " (the same file)");
+  if(!o.report.empty() && same_file(o.report, o.output))
     throw Usage_error("--report " + o.report + " is the OUTPUT too");
   if(!o.rigidity.empty() && extension_of(o.input) != "ply")
     throw Usage_error("--rigidity needs a .ply INPUT, whose vertex property it reads");
@@ -367,15 +363,27 @@ inline void print_options(std::ostream& os, const CLI::App& app)
 /// One line per preset with the values it runs with.
 inline void print_presets(std::ostream& os)
 {
-  for(const char* name : SMF::presets::names())
-    SMF::presets::with_preset(name, [&](const auto& preset) {
-      Requested_settings r;
-      r.preset = name;
-      const Fairing_settings s = settings_of(preset, r, 1);
-      os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
-         << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
-         << ", min decrease " << s.min_decrease << "\n";
-    });
+  for_each_preset([&](const char* name, const auto& preset) {
+    Requested_settings r;
+    r.preset = name;
+    const Fairing_settings s = settings_of(preset, r, 1);
+    os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
+       << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
+       << ", min decrease " << s.min_decrease << "\n";
+  });
+}
+
+/// What fair-mesh reads, and what it does with its files: the long form is the manual's page.
+inline const char* files_help()
+{
+  return "Files: PLY (ASCII, binary of either byte order; every scalar type, lists with any integer count\n"
+         "type, any element), OBJ and ASCII OFF ([ST][C][N][4][n]OFF) are read by fair-mesh and written back\n"
+         "with all they hold; STL and TS by CGAL. A record is a line (LF or CRLF; a UTF-8 byte order mark may\n"
+         "start the file); every count and index must be a whole number the file holds. Refused: binary OFF,\n"
+         "polygons whose sides cross.\n"
+         "OUTPUT and --report may be neither INPUT nor each other (the same file, through links too: exit code\n"
+         "2; there is no in-place mode), nor a FIFO or device. Each is written whole under a new name beside\n"
+         "it, then renamed.\n";
 }
 
 inline std::string Tool_help::make_help(const CLI::App* app, std::string, CLI::AppFormatMode) const
@@ -387,7 +395,8 @@ inline std::string Tool_help::make_help(const CLI::App* app, std::string, CLI::A
      << "curves.\n\n"
      << "  INPUT   the triangle mesh to fair, default " << default_input() << "\n"
      << "  OUTPUT  where the result goes, default faired_INPUT in the working directory\n"
-     << "Formats (from the extension, for INPUT and OUTPUT): " << mesh_format_list() << "\n\n"
+     << "Formats (from the extension, for INPUT and OUTPUT): " << mesh_format_list() << "\n"
+     << files_help() << "\n"
      << "Options:\n";
   print_options(os, *app);
   os << "\nPresets:\n";
