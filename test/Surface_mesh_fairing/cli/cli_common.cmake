@@ -4,10 +4,20 @@
 cmake_policy(VERSION 3.14)  # as the project: IN_LIST, ...
 
 # Runs PROGRAM with the other arguments in ${WORK_DIR}; sets <prefix>_rc,
-# <prefix>_out and <prefix>_err.
+# <prefix>_out and <prefix>_err. A run is stopped after SMF_RUN_TIMEOUT
+# seconds (default 300; its rc then says so), and with SMF_RUN_MEMORY_KB
+# set (POSIX sh), it runs with that much virtual memory at most.
 function(smf_run prefix program)
-  execute_process(COMMAND ${program} ${ARGN}
-                  WORKING_DIRECTORY ${WORK_DIR}
+  set(timeout 300)
+  if(SMF_RUN_TIMEOUT)
+    set(timeout ${SMF_RUN_TIMEOUT})
+  endif()
+  set(command ${program} ${ARGN})
+  if(SMF_RUN_MEMORY_KB)
+    set(command sh -c "ulimit -v ${SMF_RUN_MEMORY_KB} && exec \"$0\" \"$@\"" ${program} ${ARGN})
+  endif()
+  execute_process(COMMAND ${command}
+                  WORKING_DIRECTORY ${WORK_DIR} TIMEOUT ${timeout}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${prefix}_rc "${rc}" PARENT_SCOPE)
   set(${prefix}_out "${out}" PARENT_SCOPE)
@@ -142,6 +152,14 @@ function(smf_expect_failure program name rc regex)
   smf_expect_equal("${what}: file contents" "${hashes_after}" "${hashes_before}")
 endfunction()
 
+# A fresh ${WORK_DIR} with the files that `generator` (make_scan_files, ...) writes into it.
+function(smf_generate generator)
+  file(REMOVE_RECURSE ${WORK_DIR})
+  file(MAKE_DIRECTORY ${WORK_DIR})
+  execute_process(COMMAND ${generator} ${WORK_DIR} RESULT_VARIABLE rc)
+  smf_expect_equal("${generator}" "${rc}" 0)
+endfunction()
+
 # A fresh ${WORK_DIR} holding good.off (a small noisy patch) and one file
 # for each way an input can be bad.
 function(smf_make_inputs data_dir)
@@ -156,7 +174,7 @@ function(smf_make_inputs data_dir)
        "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n")
   file(WRITE ${WORK_DIR}/empty.off "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
   # Binary STL, which stores raw floats: one triangle with a NaN coordinate,
-  # which only fair_mesh() itself refuses.
+  # which CGAL's reader takes and fair-mesh refuses.
   file(COPY_FILE ${data_dir}/nan_coordinate.stl ${WORK_DIR}/nan.stl)
   file(WRITE ${WORK_DIR}/existing.off "keep\n")
 endfunction()
