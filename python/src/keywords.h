@@ -35,7 +35,6 @@ struct Run_settings
 {
   SMF::internal::Engine_settings engine;
   Curvature_traits curvature;
-  bool detect_features = false;  // the cad preset detects feature curves unless told otherwise
 };
 
 /// A keyword argument that sets a value of `Run_settings`.
@@ -137,7 +136,15 @@ inline const std::vector<Setting_keyword>& setting_keywords()
       {"store_estimates", "store_curvature_estimates", "keep step 2's curvature estimates for step 4 (faster)",
        [](Run_settings& s, const py::handle& v) { s.engine.store_curvature_estimates = to_bool("store_estimates", v); },
        SMF_PYTHON_FIELD(store_curvature_estimates)},
-      // A new setting: one line here, e.g. {"use_normal_guidance", "use_normal_guidance", "...", setter, getter}.
+      {"normal_guidance", "use_normal_guidance",
+       "fair the surface along a guided normal field that keeps sharp features (the cad preset's); off by "
+       "default beside features",
+       [](Run_settings& s, const py::handle& v) { s.engine.use_normal_guidance = to_bool("normal_guidance", v); },
+       SMF_PYTHON_FIELD(use_normal_guidance)},
+      {"normal_filter_sigma", "normal_filter_sigma", "sigma_r of the guided normal filter, positive",
+       [](Run_settings& s, const py::handle& v) { s.engine.normal_filter_sigma = to_double("normal_filter_sigma", v); },
+       SMF_PYTHON_FIELD(normal_filter_sigma)},
+      // A new setting: one line here, {keyword, named parameter, description, setter, getter}.
   };
   return k;
 }
@@ -152,21 +159,19 @@ struct Preset
 };
 
 template <typename NamedParameters>
-Preset make_preset(const char* name, const NamedParameters& pack, bool detect_features = false)
+Preset make_preset(const char* name, const NamedParameters& pack)
 {
   namespace I = SMF::internal;
-  return Preset{name, Run_settings{I::read_engine_settings(pack), I::read_fairing_policies(pack).curvature_traits,
-                                   detect_features}};
+  return Preset{name, Run_settings{I::read_engine_settings(pack), I::read_fairing_policies(pack).curvature_traits}};
 }
 
-/// The presets of the manual's "Choosing parameters", in its order; `cad` detects feature curves, as
-/// `fair-mesh --preset cad` does.
+/// The presets of the manual's "Choosing a preset", in its order.
 inline const std::vector<Preset>& presets()
 {
   namespace P = SMF::presets;
   static const std::vector<Preset> p = {make_preset("paper", P::paper()), make_preset("noise", P::noise()),
                                         make_preset("regularity", P::regularity()),
-                                        make_preset("accurate", P::accurate()), make_preset("cad", P::cad(), true)};
+                                        make_preset("accurate", P::accurate()), make_preset("cad", P::cad())};
   return p;
 }
 
@@ -198,7 +203,6 @@ inline py::dict presets_dict()
       values[k.name] = k.get(p.settings);
     values["curvature_traits"] = p.settings.curvature.index() == 0 ? "Kostliva_curvature_traits"
                                                                   : "Laplacian_curvature_traits";
-    values["features"] = p.settings.detect_features ? py::cast("auto") : py::none();
     all[p.name] = values;
   }
   return all;

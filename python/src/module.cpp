@@ -130,15 +130,31 @@ auto with_rigidity_map(const std::vector<double>& r, const F& f)
   return f(Vertex_values<Key>{&r});
 }
 
+/// The name of a report's criterion, as the tool's report writes it.
+std::string criterion_name(SMF::Fairing_criterion c)
+{
+  switch(c)
+  {
+    case SMF::Fairing_criterion::CURVATURE: return "curvature";
+    case SMF::Fairing_criterion::IRREGULARITY: return "irregularity";
+    case SMF::Fairing_criterion::NORMAL_FIELD: return "normal_field";
+  }
+  return "";
+}
+
+/// Whether the keyword `features` asks for any: None and False do not.
+bool given(const py::object& features)
+{
+  return !features.is_none() && !(py::isinstance<py::bool_>(features) && !features.cast<bool>());
+}
+
 /// Marks in `sharp` the feature edges `features` asks for: None or False none, "auto" or True those
 /// detect_feature_curves() finds at its default angle, a number those at that angle in degrees, a (k, 2)
 /// array those edges.
 template <typename EdgeMap>
-void mark_features(const Mesh& mesh, const py::object& features, bool by_default, EdgeMap sharp)
+void mark_features(const Mesh& mesh, const py::object& features, EdgeMap sharp)
 {
-  const bool none = features.is_none() ? !by_default
-                                       : (py::isinstance<py::bool_>(features) && !features.cast<bool>());
-  if(none)
+  if(!given(features))
     return;
   double angle = SMF::default_feature_angle;
   if(py::isinstance<py::str>(features))
@@ -208,6 +224,8 @@ py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const p
   const py::object constrained = call.take("constrained"), features = call.take("features"),
                    rigidity = call.take("rigidity"), region = call.take("region");
   call.finish("fair_mesh");
+  if(given(features) && !kwargs.contains("normal_guidance"))
+    call.settings.engine.use_normal_guidance = false;  // beside feature curves, as fair-mesh --features
 
   Mesh mesh = mesh_of_arrays(v, faces);
   const std::size_t n = v.size();
@@ -216,7 +234,7 @@ py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const p
   for(Mesh::Vertex_index u : mesh.vertices())
     vcm[u] = (!fixed.empty() && fixed[u]) || (constrain_boundary && mesh.is_border(u));
   auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:smf_feature", false).first;
-  mark_features(mesh, features, call.settings.detect_features, ecm);
+  mark_features(mesh, features, ecm);
   const std::vector<Mesh::Face_index> faired = region_faces(mesh, region);
   const std::vector<double> r = rigidity_values(rigidity, n);
 
@@ -343,7 +361,7 @@ py::array detect_feature_curves(const py::handle& vertices, const py::handle& fa
   const Coordinates v = coordinates(vertices, "vertices", 3, "(n, 3)");
   Mesh mesh = mesh_of_arrays(v, faces);
   auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:smf_feature", false).first;
-  mark_features(mesh, py::float_(angle), true, sharp);
+  mark_features(mesh, py::float_(angle), sharp);
   std::vector<std::array<std::int64_t, 2> > edges;
   for(Mesh::Edge_index e : mesh.edges())
     if(sharp[e])
@@ -388,7 +406,7 @@ modified; any strides work.
 
 Keywords of the mesh:
     preset: 'paper' (default), 'noise', 'regularity', 'accurate' or 'cad' (see smf.presets);
-        the keywords given take precedence; 'cad' detects feature curves unless features is given
+        the keywords given take precedence; features turn the normal guidance of 'cad' off
     constrain_boundary: keep the boundary vertices in place (C++: vertex_is_constrained_map)
     constrained: boolean mask of n, the vertices that never move (vertex_is_constrained_map)
     features: 'auto' (detect_feature_curves() at 60 degrees), an angle in degrees, or a (k, 2)
@@ -458,6 +476,7 @@ PYBIND11_MODULE(surface_mesh_fairing, m)
       .def_readonly("number_of_boundary_loops", &S::number_of_boundary_loops)
       .def_readonly("number_of_curves", &S::number_of_curves)
       .def_readonly("number_of_corners", &S::number_of_corners)
+      .def_readonly("number_of_normal_field_iterations", &S::number_of_normal_field_iterations)
       .def_readonly("criteria_before", &S::criteria_before)
       .def_readonly("criteria_after", &S::criteria_after)
       .def("__repr__", [](const S& s) { return text_of(s); });
@@ -465,7 +484,7 @@ PYBIND11_MODULE(surface_mesh_fairing, m)
   py::class_<Report, std::shared_ptr<Report> >(m, "Report", "What the callback gets after each iteration.")
       .def_property_readonly("iteration", [](const Report& r) { return r.report.iteration; })
       .def_property_readonly("criterion", [](const Report& r) {
-        return r.report.criterion == SMF::Fairing_criterion::CURVATURE ? "curvature" : "irregularity";
+        return criterion_name(r.report.criterion);
       })
       .def_property_readonly("H_avg", [](const Report& r) { return r.report.H_avg; })
       .def_property_readonly("U_avg", [](const Report& r) { return r.report.U_avg; })
@@ -474,7 +493,7 @@ PYBIND11_MODULE(surface_mesh_fairing, m)
            "position(i): the position of vertex i after this iteration, read during the callback only (no copy)")
       .def("__repr__", [](const Report& r) {
         return "Report(iteration=" + std::to_string(r.report.iteration) + ", criterion=" +
-               (r.report.criterion == SMF::Fairing_criterion::CURVATURE ? "'curvature'" : "'irregularity'") +
+               "'" + criterion_name(r.report.criterion) + "'" +
                ", H_avg=" + text_of(r.report.H_avg) + ", U_avg=" + text_of(r.report.U_avg) +
                ", average_move=" + text_of(r.report.average_move) + ")";
       });

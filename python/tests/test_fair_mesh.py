@@ -132,6 +132,29 @@ def test_presets(sphere):
     assert smf.fair_mesh(v, f, preset="paper")[0].tobytes() == smf.fair_mesh(v, f)[0].tobytes()
 
 
+def test_normal_guidance(sphere):
+    """The cad preset fairs along the normal field; features turn it off unless it is asked for."""
+    v, f = sphere
+    assert smf.presets["cad"]["normal_guidance"] and not smf.presets["noise"]["normal_guidance"]
+    cad, s = smf.fair_mesh(v, f, preset="cad", iterations=5)
+    assert s.number_of_normal_field_iterations > 0
+    assert s.number_of_iterations == s.number_of_normal_field_iterations + 5
+    same, _ = smf.fair_mesh(v, f, iterations=5, curvature_rate=0.3, irregularity_rate=0.2, min_decrease=0.2,
+                            normal_guidance=True)
+    assert cad.tobytes() == same.tobytes()
+    off, s_off = smf.fair_mesh(v, f, preset="cad", iterations=5, normal_guidance=False)
+    assert s_off.number_of_normal_field_iterations == 0 and not np.array_equal(off, cad)
+    beside, s_beside = smf.fair_mesh(v, f, preset="cad", iterations=5, features=30.)
+    assert s_beside.number_of_normal_field_iterations == 0
+    kept, s_kept = smf.fair_mesh(v, f, preset="cad", iterations=5, features=30., normal_guidance=True)
+    assert s_kept.number_of_normal_field_iterations > 0
+    seen = []
+    smf.fair_mesh(v, f, preset="cad", iterations=2, callback=lambda r: seen.append(r.criterion))
+    assert seen[0] == "normal_field" and seen[-1] in ("curvature", "irregularity")
+    with pytest.raises(ValueError):
+        smf.fair_mesh(v, f, normal_guidance=True, normal_filter_sigma=0.)
+
+
 def test_statistics(sphere):
     v, f = sphere
     _, s = smf.fair_mesh(v, f, iterations=4, measure_criteria=True)

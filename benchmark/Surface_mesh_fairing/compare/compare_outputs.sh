@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Whether two build trees of the package compute the same doubles: for each
 # tree, builds fair_outputs (this folder) against that tree's headers and
-# CGAL, runs it (every preset, cad with detected features, Sequential_tag and
+# CGAL, runs it (every preset, detected features at the noise rates, Sequential_tag and
 # Parallel_tag on 1 and 2 threads, a region with a held and a faired border,
 # the soup entry, polylines, a visitor's reports, the criteria, a rigidity
 # map and other options) and the tree's own fair-mesh (every preset, 1 and 2

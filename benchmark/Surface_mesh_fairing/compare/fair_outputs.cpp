@@ -109,7 +109,7 @@ void for_each_concurrency(const F& f)
 #endif
 }
 
-/// Every preset, as fair-mesh uses it (cad with the detected feature curves).
+/// Every preset, and the detected feature curves at the noise rates for up to 200 iterations.
 void presets(const std::string& name, const Mesh& input)
 {
   Mesh features_of = input;
@@ -129,7 +129,7 @@ void presets(const std::string& name, const Mesh& input)
       for(auto e : edges(m))
         map[e] = sharp[e];
       const SMF::Fairing_statistics s =
-          preset == "cad" ? fair(m, np.edge_is_constrained_map(map)) : fair(m, np);
+          preset == "curves" ? fair(m, np.edge_is_constrained_map(map)) : fair(m, np);
       write_mesh(name + "_" + preset + "_" + tag, m, s);
     });
   };
@@ -138,6 +138,7 @@ void presets(const std::string& name, const Mesh& input)
   run("regularity", SMF::presets::regularity());
   run("accurate", SMF::presets::accurate());
   run("cad", SMF::presets::cad());
+  run("curves", SMF::presets::noise().number_of_iterations(200));
 }
 
 /// The faces whose vertices all lie within a quarter of the bounding box's diagonal of the first vertex.

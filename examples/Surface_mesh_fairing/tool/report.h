@@ -30,7 +30,8 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 
 NLOHMANN_JSON_SERIALIZE_ENUM(Fairing_criterion, {{Fairing_criterion::CURVATURE, "curvature"},
-                                                 {Fairing_criterion::IRREGULARITY, "irregularity"}})
+                                                 {Fairing_criterion::IRREGULARITY, "irregularity"},
+                                                 {Fairing_criterion::NORMAL_FIELD, "normal_field"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(Stop_reason, {{Stop_reason::MAXIMUM_NUMBER_OF_ITERATIONS, "maximum_number_of_iterations"},
                                            {Stop_reason::MINIMAL_AVERAGE_MOVE, "minimal_average_move"},
                                            {Stop_reason::CONVERGED, "converged"},
@@ -47,7 +48,8 @@ SMF_JSON_MEMBERS(Fairing_statistics, number_of_iterations, stop_reason, last_ave
                                    number_of_no_admissible_root_moves, number_of_degenerate_moves,
                                    number_of_reverted_moves, number_of_shortened_moves,
                                    number_of_moving_inner_vertices, number_of_moving_curve_vertices,
-                                   number_of_boundary_loops, number_of_curves, number_of_corners)
+                                   number_of_boundary_loops, number_of_curves, number_of_corners,
+                                   number_of_normal_field_iterations)
 
 } // namespace Surface_mesh_fairing
 } // namespace CGAL
@@ -85,6 +87,7 @@ inline nlohmann::ordered_json parameters_json(const Run_result& r)
       {"min_move", r.stats.minimal_average_move},
       {"min_decrease", s.min_decrease},
       {"safety", s.safety},
+      {"normal_guidance", s.normal_guidance},
       {"constrain_boundary", s.constrain_boundary},
       {"memory", s.store_estimates ? "fast" : "low"},
       {"feature_angle", s.feature_angle},

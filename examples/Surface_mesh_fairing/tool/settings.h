@@ -51,6 +51,8 @@ struct Fairing_settings
   bool constrain_boundary = false;
   /// The feature_angle of detect_feature_curves(), in degrees; 0 for no features.
   double feature_angle = 0.;
+  /// use_normal_guidance: the preset's, off beside detected curves (the manual's SMF_usage_guidance).
+  bool normal_guidance = false;
   /// store_curvature_estimates: true with --memory fast.
   bool store_estimates = false;
   std::size_t threads = 1;
@@ -87,6 +89,7 @@ Fairing_settings settings_of(const Preset& preset, const Requested_settings& r, 
   s.safety = !r.no_safety && value_in(preset, CGAL::internal_np::use_safety_constraints, true);
   s.constrain_boundary = r.constrain_boundary;
   s.feature_angle = r.feature_angle.value_or(0.);
+  s.normal_guidance = s.feature_angle == 0. && value_in(preset, SMF::fairing_np::use_normal_guidance, false);
   s.store_estimates = r.store_estimates;
   s.threads = threads;
   return s;
@@ -103,6 +106,7 @@ auto parameters_of(const Preset& preset, const Fairing_settings& s)
       .minimal_move_decrease(s.min_decrease)
       .fairing_schedule(s.schedule)
       .use_safety_constraints(s.safety)
+      .use_normal_guidance(s.normal_guidance)
       .store_curvature_estimates(s.store_estimates);
 }
 

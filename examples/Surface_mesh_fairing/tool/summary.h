@@ -122,7 +122,8 @@ inline void print_summary(std::ostream& os, const Run_result& r)
      << " faces, " << count_text(s.number_of_boundary_loops, "boundary loop") << ", mean edge length " << short_number(edge)
      << ".\n"
      << "Parameters: preset " << p.preset << ", curvature rate " << p.curvature_rate << ", irregularity rate "
-     << p.irregularity_rate << ", schedule " << schedule_text(p.schedule) << ", fold safety " << (p.safety ? "on" : "off") << ", boundary "
+     << p.irregularity_rate << ", schedule " << schedule_text(p.schedule) << ", fold safety " << (p.safety ? "on" : "off")
+     << (p.normal_guidance ? ", normal guidance on" : "") << ", boundary "
      << (p.constrain_boundary ? "kept in place" : "faired") << ".\n"
      << repairs_text(r) << features_text(r) << rigidity_text(r.rigidity)
      << "Ran " << count_text(s.number_of_iterations, "iteration") << " in " << duration_text(r.time.fair) << " on "

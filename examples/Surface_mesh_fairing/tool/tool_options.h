@@ -215,7 +215,8 @@ inline Tool_command_line::Tool_command_line(Tool_options& o)
        r.constrain_boundary);
   value("--features", "auto|DEG", "detect feature curves with detect_feature_curves() and fair them as curves: "
                                   "auto at its default angle (" + to_text(SMF::default_feature_angle) +
-                                  " degrees), DEG at that dihedral angle (default: none)",
+                                  " degrees), DEG at that dihedral angle (default: none); the curves turn the cad preset's normal"
+                                  " guidance off",
         [&](const std::string& v) {
           r.feature_angle = v == "auto" ? SMF::default_feature_angle : to_angle("--features", v);
         });
@@ -369,7 +370,7 @@ inline void print_presets(std::ostream& os)
     const Fairing_settings s = settings_of(preset, r, 1);
     os << "  " << std::left << std::setw(12) << name << " lambda " << s.curvature_rate << ", lambda_u "
        << s.irregularity_rate << ", " << s.iterations << " iterations, schedule " << schedule_text(s.schedule)
-       << ", min decrease " << s.min_decrease << "\n";
+       << ", min decrease " << s.min_decrease << (s.normal_guidance ? ", normal guidance" : "") << "\n";
   });
 }
 
