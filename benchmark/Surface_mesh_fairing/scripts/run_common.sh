@@ -7,6 +7,8 @@
 #   smf_build HARNESS TARGET.. configures BUILD_DIR (default
 #                              <repo>/build_HARNESS), builds the targets, sets bin; with
 #                              SMF_BIN_DIR set, only sets bin
+#   smf_tool_setup             builds the tool's harness (smf_build tool make_large_mesh
+#                              fair-mesh), sets tool_bin and work (made), where the large meshes go
 #   smf_core                   prints the core commit the numbers are for: the last that changed include/
 smf_setup() {
   root="$(cd "$1/../../.." && pwd)"
@@ -23,6 +25,14 @@ smf_build() {
     || { cat "$build.cmake.log"; return 1; }
   cmake --build "$build" --target "$@" -j "${JOBS:-2}"
   bin="$build/benchmark/Surface_mesh_fairing/$harness"
+}
+
+smf_tool_setup() {
+  smf_build tool make_large_mesh fair-mesh
+  tool_bin="$(dirname "$(dirname "$(dirname "$bin")")")/examples/Surface_mesh_fairing/tool/fair-mesh"
+  [ -x "$tool_bin" ] || tool_bin="$bin/fair-mesh"
+  work="${TMPDIR:-/tmp}/smf_tool_benchmark"
+  mkdir -p "$work"
 }
 
 smf_core() {

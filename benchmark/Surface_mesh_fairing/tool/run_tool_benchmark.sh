@@ -10,11 +10,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 . "$here/../scripts/run_common.sh"
 smf_setup "$here"
-smf_build tool make_large_mesh fair-mesh
-tool_bin="$(dirname "$(dirname "$(dirname "$bin")")")/examples/Surface_mesh_fairing/tool/fair-mesh"
-[ -x "$tool_bin" ] || tool_bin="$bin/fair-mesh"
-work="${TMPDIR:-/tmp}/smf_tool_benchmark"
-mkdir -p "$work"
+smf_tool_setup
 sizes="${SMF_TOOL_SIZES:-2}"
 {
   echo "# fair-mesh end to end (core $(smf_core))"

@@ -350,7 +350,7 @@ private:
   {
     guidance_->filter(rc_.x, executor_);
     Sweep_tally moves;
-    for(unsigned int fit = 0; fit < vertex_fits_per_filter; ++fit)
+    for(unsigned int fit = 0; fit < Normal_guidance<ConcurrencyTag>::vertex_fits_per_filter; ++fit)
     {
       const Sweep_tally sweep = sweep_moving([&](std::size_t b, std::size_t e, Sweep_tally& s) { fit_surface(b, e, false, s); },
                                              [&](Index j, Sweep_tally&) { x_next_[rc_.slot_vertex[j]] = slot_x(j); });

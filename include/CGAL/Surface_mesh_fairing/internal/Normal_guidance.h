@@ -30,20 +30,22 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 
-// The constants of the two phases, stated in the manual's SMF_usage_guidance.
-constexpr unsigned int maximal_filter_iterations = 30;
-constexpr unsigned int vertex_fits_per_filter = 10;
-constexpr double maximal_bias_ratio = 0.12;
-constexpr unsigned int bias_removal_period = 10;  // iterations of the fairing
-constexpr double bias_removal_threshold = 0.15;   // times the RMS of the residuals
-constexpr double crease_threshold = 0.1;          // of Tangent_frame
-
 template <typename ConcurrencyTag>
 class Normal_guidance
 {
   typedef Ring_complex::Index Index;
 
+  // The constants of the two phases, stated in the manual's SMF_usage_guidance.
+  static constexpr unsigned int maximal_filter_iterations = 30;
+  static constexpr double maximal_bias_ratio = 0.12;
+  static constexpr unsigned int bias_removal_period = 10;  // iterations of the fairing
+  static constexpr double bias_removal_threshold = 0.15;   // times the RMS of the residuals
+  static constexpr double crease_threshold = 0.1;          // of Tangent_frame
+
 public:
+  /// The fits of the surface vertices to the field after each filter iteration.
+  static constexpr unsigned int vertex_fits_per_filter = 10;
+
   Normal_guidance(const Ring_complex& rc, double sigma_r)
     : rc_(rc), adj_(rc.triangles, rc.number_of_vertices()), field_(adj_, sigma_r), bias_(rc, adj_)
   {
