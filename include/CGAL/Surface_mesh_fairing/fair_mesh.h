@@ -52,9 +52,9 @@ the last completed iteration.
 
 Only vertices of `faces` move; those also on a face out of `faces` (the
 region's border) stay in place unless `fair_region_border` is `true`.
-What the paper leaves open, and how this function decides it (update order,
-signs, roots, degenerate rings, fixed vertices, the flip safety, ...), is
-listed in the user manual, \ref SMF_decisions.
+What the paper leaves open (update order, signs, roots, degenerate rings,
+fixed vertices, ...) is decided as the user manual says where it describes
+each step and parameter, summed up in \ref SMF_decisions.
 
 The mesh is read once into flat arrays and written once at the end: if the
 function throws, the mesh is unchanged. Only vertices whose position changed
