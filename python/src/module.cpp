@@ -14,6 +14,7 @@
 
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_polyline.h>
+#include <CGAL/Surface_mesh_fairing/internal/extract_from_face_array.h>
 #include <CGAL/Surface_mesh_fairing/internal/extract_from_face_graph.h>
 #include <CGAL/Surface_mesh_fairing/internal/extract_from_soup.h>
 #include <CGAL/Surface_mesh_fairing/version.h>
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -130,15 +132,19 @@ auto with_rigidity_map(const std::vector<double>& r, const F& f)
   return f(Vertex_values<Key>{&r});
 }
 
+/// Whether `features` asks for no feature edges (None and no preset that detects them, or False).
+bool no_features(const py::object& features, bool by_default)
+{
+  return features.is_none() ? !by_default : (py::isinstance<py::bool_>(features) && !features.cast<bool>());
+}
+
 /// Marks in `sharp` the feature edges `features` asks for: None or False none, "auto" or True those
 /// detect_feature_curves() finds at its default angle, a number those at that angle in degrees, a (k, 2)
 /// array those edges.
 template <typename EdgeMap>
 void mark_features(const Mesh& mesh, const py::object& features, bool by_default, EdgeMap sharp)
 {
-  const bool none = features.is_none() ? !by_default
-                                       : (py::isinstance<py::bool_>(features) && !features.cast<bool>());
-  if(none)
+  if(no_features(features, by_default))
     return;
   double angle = SMF::default_feature_angle;
   if(py::isinstance<py::str>(features))
@@ -199,6 +205,47 @@ void write_moved(const I::Ring_complex& rc, Result_coordinates& out, std::size_t
   });
 }
 
+/// The Ring_complex of the whole mesh of `x` and `f`, read straight from the arrays as read_face_graph() reads
+/// their Surface_mesh, the vertices `fixed` held and, if `constrain_boundary`, those of the boundary; none where
+/// the halfedge structure is not unique (then the Surface_mesh says which face is wrong, or reads it).
+std::optional<I::Ring_complex> read_arrays(std::vector<SMF::Vector_3d> x, const I::Face_array& f,
+                                           std::vector<std::uint8_t> fixed, bool constrain_boundary,
+                                           const std::vector<double>& r)
+{
+  const auto twin = I::corner_twins(f, x.size());
+  if(!twin)
+    return std::nullopt;
+  if(constrain_boundary)
+  {
+    fixed.resize(x.size(), 0);
+    for(std::size_t c = 0; c < twin->size(); ++c)
+      if((*twin)[c] == I::no_twin)
+        fixed[I::corner_vertex(f, c)] = fixed[I::corner_vertex(f, I::next_corner(c))] = 1;
+  }
+  return I::Face_array_reader(std::move(x), f, *twin).read(fixed, r);
+}
+
+/// The Ring_complex of the faces `region` of the Surface_mesh of `v` and `f`, with the features asked for.
+I::Ring_complex read_mesh(const Coordinates& v, const I::Face_array& f, const std::vector<std::uint8_t>& fixed,
+                          bool constrain_boundary, const py::object& features, bool detect_features,
+                          const py::object& region, bool fair_region_border, const std::vector<double>& r)
+{
+  Mesh mesh = mesh_of_arrays(v, f);
+  auto vcm = mesh.add_property_map<Mesh::Vertex_index, bool>("v:smf_constrained", false).first;
+  for(Mesh::Vertex_index u : mesh.vertices())
+    vcm[u] = (!fixed.empty() && fixed[u]) || (constrain_boundary && mesh.is_border(u));
+  auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:smf_feature", false).first;
+  mark_features(mesh, features, detect_features, ecm);
+  const std::vector<Mesh::Face_index> faired = region_faces(mesh, region);
+  return with_rigidity_map<Mesh::Vertex_index>(r, [&](const auto& rigidity_map) {
+    const I::Face_graph_input<decltype(get(CGAL::vertex_point, mesh)), K, decltype(vcm), decltype(ecm),
+                              std::decay_t<decltype(rigidity_map)> >
+        input{get(CGAL::vertex_point, mesh), K(), vcm, ecm, fair_region_border, rigidity_map};
+    py::gil_scoped_release no_gil;  // other Python threads run while the mesh is read
+    return I::read_face_graph(faired, mesh, input).rc;
+  });
+}
+
 py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const py::kwargs& kwargs)
 {
   Call call(kwargs);
@@ -209,31 +256,24 @@ py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const p
                    rigidity = call.take("rigidity"), region = call.take("region");
   call.finish("fair_mesh");
 
-  Mesh mesh = mesh_of_arrays(v, faces);
   const std::size_t n = v.size();
+  const I::Face_array f = face_array(faces, n);
   const std::vector<std::uint8_t> fixed = constrained_flags(constrained, n);
-  auto vcm = mesh.add_property_map<Mesh::Vertex_index, bool>("v:smf_constrained", false).first;
-  for(Mesh::Vertex_index u : mesh.vertices())
-    vcm[u] = (!fixed.empty() && fixed[u]) || (constrain_boundary && mesh.is_border(u));
-  auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:smf_feature", false).first;
-  mark_features(mesh, features, call.settings.detect_features, ecm);
-  const std::vector<Mesh::Face_index> faired = region_faces(mesh, region);
   const std::vector<double> r = rigidity_values(rigidity, n);
-
+  // The whole mesh without features is read from the arrays; features and regions are found on a Surface_mesh.
+  std::optional<I::Ring_complex> rc;
+  if(region.is_none() && no_features(features, call.settings.detect_features))
+  {
+    std::vector<SMF::Vector_3d> x = positions_of(v);
+    py::gil_scoped_release no_gil;  // other Python threads run while the mesh is read
+    rc = read_arrays(std::move(x), f, fixed, constrain_boundary, r);
+  }
+  if(!rc)
+    rc = read_mesh(v, f, fixed, constrain_boundary, features, call.settings.detect_features, region,
+                   fair_region_border, r);
+  const SMF::Fairing_statistics stats = run(*rc, call.settings, *call.visitor, call.threads);
   Result_coordinates out(v);
-  const SMF::Fairing_statistics stats = with_rigidity_map<Mesh::Vertex_index>(r, [&](const auto& rigidity_map) {
-    const I::Face_graph_input<decltype(get(CGAL::vertex_point, mesh)), K, decltype(vcm), decltype(ecm),
-                              std::decay_t<decltype(rigidity_map)> >
-        input{get(CGAL::vertex_point, mesh), K(), vcm, ecm, fair_region_border, rigidity_map};
-    I::Face_graph_complex<Mesh> complex;
-    {
-      py::gil_scoped_release no_gil;  // other Python threads run while the mesh is read
-      complex = I::read_face_graph(faired, mesh, input);
-    }
-    const SMF::Fairing_statistics s = run(complex.rc, call.settings, *call.visitor, call.threads);
-    write_moved(complex.rc, out, 3);
-    return s;
-  });
+  write_moved(*rc, out, 3);
   return py::make_tuple(out.array(), stats);
 }
 
@@ -341,7 +381,7 @@ py::tuple fair_polyline(const py::handle& points, const py::kwargs& kwargs)
 py::array detect_feature_curves(const py::handle& vertices, const py::handle& faces, double angle)
 {
   const Coordinates v = coordinates(vertices, "vertices", 3, "(n, 3)");
-  Mesh mesh = mesh_of_arrays(v, faces);
+  Mesh mesh = mesh_of_arrays(v, face_array(faces, v.size()));
   auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:smf_feature", false).first;
   mark_features(mesh, py::float_(angle), true, sharp);
   std::vector<std::array<std::int64_t, 2> > edges;

@@ -98,6 +98,28 @@ def test_rigidity(patch):
     assert np.abs(half - v).sum() < np.abs(free - v).sum()
 
 
+def test_arrays_read_as_their_surface_mesh(tmp_path):
+    """The whole mesh without features is read straight from the arrays; a region of all faces goes through a
+    Surface_mesh: held, rigid and boundary vertices, boundaries and an isolated vertex give the same bits."""
+    ref = Reference(cgal_data("meshes/elephant-with-holes.off"), tmp_path, iterations=1)
+    v = np.vstack([ref.vertices, [[0.0, 0.0, 0.0]]])  # an isolated vertex last
+    f = ref.faces
+    rng = np.random.default_rng(4)
+    mask = rng.random(len(v)) < 0.1
+    r = np.where(rng.random(len(v)) < 0.2, 1.0, rng.random(len(v)))
+    every_face = np.arange(len(f))
+    for keywords in ({}, {"constrained": mask}, {"rigidity": r}, {"constrain_boundary": True},
+                     {"constrained": mask, "rigidity": r, "constrain_boundary": True, "features": False}):
+        arrays, stats = smf.fair_mesh(v, f, iterations=6, curvature_rate=0.3, irregularity_rate=0.1, **keywords)
+        mesh, mesh_stats = smf.fair_mesh(v, f, iterations=6, curvature_rate=0.3, irregularity_rate=0.1,
+                                         region=every_face, **keywords)
+        assert arrays.tobytes() == mesh.tobytes() and not np.array_equal(arrays, v), keywords
+        for field in ("number_of_iterations", "last_average_move", "mean_edge_length", "number_of_boundary_loops",
+                      "number_of_moving_curve_vertices"):
+            assert getattr(stats, field) == getattr(mesh_stats, field), (field, keywords)
+        assert stats.number_of_boundary_loops > 0
+
+
 def test_region(patch):
     v, f = patch
     region = np.arange(len(f) // 2)
