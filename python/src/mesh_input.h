@@ -173,7 +173,7 @@ inline Mesh mesh_of_arrays(const Coordinates& vertices, const I::Face_array& f)
   };
   Mesh mesh;
   points(mesh);
-  const auto twin = I::corner_twins(f, n);
+  const auto twin = I::corner_twins(f, I::Vertex_incidence(f, n));
   if(twin && link_faces(mesh, f, *twin))
     return mesh;
   Mesh one_by_one;  // where the structure is not unique, or to say which face add_face() refuses

@@ -212,7 +212,8 @@ std::optional<I::Ring_complex> read_arrays(std::vector<SMF::Vector_3d> x, const 
                                            std::vector<std::uint8_t> fixed, bool constrain_boundary,
                                            const std::vector<double>& r)
 {
-  const auto twin = I::corner_twins(f, x.size());
+  const I::Vertex_incidence at(f, x.size());
+  const auto twin = I::corner_twins(f, at);
   if(!twin)
     return std::nullopt;
   if(constrain_boundary)
@@ -222,7 +223,7 @@ std::optional<I::Ring_complex> read_arrays(std::vector<SMF::Vector_3d> x, const 
       if((*twin)[c] == I::no_twin)
         fixed[I::corner_vertex(f, c)] = fixed[I::corner_vertex(f, I::next_corner(c))] = 1;
   }
-  return I::Face_array_reader(std::move(x), f, *twin).read(fixed, r);
+  return I::Face_array_reader(std::move(x), f, at, *twin).read(fixed, r);
 }
 
 /// The Ring_complex of the faces `region` of the Surface_mesh of `v` and `f`, with the features asked for.

@@ -48,13 +48,14 @@ Mesh mesh_of(const Arrays& a)
 std::optional<I::Ring_complex> read_arrays(const Arrays& a, const std::vector<std::uint8_t>& held,
                                            const std::vector<double>& rigidity)
 {
-  const auto twin = I::corner_twins(a.faces, a.points.size());
+  const I::Vertex_incidence at(a.faces, a.points.size());
+  const auto twin = I::corner_twins(a.faces, at);
   if(!twin)
     return std::nullopt;
   std::vector<CGAL::Surface_mesh_fairing::Vector_3d> x;
   for(const Point& p : a.points)
     x.emplace_back(p.x(), p.y(), p.z());
-  return I::Face_array_reader(std::move(x), a.faces, *twin).read(held, rigidity);
+  return I::Face_array_reader(std::move(x), a.faces, at, *twin).read(held, rigidity);
 }
 
 template <typename T>
@@ -190,8 +191,10 @@ void test_declines_what_is_not_unique()
   // Two triangles touching at vertex 0: two boundaries meet there.
   SMF_CHECK(!read_arrays({p, {{0, 1, 2}, {0, 3, 4}}}, {}, {}).has_value());
   // An edge on three faces, and an edge twice in one direction: no halfedge structure.
-  SMF_CHECK(!I::corner_twins({{0, 1, 2}, {1, 0, 3}, {0, 1, 5}}, p.size()).has_value());
-  SMF_CHECK(!I::corner_twins({{0, 1, 2}, {0, 1, 3}}, p.size()).has_value());
+  auto has_twins = [&](const I::Face_array& f) { return I::corner_twins(f, I::Vertex_incidence(f, p.size())).has_value(); };
+  SMF_CHECK(!has_twins({{0, 1, 2}, {1, 0, 3}, {0, 1, 5}}));
+  SMF_CHECK(!has_twins({{0, 1, 2}, {0, 1, 3}}));
+  SMF_CHECK(has_twins({{0, 1, 2}, {1, 0, 3}}));
   // A closed fan around vertex 0 and a second sheet there.
   SMF_CHECK(!read_arrays({p, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {0, 5, 6}}}, {}, {}).has_value());
   // Without the second sheet, the same fan reads.

@@ -40,59 +40,70 @@ inline Ring_complex::Index corner_vertex(const Face_array& f, std::size_t c) { r
 
 constexpr Ring_complex::Index no_twin = Ring_complex::Index(-1);
 
+/// The corner of vertex `v` in face `t`.
+inline std::size_t corner_of(const Face_array& f, std::size_t t, Ring_complex::Index v)
+{
+  return 3 * t + (f[t][0] == v ? 0 : f[t][1] == v ? 1 : 2);
+}
+
 /// The corner of the other face on the edge of each corner of `f` (faces of
-/// `nv` vertices), `no_twin` on a border edge; none where the faces have no
-/// halfedge structure (an edge on three faces, or twice in one direction).
-inline std::optional<std::vector<Ring_complex::Index> > corner_twins(const Face_array& f, std::size_t nv)
+/// three distinct vertices, `at` their incidence), `no_twin` on a border
+/// edge; none where the faces have no halfedge structure (an edge twice in
+/// one direction, as it is on three faces).
+inline std::optional<std::vector<Ring_complex::Index> > corner_twins(const Face_array& f, const Vertex_incidence& at)
 {
   typedef Ring_complex::Index Index;
-  const std::size_t nc = 3 * f.size();
-  if(nc >= std::size_t(no_twin))
+  if(3 * f.size() >= std::size_t(no_twin))
     throw std::length_error("Surface_mesh_fairing: more than 2^32 - 1 halfedges");
-  auto ends = [&](std::size_t c) {
-    const Index a = corner_vertex(f, c), b = corner_vertex(f, next_corner(c));
-    return std::make_pair(std::min(a, b), std::max(a, b));
-  };
-  // The corners of each edge by its smaller vertex (a counting sort).
-  std::vector<Index> first(nv + 1, 0), by_vertex(nc), larger(nc), twin(nc, no_twin);
-  for(std::size_t c = 0; c < nc; ++c)
-    ++first[ends(c).first + 1];
-  for(std::size_t v = 0; v < nv; ++v)
-    first[v + 1] += first[v];
-  std::vector<Index> fill(first.begin(), first.end() - 1);
-  for(std::size_t c = 0; c < nc; ++c)
+  std::vector<Index> twin(3 * f.size(), no_twin);
+  Index largest = 0;
+  for(Index a = 0; a + 1 < at.first.size(); ++a)
+    largest = std::max(largest, at.count(a));
+  std::vector<std::size_t> corner(largest);
+  std::vector<Index> next(largest), prev(largest);  // around a vertex a: the corners of a, the vertices after and before a
+  for(Index a = 0; a + 1 < at.first.size(); ++a)
   {
-    const Index slot = fill[ends(c).first]++;
-    by_vertex[slot] = Index(c);
-    larger[slot] = ends(c).second;
-  }
-  for(std::size_t v = 0; v < nv; ++v)
-    for(Index i = first[v]; i < first[v + 1]; ++i)
-      for(Index j = first[v]; j < i; ++j)
-        if(larger[i] == larger[j])
+    const Index d = at.count(a);
+    for(Index i = 0; i < d; ++i)
+    {
+      const std::array<Index, 3>& t = f[at.incident[at.first[a] + i]];
+      const int k = t[0] == a ? 0 : t[1] == a ? 1 : 2;
+      corner[i] = 3 * std::size_t(at.incident[at.first[a] + i]) + std::size_t(k);
+      next[i] = t[k == 2 ? 0 : k + 1];
+      prev[i] = t[k == 0 ? 2 : k - 1];
+    }
+    for(Index i = 0; i < d; ++i)
+    {
+      for(Index j = 0; j < i; ++j)
+        if(next[j] == next[i])
+          return std::nullopt;
+      // The edge from a to next[i] comes back to a in the face where it is before a.
+      for(Index j = 0; j < d; ++j)
+        if(prev[j] == next[i])
         {
-          const Index a = by_vertex[i], b = by_vertex[j];
-          if(twin[b] != no_twin || corner_vertex(f, a) == corner_vertex(f, b))
-            return std::nullopt;
-          twin[a] = b;
-          twin[b] = a;
+          twin[corner[i]] = Index(prev_corner(corner[j]));
+          break;
         }
+    }
+  }
   return twin;
 }
 
 /// Reads the faces `f` of the points `x` (in mesh units) as read_face_graph()
 /// reads all faces of their Surface_mesh, with the vertices `constrained`
 /// (flags, or empty) held and the rigidity `rigidity` (or empty); `twin` is
-/// corner_twins(). None where the halfedge structure add_face() would build
-/// is not unique: a vertex where boundaries or surface sheets meet.
+/// corner_twins() and `at` the incidence of `f`. None where the halfedge
+/// structure add_face() would build is not unique: a vertex where boundaries
+/// or surface sheets meet.
 /// \throws CGAL::Precondition_exception for a rigidity out of [0, 1]
 class Face_array_reader
 {
   typedef Ring_complex::Index Index;
 
 public:
-  Face_array_reader(std::vector<Vector_3d> x, const Face_array& f, const std::vector<Index>& twin)
-    : f_(f), twin_(twin), at_(f, x.size())
+  Face_array_reader(std::vector<Vector_3d> x, const Face_array& f, const Vertex_incidence& at,
+                    const std::vector<Index>& twin)
+    : f_(f), twin_(twin), at_(at)
   {
     if(x.size() >= std::size_t(UINT32_MAX))
       throw std::length_error("Surface_mesh_fairing: more than 2^32 - 1 vertices");
@@ -122,75 +133,50 @@ private:
 
   Index vertex(std::size_t c) const { return corner_vertex(f_, c); }
 
-  /// The corners of vertex `v` in the order of its fan (halfedges_around_target()),
-  /// starting after a border edge if it has one; false unless that fan holds them all.
-  bool fan(Index v, std::vector<std::size_t>& corners, bool& border) const
-  {
-    corners.clear();
-    for(Index i = at_.first[v]; i < at_.first[v + 1]; ++i)
-    {
-      const std::size_t t = at_.incident[i];
-      const std::size_t k = f_[t][0] == v ? 0 : f_[t][1] == v ? 1 : 2;
-      corners.push_back(3 * t + k);
-    }
-    // The fan turns from a corner to the one across the edge to its next vertex.
-    auto after = [&](std::size_t c) { return twin_[c] == no_twin ? no_twin : Index(next_corner(twin_[c])); };
-    auto before = [&](std::size_t c) { return twin_[prev_corner(c)]; };
-    std::size_t start = corners.front();
-    border = false;
-    for(std::size_t c : corners)
-      if(before(c) == no_twin)
-      {
-        if(border)
-          return false;  // boundaries meet at v
-        border = true;
-        start = c;
-      }
-    std::size_t c = start, turned = 0;
-    do
-    {
-      if(++turned > corners.size())
-        return false;
-      c = after(c);
-    } while(c != no_twin && c != start);
-    return turned == corners.size();  // else surface sheets meet at v
-  }
-
-  /// Rings of closed fans (sources of the halfedges into v, turning as
-  /// halfedges_around_target() does, from the smallest); false where a fan is
-  /// not unique. Marks the movable vertices: those of a face, not held.
+  /// Rings of closed fans: the sources of the halfedges into v as
+  /// halfedges_around_target() turns, from the smallest; false where the
+  /// fan does not hold all faces of v (boundaries or surface sheets meet).
+  /// Marks the movable vertices: those of a face, not held.
   bool read_rings(const std::vector<std::uint8_t>& constrained, std::vector<std::uint8_t>& movable)
   {
     const std::size_t nv = rc_.number_of_vertices();
     rc_.ring_begin.assign(nv + 1, 0);
-    rc_.ring.reserve(3 * f_.size());
+    rc_.ring.resize(3 * f_.size());  // at most: one entry a corner
     rc_.has_ring.assign(nv, 0);
-    std::vector<std::size_t> corners;
-    std::vector<Index> ring;
+    std::size_t end = 0;
     for(Index v = 0; v < nv; ++v)
     {
-      rc_.ring_begin[v] = Index(rc_.ring.size());
+      const Index begin = rc_.ring_begin[v] = Index(end);
       if(at_.count(v) == 0)
         continue;
-      bool border = false;
-      if(!fan(v, corners, border))
-        return false;
       movable[v] = (constrained.empty() || !constrained[v]) && !is_rigid(rc_.rigidity, v);
-      if(border)
-        continue;
-      // The halfedge into v in the corner's face comes from its previous corner.
-      ring.clear();
-      std::size_t c = corners.front();
+      // The halfedge into v in a corner's face comes from the previous corner; the next face around v is
+      // across the edge to the next corner.
+      const std::size_t first = corner_of(f_, at_.incident[at_.first[v]], v);
+      std::size_t c = first, turned = 0;
       do
       {
-        ring.push_back(vertex(prev_corner(c)));
-        c = next_corner(twin_[c]);
-      } while(c != corners.front());
-      canonical_rotation(ring);
-      rc_.ring.insert(rc_.ring.end(), ring.begin(), ring.end());
-      rc_.has_ring[v] = 1;
+        rc_.ring[end++] = vertex(prev_corner(c));
+        ++turned;
+        c = twin_[c] == no_twin ? std::size_t(no_twin) : next_corner(twin_[c]);
+      } while(c != first && c != no_twin);
+      const auto ring = rc_.ring.begin();
+      if(c == first)
+      {
+        std::rotate(ring + begin, std::min_element(ring + begin, ring + end), ring + end);  // canonical_rotation()
+        rc_.has_ring[v] = 1;
+      }
+      else
+      {
+        end = begin;  // a border vertex: turn back to the fan's first face
+        for(c = first; twin_[prev_corner(c)] != no_twin; c = twin_[prev_corner(c)])
+          ++turned;
+      }
+      if(turned != at_.count(v))
+        return false;
     }
-    rc_.ring_begin[nv] = Index(rc_.ring.size());
+    rc_.ring.resize(end);
+    rc_.ring_begin[nv] = Index(end);
     return true;
   }
 
@@ -233,7 +219,7 @@ private:
 
   const Face_array& f_;
   const std::vector<Index>& twin_;
-  Vertex_incidence at_;
+  const Vertex_incidence& at_;
   Ring_complex rc_;
 };
 
