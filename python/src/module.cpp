@@ -2,10 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The Python module surface_mesh_fairing: numpy in, numpy out. Each call
-// reads its arrays into the structure the C++ entry reads (a Surface_mesh for
-// fair_mesh(), points for a soup or a polyline), runs the same engine through
-// the internal front end (Engine_settings, fair_ring_complex.h), and returns
-// new arrays: the inputs are never written.
+// reads its arrays into what the C++ entry reads (for fair_mesh() the engine's
+// Ring_complex straight from the arrays, as read_face_graph() reads their
+// Surface_mesh, or that Surface_mesh where features or a region are found on
+// it; points for a soup or a polyline), runs the same engine through the
+// internal front end (Engine_settings, fair_ring_complex.h), and returns new
+// arrays: the inputs are never written.
 
 #include "arrays.h"
 #include "keywords.h"
