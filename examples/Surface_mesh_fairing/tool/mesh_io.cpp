@@ -8,6 +8,7 @@
 #include "file_checks.h"
 #include "mesh_repair.h"
 #include "obj_file.h"
+#include "off_binary_file.h"
 #include "off_file.h"
 #include "ply_file.h"
 
@@ -82,6 +83,8 @@ std::unique_ptr<const smf_cli::Mesh_file> read_mesh_file(const std::string& path
     return std::make_unique<smf_cli::Ply_file>(path, std::move(bytes), soup);
   if(ext == "obj")
     return std::make_unique<smf_cli::Obj_file>(path, std::move(bytes), soup);
+  if(ext == "off" && smf_cli::is_binary_off(bytes))
+    return std::make_unique<smf_cli::Off_binary_file>(path, std::move(bytes), soup);
   if(ext == "off")
     return std::make_unique<smf_cli::Off_file>(path, std::move(bytes), soup);
   return nullptr;

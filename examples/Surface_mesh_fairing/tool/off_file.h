@@ -5,9 +5,7 @@
 // after a vertex's coordinates or a face's vertices (colours, texture
 // coordinates) are written back unchanged; stored normals (NOFF) are
 // replaced by the faired surface's. Homogeneous coordinates (4OFF) are
-// written with w = 1. Binary OFF is refused: CGAL 5.5's reader and writer
-// of it disagree on its layout (the writer adds a colour count after each
-// face that the reader does not skip), so no layout can be assumed.
+// written with w = 1. Binary OFF is read by off_binary_file.h.
 
 #ifndef SMF_CLI_OFF_FILE_H
 #define SMF_CLI_OFF_FILE_H
@@ -116,8 +114,6 @@ private:
     {
       parse_keyword(l, keyword.substr(0, keyword.size() - 3));
       const Token next = t.next();
-      if(next.text() == "BINARY")
-        throw bad(l, "binary OFF is not read by fair-mesh (convert it to ASCII OFF, or to PLY)");
       if(next.empty())
         t = text_.tokens(l = next_record(l + 1, "header"));
       else
