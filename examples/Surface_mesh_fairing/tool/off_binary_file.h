@@ -252,7 +252,8 @@ private:
       at += 4 + 4 * std::size_t(n);
       const std::int64_t k = integer(at);
       if(k < 0 || k > 4 || std::size_t(4 * k + 4) > left(at))
-        throw bad_face(f, at, "its colour count " + std::to_string(k) + " is not 0 to 4 values the file holds");
+        throw bad_face(f, at, "its colour count " + std::to_string(k) + " is not from 0 to 4, or more than the " +
+                                  std::to_string(left(at) - 4) + " bytes after it hold");
       colours_ = colours_ || k > 0;
       at += 4 + 4 * std::size_t(k);
     }

@@ -29,7 +29,19 @@ refused(huge_face.off "line 6: the vertex count '1000000000' of the face is not 
 refused(huge_counts.off "line 2: the header declares 1000000000 vertices and 1000000000 faces, more than the 4 lines after it")
 smf_expect_failure(${FAIR_MESH} fair-mesh 1 "cannot triangulate the polygons of crossing_polygon.off: the sides of a \
 polygon of 5 corners cross, or two of its corners coincide, in its plane" --quiet crossing_polygon.off out.off)
-refused(binary.off "line 1: binary OFF is not read by fair-mesh \\(convert it to ASCII OFF, or to PLY\\)")
+refused(binary.off "face 0 \\(counted from 0\\) at byte 59: its vertex count 2147483647 is negative or more than the 8 bytes left hold")
+refused(binary_huge_vertices.off "the binary OFF header declares 2147483647 vertices of 12 bytes, more than the 56 bytes after it")
+refused(binary_huge_faces.off "the binary OFF header declares 2147483647 faces, more than the 20 bytes after the vertices hold")
+# Binary OFF cut short, out of range, negative, refused.
+refused(binary_cut_counts.off "the file ends before the counts of its binary OFF header")
+refused(binary_cut_face.off "face 0 \\(counted from 0\\) at byte 59: its vertex count 3 is negative or more than the 12 bytes left hold")
+refused(binary_cut_colour.off "face 0 \\(counted from 0\\) at byte 75: its colour count 3 is not from 0 to 4, or more than the 4 bytes after it hold")
+refused(binary_index.off "face 0 \\(counted from 0\\) at byte 59: its vertex 3 is not a vertex number from 0 to 2")
+refused(binary_negative_index.off "face 0 \\(counted from 0\\) at byte 59: its vertex -1 is not a vertex number from 0 to 2")
+refused(binary_negative_count.off "the binary OFF header declares 3 vertices and -1 faces: a count is negative")
+refused(binary_negative_face.off "face 0 \\(counted from 0\\) at byte 59: its vertex count -3 is negative")
+refused(binary_colour_5.off "face 0 \\(counted from 0\\) at byte 75: its colour count 5 is not from 0 to 4")
+refused(binary_coff.off "binary COFF is not read by fair-mesh: its vertex colours have no agreed layout")
 # Not numbers, or not whole ones.
 refused(coordinate_abc.ply "line 10: its x 'abc' is not a finite number of the type float")
 refused(fractional_index.ply "line 13: its vertex_indices '1.5' is not a whole number of the type int")

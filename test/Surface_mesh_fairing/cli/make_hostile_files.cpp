@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <string>
 
@@ -55,6 +56,21 @@ std::string triangle(bool big)
          bytes_of(std::int32_t(2), big);
 }
 
+/// The keyword line and counts of a binary OFF file (big-endian, as all its values).
+std::string binary_off(std::int32_t vertices, std::int32_t faces, const std::string& keyword = "OFF")
+{
+  return keyword + " BINARY\n" + bytes_of(vertices, true) + bytes_of(faces, true) + bytes_of(std::int32_t(0), true);
+}
+
+/// A binary OFF face record, or what starts one: its 32-bit integers.
+std::string binary_face(std::initializer_list<std::int32_t> values)
+{
+  std::string s;
+  for(std::int32_t i : values)
+    s += bytes_of(i, true);
+  return s;
+}
+
 const std::string off_points = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
 const std::string obj_points = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string ts_header =
@@ -88,9 +104,19 @@ int main(int argc, char* argv[])
                                      triangle(false));
   write("huge_face.off", off_points + "1000000000 0 1 2\n");
   write("huge_counts.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  write("binary.off", "OFF BINARY\n" + bytes_of(std::int32_t(3), true) + bytes_of(std::int32_t(1), true) +
-                          bytes_of(std::int32_t(0), true) + binary_points(true) +
-                          bytes_of(std::int32_t(2147483647), true) + bytes_of(std::int32_t(0), true));
+  write("binary.off", binary_off(3, 1) + binary_points(true) + binary_face({2147483647, 0}));
+  write("binary_huge_vertices.off", binary_off(2147483647, 1) + binary_points(true) + binary_face({3, 0, 1, 2, 0}));
+  write("binary_huge_faces.off", binary_off(3, 2147483647) + binary_points(true) + binary_face({3, 0, 1, 2, 0}));
+  // Binary OFF cut short, with indices and counts out of range, and the variants it refuses.
+  write("binary_cut_counts.off", "OFF BINARY\n" + bytes_of(std::int32_t(3), true));
+  write("binary_cut_face.off", binary_off(3, 1) + binary_points(true) + binary_face({3, 0, 1}));
+  write("binary_cut_colour.off", binary_off(3, 1) + binary_points(true) + binary_face({3, 0, 1, 2, 3, 0}));
+  write("binary_index.off", binary_off(3, 1) + binary_points(true) + binary_face({3, 0, 1, 3, 0}));
+  write("binary_negative_index.off", binary_off(3, 1) + binary_points(true) + binary_face({3, 0, -1, 2, 0}));
+  write("binary_negative_count.off", binary_off(3, -1) + binary_points(true) + binary_face({3, 0, 1, 2, 0}));
+  write("binary_negative_face.off", binary_off(3, 1) + binary_points(true) + binary_face({-3, 0, 1, 2, 0}));
+  write("binary_colour_5.off", binary_off(3, 1) + binary_points(true) + binary_face({3, 0, 1, 2, 5, 0, 0, 0, 0, 0}));
+  write("binary_coff.off", binary_off(3, 1, "COFF") + binary_points(true) + binary_face({3, 0, 1, 2, 0}));
   // A pentagon whose corners 0 and 3 coincide in its plane: CGAL's triangulation of it loops.
   write("crossing_polygon.off",
         "OFF\n5 1 0\n2 2 -0.5068\n1 1 -0.0612\n1 2 0.0574\n2 2 -0.0224\n0 0 -0.1\n5 0 1 2 3 4\n");
