@@ -5,7 +5,8 @@
 # widened when the repair outgrows them, integer positions clamped to their
 # type, integer normals over their type's range, texture references, edges
 # and polylines through the repair's merge, the bytes after the last element,
-# the OFF keyword, a byte order mark; and the displacement at 1e300 and 1e-300.
+# the OFF keyword, a byte order mark, binary OFF; and the displacement at 1e300
+# and 1e-300.
 #   cmake -DFAIR_MESH=... -DMAKE_ROUND_TRIP_FILES=... -DWORK_DIR=... -P fair_mesh_round_trip.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 smf_generate(${MAKE_ROUND_TRIP_FILES})
@@ -208,6 +209,89 @@ endforeach()
 fair(run pinched_pentagon.obj --iterations 0)
 reads_back(out_pinched_pentagon.obj)
 smf_expect_match("pinched_pentagon.obj: repaired" "${run_out}" "1 duplicate point merged")
+
+# --- Binary OFF: attributes bit for bit through a repair --------------------------
+# `bytes` bytes of the hex text `hex` from byte `at` on, in hex.
+function(hex_at var hex at bytes)
+  math(EXPR at "2 * ${at}")
+  math(EXPR length "2 * ${bytes}")
+  string(SUBSTRING "${hex}" ${at} ${length} part)
+  set(${var} "${part}" PARENT_SCOPE)
+endfunction()
+# Quads (4 vertices, 3 colour values) triangulated: 25 vertices of 8 floats
+# after the header line of 23 bytes and the counts; bytes after the faces.
+fair(run binary_quads.off --iterations 3)
+reads_back(out_binary_quads.off)
+smf_expect_match("binary_quads.off: summary" "${run_out}"
+                 "kept the binary OFF header, the texture coordinates of each vertex, the colour of each face and the 4 bytes after the last face")
+file(READ ${WORK_DIR}/binary_quads.off in HEX)
+file(READ ${WORK_DIR}/out_binary_quads.off out HEX)
+hex_at(in_header "${in}" 0 23)
+hex_at(out_header "${out}" 0 35)
+smf_expect_equal("binary_quads.off: the header line and the counts" "${out_header}" "${in_header}000000190000002000000000")
+foreach(v RANGE 24)
+  math(EXPR at "35 + 32 * ${v} + 24")
+  hex_at(in_st "${in}" ${at} 8)
+  hex_at(out_st "${out}" ${at} 8)
+  smf_expect_equal("binary_quads.off: the texture coordinates of vertex ${v}" "${out_st}" "${in_st}")
+endforeach()
+foreach(q RANGE 15)  # the input's quads: their vertices and colour
+  math(EXPR at "35 + 800 + 36 * ${q}")
+  foreach(c RANGE 3)
+    math(EXPR c_at "${at} + 4 + 4 * ${c}")
+    hex_at(quad_${q}_${c} "${in}" ${c_at} 4)
+  endforeach()
+  math(EXPR at "${at} + 20")
+  hex_at(quad_colour_${q} "${in}" ${at} 16)
+  set(triangles_of_${q} 0)
+endforeach()
+foreach(f RANGE 31)  # each triangle: the vertices and colour of one quad, two per quad
+  math(EXPR at "35 + 800 + 32 * ${f}")
+  hex_at(count "${out}" ${at} 4)
+  math(EXPR at "${at} + 16")
+  hex_at(colour "${out}" ${at} 16)
+  smf_expect_equal("binary_quads.off: triangle ${f}'s vertex count" "${count}" "00000003")
+  set(source "")
+  foreach(q RANGE 15)
+    if(colour STREQUAL quad_colour_${q})
+      set(source ${q})
+    endif()
+  endforeach()
+  smf_expect("binary_quads.off: triangle ${f}'s colour ${colour}, a quad's" "${source}" MATCHES "^[0-9]+$")
+  if(source MATCHES "^[0-9]+$")
+    math(EXPR triangles_of_${source} "${triangles_of_${source}} + 1")
+    foreach(c RANGE 2)
+      math(EXPR c_at "35 + 800 + 32 * ${f} + 4 + 4 * ${c}")
+      hex_at(vertex "${out}" ${c_at} 4)
+      set(in_quad FALSE)
+      foreach(k RANGE 3)
+        if(vertex STREQUAL quad_${source}_${k})
+          set(in_quad TRUE)
+        endif()
+      endforeach()
+      smf_expect("binary_quads.off: triangle ${f}'s vertex ${vertex}, one of quad ${source}'s" "${in_quad}" STREQUAL TRUE)
+    endforeach()
+  endif()
+endforeach()
+foreach(q RANGE 15)
+  smf_expect_equal("binary_quads.off: the triangles of quad ${q}" "${triangles_of_${q}}" 2)
+endforeach()
+string(LENGTH "${out}" length)
+math(EXPR length "${length} / 2")
+smf_expect_equal("binary_quads.off: its size" "${length}" "1863")  # 35 + 800 + 32 x 32 faces + 4
+hex_at(tail "${out}" 1859 4)
+string(HEX "end\n" end)
+smf_expect_equal("binary_quads.off: the bytes after the faces" "${tail}" "${end}")
+# Triangles, no repair: w = 1 for x/w, every face record as it came.
+fair(run binary_triangles.off --iterations 0)
+reads_back(out_binary_triangles.off)
+file(READ ${WORK_DIR}/binary_triangles.off in HEX)
+file(READ ${WORK_DIR}/out_binary_triangles.off out HEX)
+hex_at(vertex1 "${out}" 53 16)  # 13 + 12 + 28: x y z w of (2, 0, 2 h, 2)
+smf_expect_match("binary_triangles.off: x/w and w = 1" "${vertex1}" "^3f80000000000000[0-9a-f]+3f800000$")
+string(SUBSTRING "${in}" 1450 -1 in_faces)  # after 13 + 12 + 25 x 28 bytes
+string(SUBSTRING "${out}" 1450 -1 out_faces)
+smf_expect_equal("binary_triangles.off: the faces and their colours, bit for bit" "${out_faces}" "${in_faces}")
 
 # --- The displacement at the ends of the doubles -------------------------------------
 foreach(input huge.off tiny.off)

@@ -207,6 +207,43 @@ std::string grid_off(double scale, const std::string& header, double w = 1.)
   return s;
 }
 
+/// A 4 x 4 grid as binary OFF (big-endian): with texture coordinates and
+/// normals, quads with a colour each (which the repair triangulates) and
+/// bytes after the last face; or with w = 2 and triangles whose colours have
+/// 0, 1, 3 or 4 values.
+std::string binary_off(bool quads)
+{
+  const Grid g{4};
+  std::string s = quads ? "# a scan\nSTNOFF BINARY\n" : "N4OFF BINARY\n";
+  const std::vector<std::vector<int> > faces = quads ? g.quads() : g.triangles();
+  put(s, std::int32_t(g.vertices()), true), put(s, std::int32_t(faces.size()), true), put(s, std::int32_t(0), true);
+  const float w = quads ? 1.f : 2.f;
+  for(int j = 0; j < g.rows(); ++j)
+    for(int i = 0; i < g.rows(); ++i)
+    {
+      for(float x : {float(i), float(j), float(height(i, j))})
+        put(s, w * x, true);
+      if(!quads)
+        put(s, w, true);
+      for(float n : {0.f, 0.f, 1.f})
+        put(s, n, true);
+      if(quads)
+        put(s, i / 4.f, true), put(s, 1.f - j / 3.f, true);
+    }
+  for(std::size_t f = 0; f < faces.size(); ++f)
+  {
+    put(s, std::int32_t(faces[f].size()), true);
+    for(int v : faces[f])
+      put(s, std::int32_t(v), true);
+    const int colours[4] = {0, 1, 3, 4};
+    const int n = quads ? 3 : colours[f % 4];
+    put(s, std::int32_t(n), true);
+    for(int c = 0; c < n; ++c)
+      put(s, float(f) / 32.f + float(c) / 8.f, true);
+  }
+  return quads ? s + "end\n" : s;
+}
+
 /// Every PLY scalar type and list property, on vertices and faces, an extra
 /// element and comments, in `format`; the faces are quads, which the repair triangulates.
 std::string all_types_ply(const std::string& format)
@@ -328,6 +365,8 @@ int main(int argc, char* argv[])
   write("pinched_pentagon.obj", "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 0 0\nf 1 2 3 4 5\n");
   write("huge.off", grid_off(1e300, "OFF\n25 32 0"));
   write("tiny.off", grid_off(1e-300, "OFF\n25 32 0"));
+  write("binary_quads.off", binary_off(true));
+  write("binary_triangles.off", binary_off(false));
   for(const char* format : {"ascii", "binary_little_endian", "binary_big_endian"})
     write(std::string("all_types_") + format + ".ply", all_types_ply(format));
   return 0;
