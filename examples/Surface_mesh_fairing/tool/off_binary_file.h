@@ -8,9 +8,9 @@
 // (0 to 4) and colour. The texture coordinates, the faces' colours and any
 // bytes after the last face are written back unchanged; normals are the
 // faired surface's, w is 1. Binary COFF is refused: its vertex colours have
-// no agreed layout (Geomview writes 4 floats, CGAL 5.5 reads a count and
-// floats but writes 3 floats). Every count is checked against the bytes
-// left before anything is taken from it.
+// no agreed layout (Geomview's are 4 floats; CGAL 5.5 writes 3 floats,
+// and reads either 3 floats or a count and floats). Every count is checked
+// against the bytes left before anything is taken from it.
 
 #ifndef SMF_CLI_OFF_BINARY_FILE_H
 #define SMF_CLI_OFF_BINARY_FILE_H

@@ -377,10 +377,10 @@ inline void print_presets(std::ostream& os)
 inline const char* files_help()
 {
   return "Files: PLY (ASCII, binary of either byte order; every scalar type, lists with any integer count\n"
-         "type, any element), OBJ and ASCII OFF ([ST][C][N][4][n]OFF) are read by fair-mesh and written back\n"
-         "with all they hold; STL and TS by CGAL. A record is a line (LF or CRLF; a UTF-8 byte order mark may\n"
-         "start the file); every count and index must be a whole number the file holds. Refused: binary OFF,\n"
-         "polygons whose sides cross.\n"
+         "type, any element), OBJ and OFF (ASCII [ST][C][N][4][n]OFF, binary [ST][N][4]OFF BINARY) are read\n"
+         "by fair-mesh and written back with all they hold; STL and TS by CGAL. A record is a line (LF or CRLF;\n"
+         "a UTF-8 byte order mark may start the file); every count and index must be a whole number the file\n"
+         "holds. Refused: binary COFF, polygons whose sides cross.\n"
          "OUTPUT and --report may be neither INPUT nor each other (the same file, through links too: exit code\n"
          "2; there is no in-place mode), nor a FIFO or device. Each is written whole under a new name beside\n"
          "it, then renamed.\n";

@@ -26,7 +26,8 @@ smf_expect_match("--help: formats" "${help_out}" "Formats [^\n]*: off, obj, ply,
 # The limits of the readers, and what happens to INPUT, OUTPUT and --report.
 smf_expect_match("--help: files read" "${help_out}" "\nFiles: PLY \\(ASCII, binary of either byte order[^\n]*\n")
 smf_expect_match("--help: list types" "${help_out}" "lists with any integer count[ \n]type")
-smf_expect_match("--help: what is refused" "${help_out}" "Refused: binary OFF")
+smf_expect_match("--help: binary OFF read" "${help_out}" "binary \\[ST\\]\\[N\\]\\[4\\]OFF BINARY\\) are read")
+smf_expect_match("--help: what is refused" "${help_out}" "Refused: binary COFF")
 smf_expect_match("--help: OUTPUT is never INPUT" "${help_out}" "OUTPUT and --report may be neither INPUT nor each other")
 smf_expect_match("--help: no in-place mode" "${help_out}" "exit[ \n]code[ \n]2; there is no in-place mode")
 smf_expect_match("--help: presets" "${help_out}" "Presets:\n  paper .*\n  noise .*\n  regularity .*\n  accurate .*\n  cad ")
