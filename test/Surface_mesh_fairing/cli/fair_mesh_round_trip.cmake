@@ -211,11 +211,15 @@ reads_back(out_pinched_pentagon.obj)
 smf_expect_match("pinched_pentagon.obj: repaired" "${run_out}" "1 duplicate point merged")
 
 # --- Binary OFF: attributes bit for bit through a repair --------------------------
-# `bytes` bytes of the hex text `hex` from byte `at` on, in hex.
+# `bytes` bytes of the hex text `hex` from byte `at` on, in hex; empty past its end.
 function(hex_at var hex at bytes)
   math(EXPR at "2 * ${at}")
   math(EXPR length "2 * ${bytes}")
-  string(SUBSTRING "${hex}" ${at} ${length} part)
+  string(LENGTH "${hex}" size)
+  set(part "")
+  if(at LESS_EQUAL size)
+    string(SUBSTRING "${hex}" ${at} ${length} part)
+  endif()
   set(${var} "${part}" PARENT_SCOPE)
 endfunction()
 # Quads (4 vertices, 3 colour values) triangulated: 25 vertices of 8 floats
@@ -289,8 +293,8 @@ file(READ ${WORK_DIR}/binary_triangles.off in HEX)
 file(READ ${WORK_DIR}/out_binary_triangles.off out HEX)
 hex_at(vertex1 "${out}" 53 16)  # 13 + 12 + 28: x y z w of (2, 0, 2 h, 2)
 smf_expect_match("binary_triangles.off: x/w and w = 1" "${vertex1}" "^3f80000000000000[0-9a-f]+3f800000$")
-string(SUBSTRING "${in}" 1450 -1 in_faces)  # after 13 + 12 + 25 x 28 bytes
-string(SUBSTRING "${out}" 1450 -1 out_faces)
+hex_at(in_faces "${in}" 725 1000000)  # after 13 + 12 + 25 x 28 bytes
+hex_at(out_faces "${out}" 725 1000000)
 smf_expect_equal("binary_triangles.off: the faces and their colours, bit for bit" "${out_faces}" "${in_faces}")
 
 # --- The displacement at the ends of the doubles -------------------------------------
