@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -121,8 +122,7 @@ public:
     if(m.same_elements)
       out.append(bytes_, counts_at_, 12);
     else
-      off_binary::put_integer(out, std::int64_t(m.points.size())), off_binary::put_integer(out, std::int64_t(m.faces.size())),
-        off_binary::put_integer(out, 0);
+      write_counts(out, m);
     for(std::size_t i = 0; i < m.points.size(); ++i)
     {
       write_vertex(out, m, i);
@@ -262,6 +262,17 @@ private:
 
   /// Where the colour count of input face `f` is.
   std::size_t colour_at(std::size_t f) const { return face_at_[f] + 4 + 4 * std::size_t(integer(face_at_[f])); }
+
+  void write_counts(std::string& out, const Output_mesh& m) const
+  {
+    const std::size_t most = std::size_t(std::numeric_limits<std::int32_t>::max());
+    if(m.points.size() > most || m.faces.size() > most)
+      throw File_error("cannot write a binary OFF file from " + path_ + ": the repaired mesh has more vertices "
+                       "or faces than its 32-bit counts hold");
+    off_binary::put_integer(out, std::int64_t(m.points.size()));
+    off_binary::put_integer(out, std::int64_t(m.faces.size()));
+    off_binary::put_integer(out, 0);
+  }
 
   void write_vertex(std::string& out, const Output_mesh& m, std::size_t i) const
   {
