@@ -7,7 +7,7 @@
 // coordinates (ST), then each face's vertex count, vertices, colour count
 // (0 to 4) and colour. The texture coordinates, the faces' colours and any
 // bytes after the last face are written back unchanged; normals are the
-// faired surface's, w is 1. Binary COFF is refused: its vertex colours have
+// faired surface's, w is 1, positions are clamped to a float's range. Binary COFF is refused: its vertex colours have
 // no agreed layout (Geomview's are 4 floats; CGAL 5.5 writes 3 floats,
 // and reads either 3 floats or a count and floats). Every count is checked
 // against the bytes left before anything is taken from it.
@@ -18,6 +18,8 @@
 #include "errors.h"
 #include "mesh_file.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -123,9 +125,10 @@ public:
       out.append(bytes_, counts_at_, 12);
     else
       write_counts(out, m);
+    std::size_t clamped = 0;
     for(std::size_t i = 0; i < m.points.size(); ++i)
     {
-      write_vertex(out, m, i);
+      clamped += write_vertex(out, m, i);
       flush(os, out);
     }
     if(m.same_elements)
@@ -137,7 +140,7 @@ public:
     }
     out.append(bytes_, end_, std::string::npos);
     os.write(out.data(), std::streamsize(out.size()));
-    return notes();
+    return notes(clamped);
   }
 
 private:
@@ -274,26 +277,24 @@ private:
     off_binary::put_integer(out, 0);
   }
 
-  void write_vertex(std::string& out, const Output_mesh& m, std::size_t i) const
+  /// Writes output vertex `i`; returns how many of its coordinates a float's range clamped.
+  std::size_t write_vertex(std::string& out, const Output_mesh& m, std::size_t i) const
   {
     const File_point& p = m.points[i];
+    std::size_t clamped = 0;
     for(int c = 0; c < 3; ++c)
-      put_position(out, p[c]);
+    {
+      const double x = std::clamp(p[c], -double(FLT_MAX), double(FLT_MAX));
+      clamped += x != p[c];
+      off_binary::put_real(out, float(x));
+    }
     if(homogeneous_)
       off_binary::put_real(out, 1.f);
     for(int c = 0; c < 3 && normals_; ++c)
       off_binary::put_real(out, m.normals.empty() ? 0.f : float(m.normals[i][c]));
     const std::size_t kept = kept_at(m.same_elements ? i : m.vertex_source[i]);
     out.append(bytes_, kept, textures_ ? 8 : 0);
-  }
-
-  void put_position(std::string& out, double x) const
-  {
-    const float f = float(x);
-    if(!std::isfinite(f))
-      throw File_error("cannot write a binary OFF file from " + path_ + ": a faired coordinate (" +
-                       std::to_string(x) + ") is out of the range of its floats");
-    off_binary::put_real(out, f);
+    return clamped;
   }
 
   void write_face(std::string& out, const Output_mesh& m, std::size_t f) const
@@ -319,7 +320,7 @@ private:
     out.clear();
   }
 
-  Attribute_notes notes() const
+  Attribute_notes notes(std::size_t clamped) const
   {
     Attribute_notes n;
     n.kept.push_back("the binary OFF header");
@@ -333,6 +334,8 @@ private:
       n.recomputed.push_back("vertex normals");
     if(homogeneous_)
       n.changed.push_back("the homogeneous coordinate w of each vertex, to 1");
+    if(clamped > 0)
+      n.changed.push_back(std::to_string(clamped) + " coordinate(s) clamped to the range of a float");
     return n;
   }
 

@@ -297,6 +297,9 @@ hex_at(in_faces "${in}" 725 1000000)  # after 13 + 12 + 25 x 28 bytes
 hex_at(out_faces "${out}" 725 1000000)
 smf_expect_equal("binary_triangles.off: the faces and their colours, bit for bit" "${out_faces}" "${in_faces}")
 
+fair(run binary_float_max.off --iterations 0)
+reads_back(out_binary_float_max.off)
+
 # --- The displacement at the ends of the doubles -------------------------------------
 foreach(input huge.off tiny.off)
   fair(run ${input} --iterations 5)

@@ -9,6 +9,8 @@
 // Usage: make_round_trip_files DIR
 #include "test_files.h"
 
+#include <cfloat>
+
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -367,6 +369,15 @@ int main(int argc, char* argv[])
   write("tiny.off", grid_off(1e-300, "OFF\n25 32 0"));
   write("binary_quads.off", binary_off(true));
   write("binary_triangles.off", binary_off(false));
+  // Found by fuzz_tool_off: a coordinate at the end of a float's range, which a move takes past it.
+  std::string float_max = "OFF BINARY\n";
+  for(std::int32_t count : {3, 1, 0})
+    put(float_max, count, true);
+  for(float x : {FLT_MAX, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f})
+    put(float_max, x, true);
+  for(std::int32_t i : {3, 0, 1, 2, 0})
+    put(float_max, i, true);
+  write("binary_float_max.off", float_max);
   for(const char* format : {"ascii", "binary_little_endian", "binary_big_endian"})
     write(std::string("all_types_") + format + ".ply", all_types_ply(format));
   return 0;
