@@ -263,6 +263,7 @@ I::Ring_complex read_mesh(const Coordinates& v, const I::Face_array& f, const st
 
 py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const py::kwargs& kwargs)
 {
+  const bool guidance_given = kwargs.contains("normal_guidance");  // before Call takes the keywords
   Call call(kwargs);
   const Coordinates v = coordinates(vertices, "vertices", 3, "(n, 3)");
   const bool constrain_boundary = take_bool(call, "constrain_boundary", false);
@@ -270,7 +271,7 @@ py::tuple fair_mesh(const py::handle& vertices, const py::handle& faces, const p
   const py::object constrained = call.take("constrained"), features = call.take("features"),
                    rigidity = call.take("rigidity"), region = call.take("region");
   call.finish("fair_mesh");
-  if(given(features) && !kwargs.contains("normal_guidance"))
+  if(given(features) && !guidance_given)
     call.settings.engine.use_normal_guidance = false;  // beside feature curves, as fair-mesh --features
 
   const std::size_t n = v.size();
