@@ -13,10 +13,10 @@
 #include <CGAL/Surface_mesh_fairing/presets.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <limits>
+#include <set>
 #include <random>
 
 using namespace smf_test;
@@ -125,8 +125,15 @@ void check_boundary_is_a_curve()
   SMF::fair_mesh(paper, SMF::presets::noise());
   const SMF::Fairing_statistics s = SMF::fair_mesh(m, guided());
   SMF_CHECK(s.number_of_curves == 1);
-  std::vector<Mesh::Halfedge_index> rim;
-  PMP::extract_boundary_cycles(m, std::back_inserter(rim));
+  std::vector<Mesh::Halfedge_index> rim;  // a border halfedge of each boundary loop
+  std::set<Mesh::Halfedge_index> seen;
+  for(auto h : halfedges(m))
+    if(is_border(h, m) && seen.insert(h).second)
+    {
+      rim.push_back(h);
+      for(auto g : halfedges_around_face(h, m))
+        seen.insert(g);
+    }
   SMF_CHECK(rim.size() == 1);
   Vector area(0., 0., 0.);  // twice the vector area of the loop
   for(auto h : halfedges_around_face(rim.front(), m))
