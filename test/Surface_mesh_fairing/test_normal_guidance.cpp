@@ -91,6 +91,26 @@ void check_keeps_the_creases()
   SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
 }
 
+// CGAL's fandisk at 0.3 E along the normal: presets::cad() folds no more
+// faces than the noise did, brings the normal error under a tenth of the
+// noisy one (the guidance angle keeps the small faces beside the
+// right-angled creases on their side; without it 0.105 of it) and keeps the volume.
+void check_fandisk()
+{
+  Mesh clean;
+  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean));
+  Mesh noisy = clean;
+  add_normal_noise(noisy, 0.3 * mean_edge_length(clean), 1);
+  Mesh ours = noisy;
+  SMF::fair_mesh(ours, SMF::presets::cad());
+  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
+  std::cout << "fandisk normal error noisy " << before.first << " cad " << with.first << "; flips " << before.second
+            << " " << with.second << std::endl;
+  SMF_CHECK(with.second <= before.second);
+  SMF_CHECK(with.first < 0.1 * before.first);
+  SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
+}
+
 // The cube without its top face: the square rim at z = 1 is a closed curve.
 void check_boundary_is_a_curve()
 {
@@ -225,6 +245,7 @@ int main()
 {
   return run_tests({{"off, the run is the paper's", check_off_is_the_paper},
                     {"the creases kept, no new flip, the volume kept", check_keeps_the_creases},
+                    {"fandisk: no new fold, its creases kept", check_fandisk},
                     {"a boundary loop faired as a curve of its size", check_boundary_is_a_curve},
                     {"the soup and the region entries take it", check_soup_and_region},
                     {"a bad sigma throws before the mesh changes", check_bad_sigma},

@@ -13,6 +13,11 @@
 // P_j that holds face i: the smallest D(P) R(P), D the largest difference of
 // two normals of the patch, R = max phi / (eps + sum phi) over the edges
 // inside it, phi the difference of the normals of the edge's two faces.
+// Beyond their paper, P_j is a candidate only if its centre face j turns
+// from face i by at most a given angle: a small face beside a crease
+// otherwise takes the flat patch of the other side, whose mean its own area
+// hardly moves, and is folded onto that side (face i's own patch is always
+// a candidate).
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_GUIDED_NORMAL_FIELD_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_GUIDED_NORMAL_FIELD_H
@@ -153,8 +158,11 @@ class Guided_normal_field
   typedef Ring_complex::Index Index;
 
 public:
-  Guided_normal_field(const Face_adjacency& adjacency, double sigma_r)
-    : adj_(adjacency), sigma_r_(sigma_r), N_(adjacency.triangles().size(), Field_normal::Zero())
+  /// `cos_guidance_angle`: the cosine of the largest angle between a face and
+  /// the centre face of a patch that guides it.
+  Guided_normal_field(const Face_adjacency& adjacency, double sigma_r, double cos_guidance_angle)
+    : adj_(adjacency), sigma_r_(sigma_r), cos_guidance_angle_(cos_guidance_angle),
+      N_(adjacency.triangles().size(), Field_normal::Zero())
   {
   }
 
@@ -228,13 +236,14 @@ private:
     return std::sqrt(D) * phi_max / (1e-9 + phi_sum);
   }
 
-  // g_i: the mean normal of the most consistent patch holding face i (the
-  // first of equal ones in the order of for_each_near).
+  // g_i: the mean normal of the most consistent candidate patch holding face
+  // i (the first of equal ones in the order of for_each_near).
   Field_normal guidance(const std::vector<Vector_3d>& x, Index i, const std::vector<float>& consistency) const
   {
+    const Vector_3d n = unit_normal(x, i);
     Index best = i;
     adj_.for_each_near(i, [&](Index j) {
-      if(consistency[j] < consistency[best])
+      if(consistency[j] < consistency[best] && unit_normal(x, j).dot(n) >= cos_guidance_angle_)
         best = j;
     });
     Vector_3d s = Vector_3d::Zero();
@@ -277,6 +286,7 @@ private:
 
   const Face_adjacency& adj_;
   double sigma_r_;
+  double cos_guidance_angle_;
   std::vector<Field_normal> N_;            // filtered unit normals
   std::vector<Field_normal> guidance_;     // g, during filter()
 };

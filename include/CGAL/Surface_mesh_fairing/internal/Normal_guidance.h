@@ -41,13 +41,14 @@ class Normal_guidance
   static constexpr unsigned int bias_removal_period = 10;  // iterations of the fairing
   static constexpr double bias_removal_threshold = 0.15;   // times the RMS of the residuals
   static constexpr double crease_threshold = 0.1;          // of Tangent_frame
+  static constexpr double cos_guidance_angle = 0.8191520442889918;  // cos 35°, of Guided_normal_field
 
 public:
   /// The fits of the surface vertices to the field after each filter iteration.
   static constexpr unsigned int vertex_fits_per_filter = 10;
 
   Normal_guidance(const Ring_complex& rc, double sigma_r)
-    : rc_(rc), adj_(rc.triangles, rc.number_of_vertices()), field_(adj_, sigma_r), bias_(rc, adj_)
+    : rc_(rc), adj_(rc.triangles, rc.number_of_vertices()), field_(adj_, sigma_r, cos_guidance_angle), bias_(rc, adj_)
   {
   }
 
