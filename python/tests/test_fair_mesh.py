@@ -161,7 +161,7 @@ def test_normal_guidance(sphere):
     cad, s = smf.fair_mesh(v, f, preset="cad", iterations=5)
     assert s.number_of_normal_field_iterations > 0
     assert s.number_of_iterations == s.number_of_normal_field_iterations + 5
-    same, _ = smf.fair_mesh(v, f, iterations=5, curvature_rate=0.3, irregularity_rate=0.2, min_decrease=0.2,
+    same, _ = smf.fair_mesh(v, f, iterations=5, curvature_rate=0.3, irregularity_rate=0.28, min_decrease=0.2,
                             normal_guidance=True)
     assert cad.tobytes() == same.tobytes()
     off, s_off = smf.fair_mesh(v, f, preset="cad", iterations=5, normal_guidance=False)

@@ -4,7 +4,8 @@
 // use_normal_guidance on a noisy cube, whose 12 creases are not given: off,
 // it changes nothing; on, it keeps the creases (lower normal error than the
 // noise preset), folds no face the noise left unfolded, keeps the volume and
-// fairs a boundary loop as a curve of its own size; a bad sigma throws
+// fairs a boundary loop as a curve of its own size (and on CGAL's fandisk
+// and couplingdown, folds no more faces than the noise); a bad sigma throws
 // before the mesh changes; the parallel sweeps agree with the sequential ones.
 #include <smf_test/meshes.h>
 
@@ -109,6 +110,23 @@ void check_fandisk()
   SMF_CHECK(with.second <= before.second);
   SMF_CHECK(with.first < 0.1 * before.first);
   SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
+}
+
+// CGAL's couplingdown, a coarse mechanical part of thin triangles, at 0.3 E
+// along the normal: faces turned against the held field folded a little each
+// iteration, past the move filter (376 folded faces against the noise's 312
+// without the field's guard); the safety keeps them under the noise's.
+void check_coarse_part_unfolded()
+{
+  Mesh clean;
+  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/couplingdown.off"), clean));
+  Mesh noisy = clean;
+  add_normal_noise(noisy, 0.3 * mean_edge_length(clean), 1);
+  Mesh ours = noisy;
+  SMF::fair_mesh(ours, SMF::presets::cad());
+  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
+  std::cout << "couplingdown flips noisy " << before.second << " cad " << with.second << std::endl;
+  SMF_CHECK(with.second <= before.second);
 }
 
 // The cube without its top face: the square rim at z = 1 is a closed curve.
@@ -246,6 +264,7 @@ int main()
   return run_tests({{"off, the run is the paper's", check_off_is_the_paper},
                     {"the creases kept, no new flip, the volume kept", check_keeps_the_creases},
                     {"fandisk: no new fold, its creases kept", check_fandisk},
+                    {"a coarse part: no new fold", check_coarse_part_unfolded},
                     {"a boundary loop faired as a curve of its size", check_boundary_is_a_curve},
                     {"the soup and the region entries take it", check_soup_and_region},
                     {"a bad sigma throws before the mesh changes", check_bad_sigma},

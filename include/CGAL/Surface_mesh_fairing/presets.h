@@ -59,12 +59,12 @@ inline auto accurate()
 
 /// \ingroup PkgSurfaceMeshFairingRef
 /// Noisy mechanical parts, with no feature curve given: the rates of `noise()` but
-/// \f$ \lambda_u = 0.2 \f$, `use_normal_guidance(true)`, the stop rule of `noise()`
+/// \f$ \lambda_u = 0.28 \f$, `use_normal_guidance(true)`, the stop rule of `noise()`
 /// and at most 200 iterations.
 inline auto cad()
 {
   return parameters::curvature_diffusion_rate(0.3)
-      .irregularity_diffusion_rate(0.2)
+      .irregularity_diffusion_rate(0.28)
       .minimal_move_decrease(0.2)
       .use_normal_guidance(true)
       .number_of_iterations(200);

@@ -359,6 +359,8 @@ private:
       rc_.x.swap(x_next_);
     }
     guidance_->end_filtering_if_done(rc_.x, executor_);
+    if(!guidance_->filtering())
+      settling_.guard_by(guidance_->orientation());
     return moves;
   }
 

@@ -10,13 +10,17 @@
 // accepts every face. Halving, not undoing at once, keeps the vertices of a
 // noisy region moving: undone moves leave them where the noise put them.
 // After the first round, only the faces of the vertices the last round
-// changed can have changed.
+// changed can have changed. With use_normal_guidance, a move that turns a
+// face against its normal in the field is refused too: the field is what the
+// surface follows, and a face turned against it folds a little each
+// iteration, which no single move shows to the filter.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_FOLD_SAFETY_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_FOLD_SAFETY_H
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/Fold_move_filter.h>
+#include <CGAL/Surface_mesh_fairing/internal/Guided_normal_field.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_batch.h>
 #include <CGAL/Surface_mesh_fairing/internal/Ring_complex.h>
 #include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
@@ -80,13 +84,16 @@ public:
       halvings_(marked_.size()), changed_(marked_.size())
   {}
 
+  /// Also refuses the moves that turn a face against its normal in `field`.
+  void guard_by(const Field_orientation& field) { field_ = &field; }
+
   /// Asks the filter about the faces, all in the `first` round of an
   /// iteration, else those of the vertices the last round changed; marks the
   /// vertices to shorten; returns how many faces it refused.
   std::size_t refuse_faces(const std::vector<Vector_3d>& x_next, bool first)
   {
     return executor_.sum(rc_.triangles.size(), [&](std::size_t f, Sweep_tally& s) {
-      s.refused_faces += mark_if_refused(rc_.triangles[f], x_next, first);
+      s.refused_faces += mark_if_refused(Index(f), x_next, first);
     }).refused_faces;
   }
 
@@ -114,17 +121,19 @@ public:
   void mark_changed(Index v) { changed_[v] = 1; }
 
 private:
-  // Whether the filter refuses the face's moves; then marks the vertices to
-  // shorten. Before the first round every vertex counts as changed.
-  bool mark_if_refused(const std::array<Index, 3>& v, const std::vector<Vector_3d>& x_next, bool first)
+  // Whether the filter or the field refuses the moves of face f; then marks
+  // the vertices to shorten. Before the first round every vertex counts as changed.
+  bool mark_if_refused(Index f, const std::vector<Vector_3d>& x_next, bool first)
   {
+    const std::array<Index, 3>& v = rc_.triangles[f];
     if(!first && !changed_[v[0]] && !changed_[v[1]] && !changed_[v[2]])
       return false;
     const Face_points old_points(rc_.x.data(), v), new_points(x_next.data(), v);
     const bool moved[3] = {old_points[0] != new_points[0], old_points[1] != new_points[1],
                            old_points[2] != new_points[2]};
     if((!moved[0] && !moved[1] && !moved[2]) ||
-       filter_(old_points, new_points, [&] { return surface_normal(rc_, v); }))
+       (filter_(old_points, new_points, [&] { return surface_normal(rc_, v); }) &&
+        !turns_against_field(f, old_points, new_points)))
       return false;
     const bool inner_moved = (moved[0] && rc_.on_surface[v[0]]) || (moved[1] && rc_.on_surface[v[1]]) ||
                              (moved[2] && rc_.on_surface[v[2]]);
@@ -132,6 +141,15 @@ private:
       if(moved[i] && (rc_.on_surface[v[i]] || !inner_moved))
         marked_[v[i]].store(1, std::memory_order_relaxed);
     return true;
+  }
+
+  bool turns_against_field(Index f, const Face_points& old_points, const Face_points& new_points) const
+  {
+    if(field_ == nullptr)
+      return false;
+    const Vector_3d n = (*field_)(f);
+    auto normal = [](const Face_points& p) { return (p[1] - p[0]).cross(p[2] - p[0]); };
+    return normal(old_points).dot(n) > 0. && !(normal(new_points).dot(n) > 0.);
   }
 
   // Halves the move of v if one of its faces marked it, and returns whether it did.
@@ -160,6 +178,7 @@ private:
 
   const Ring_complex& rc_;
   const MoveFilter& filter_;
+  const Field_orientation* field_ = nullptr;  // with use_normal_guidance
   Sweep_executor<ConcurrencyTag>& executor_;
   std::vector<std::atomic<std::uint8_t> > marked_;  // set by any of a vertex's refused faces
   std::vector<std::uint8_t> halvings_;               // of the vertex's move, this iteration

@@ -151,6 +151,20 @@ private:
 /// largest the option adds, and a normal needs no more.
 typedef Eigen::Vector3f Field_normal;
 
+/// The field's normal of each face, turned to the order of the face's corners
+/// in the triangle list (zero for a face without one).
+class Field_orientation
+{
+public:
+  Field_orientation(const Face_adjacency& adjacency, const std::vector<Field_normal>& N) : adj_(adjacency), N_(N) {}
+
+  Vector_3d operator()(Ring_complex::Index f) const { return adj_.sign(f) * N_[f].cast<double>(); }
+
+private:
+  const Face_adjacency& adj_;
+  const std::vector<Field_normal>& N_;
+};
+
 /// The filtered face normals, by face of the adjacency's triangle list.
 template <typename ConcurrencyTag>
 class Guided_normal_field

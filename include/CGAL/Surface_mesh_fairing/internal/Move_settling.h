@@ -39,6 +39,9 @@ public:
       curve_moving_[j] = 1;
   }
 
+  /// Makes the safety also refuse the moves that turn a face against `field`.
+  void guard_by(const Field_orientation& field) { safety_.guard_by(field); }
+
   /// Settles the moves from `rc.x` to `x_next`, of which `moved` vertices
   /// moved (the curves unless `curves_moved` is false; nothing to keep from
   /// folding if nothing moved), and returns their tally: that of the safety's

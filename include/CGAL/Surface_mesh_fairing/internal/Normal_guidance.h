@@ -48,9 +48,13 @@ public:
   static constexpr unsigned int vertex_fits_per_filter = 10;
 
   Normal_guidance(const Ring_complex& rc, double sigma_r)
-    : rc_(rc), adj_(rc.triangles, rc.number_of_vertices()), field_(adj_, sigma_r, cos_guidance_angle), bias_(rc, adj_)
+    : rc_(rc), adj_(rc.triangles, rc.number_of_vertices()), field_(adj_, sigma_r, cos_guidance_angle),
+      orientation_(adj_, field_.normals()), bias_(rc, adj_)
   {
   }
+
+  /// The field's normals turned to the faces of `rc.triangles`, in both phases.
+  const Field_orientation& orientation() const { return orientation_; }
 
   /// Whether the field is still being filtered (phase 1).
   bool filtering() const { return frames_.empty(); }
@@ -100,6 +104,7 @@ private:
   const Ring_complex& rc_;
   Face_adjacency adj_;
   Guided_normal_field<ConcurrencyTag> field_;
+  Field_orientation orientation_;
   Residual_bias<ConcurrencyTag> bias_;
   std::vector<Tangent_frame> frames_;  // by vertex, once the field is held
   unsigned int filter_iterations_ = 0;
