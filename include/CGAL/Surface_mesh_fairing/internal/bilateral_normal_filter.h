@@ -19,9 +19,11 @@
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_BILATERAL_NORMAL_FILTER_H
 
 #include <CGAL/Surface_mesh_fairing/internal/Feature_mesh.h>
+#include <CGAL/Surface_mesh_fairing/internal/vertex_incidence.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -29,25 +31,41 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 
-/// The faces sharing a vertex with each face, itself excluded.
-inline std::vector<std::vector<Feature_mesh::Index> > face_neighbours(const Feature_mesh& m)
+/// The faces sharing a vertex with each face `f`, itself excluded, in
+/// increasing order: `face[first[f]]` to `face[first[f + 1] - 1]`.
+struct Face_neighbours
 {
-  typedef Feature_mesh::Index Index;
-  std::vector<std::vector<Index> > at_vertex(m.points.size()), n(m.triangles.size());
-  for(Index f = 0; f < m.triangles.size(); ++f)
-    for(Index v : m.triangles[f])
-      at_vertex[v].push_back(f);
-  for(Index f = 0; f < m.triangles.size(); ++f)
+  typedef Vertex_incidence::Index Index;
+  std::vector<std::size_t> first;
+  std::vector<Index> face;
+
+  Face_neighbours(const Feature_mesh& m, const Vertex_incidence& at_vertex) : first(m.triangles.size() + 1, 0)
   {
-    for(Index v : m.triangles[f])
-      for(Index g : at_vertex[v])
-        if(g != f)
-          n[f].push_back(g);
-    std::sort(n[f].begin(), n[f].end());
-    n[f].erase(std::unique(n[f].begin(), n[f].end()), n[f].end());
+    std::vector<Index> row;
+    for_each_row(m, at_vertex, row, [&](std::size_t f) { first[f + 1] = first[f] + row.size(); });
+    face.resize(first.back());
+    for_each_row(m, at_vertex, row, [&](std::size_t f) { std::copy(row.begin(), row.end(), face.begin() + first[f]); });
   }
-  return n;
-}
+
+private:
+  // Calls `f(face)` with the neighbours of each face in `row`: counted once,
+  // then written, so that the arrays are allocated at their size.
+  template <typename F>
+  static void for_each_row(const Feature_mesh& m, const Vertex_incidence& at_vertex, std::vector<Index>& row, const F& f)
+  {
+    for(std::size_t t = 0; t < m.triangles.size(); ++t)
+    {
+      row.clear();
+      for(Feature_mesh::Index v : m.triangles[t])
+        row.insert(row.end(), at_vertex.incident.begin() + at_vertex.first[v],
+                   at_vertex.incident.begin() + at_vertex.first[v + 1]);
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      row.erase(std::lower_bound(row.begin(), row.end(), Index(t)));
+      f(t);
+    }
+  }
+};
 
 class Bilateral_normal_filter
 {
@@ -56,18 +74,26 @@ public:
 
   /// Filters the faces of `m` at the points `x` (one per vertex of `m`).
   Bilateral_normal_filter(const Feature_mesh& m, std::vector<Vector_3d> x, double sigma_s)
-      : m_(m), x_(std::move(x)), neighbours_(face_neighbours(m)), sigma_s_(sigma_s)
+      : m_(m), x_(std::move(x)), at_vertex_(m.triangles, m.points.size()), neighbours_(m, at_vertex_),
+        fixed_(m.points.size(), 0), sigma_s_(sigma_s), c_(m.triangles.size()), n_(m.triangles.size()),
+        A_(m.triangles.size())
   {
+    for(Index e = 0; e < m_.edges.size(); ++e)
+      if(m_.is_border(e))
+        fixed_[m_.edges[e].vertex[0]] = fixed_[m_.edges[e].vertex[1]] = 1;
+    for(Index v = 0; v < x_.size(); ++v)
+      fixed_[v] |= at_vertex_.count(Vertex_incidence::Index(v)) == 0;
   }
 
   /// The unit face normals after `passes` passes of `vertex_iterations` fits each.
   std::vector<Vector_3d> normals(unsigned int passes, unsigned int vertex_iterations)
   {
-    std::vector<Vector_3d> n = filtered_normals();
+    std::vector<Vector_3d> n(m_.triangles.size());
+    filter_normals(n);
     for(unsigned int pass = 1; pass <= passes; ++pass)
     {
       fit_vertices(n, vertex_iterations);
-      n = filtered_normals();
+      filter_normals(n);
     }
     return n;
   }
@@ -79,69 +105,64 @@ private:
     return (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.;
   }
 
-  Vector_3d area_normal(Index f) const { return internal::area_normal(x_, m_.triangles[f]); }
-
   static Vector_3d unit(const Vector_3d& v, const Vector_3d& fallback)
   {
     const double l = v.norm();
     return l > 0. ? Vector_3d(v / l) : fallback;
   }
 
-  /// One normal iteration (Eq. 5) from the face normals of the current points.
-  std::vector<Vector_3d> filtered_normals() const
+  /// One normal iteration (Eq. 5) from the face normals of the current points, into `out`.
+  void filter_normals(std::vector<Vector_3d>& out)
   {
     const std::size_t nf = m_.triangles.size();
-    std::vector<Vector_3d> c(nf), n(nf), out(nf);
-    std::vector<double> A(nf);
     for(Index f = 0; f < nf; ++f)
     {
-      c[f] = centroid(f);
-      const Vector_3d an = area_normal(f);
-      A[f] = 0.5 * an.norm();
-      n[f] = unit(an, Vector_3d::Zero());
+      c_[f] = centroid(f);
+      const Vector_3d an = area_normal(x_, m_.triangles[f]);
+      A_[f] = 0.5 * an.norm();
+      n_[f] = unit(an, Vector_3d::Zero());
     }
     double sigma_c = 0.;
-    std::size_t pairs = 0;
     for(Index f = 0; f < nf; ++f)
-      for(Index g : neighbours_[f])
-        sigma_c += (c[f] - c[g]).norm(), ++pairs;
+      for(std::size_t i = neighbours_.first[f]; i < neighbours_.first[f + 1]; ++i)
+        sigma_c += (c_[f] - c_[neighbours_.face[i]]).norm();
+    const std::size_t pairs = neighbours_.face.size();
     sigma_c = pairs ? sigma_c / double(pairs) : 1.;
     for(Index f = 0; f < nf; ++f)
     {
-      Vector_3d sum = A[f] * n[f];
-      for(Index g : neighbours_[f])
-        sum += A[g] * std::exp(-(c[f] - c[g]).squaredNorm() / (2. * sigma_c * sigma_c)) *
-               std::exp(-(n[f] - n[g]).squaredNorm() / (2. * sigma_s_ * sigma_s_)) * n[g];
-      out[f] = unit(sum, n[f]);
+      Vector_3d sum = A_[f] * n_[f];
+      for(std::size_t i = neighbours_.first[f]; i < neighbours_.first[f + 1]; ++i)
+      {
+        const Index g = neighbours_.face[i];
+        sum += A_[g] * std::exp(-(c_[f] - c_[g]).squaredNorm() / (2. * sigma_c * sigma_c)) *
+               std::exp(-(n_[f] - n_[g]).squaredNorm() / (2. * sigma_s_ * sigma_s_)) * n_[g];
+      }
+      out[f] = unit(sum, n_[f]);
     }
-    return out;
   }
 
   /// Eq. 9, `iterations` times; border vertices stay.
   void fit_vertices(const std::vector<Vector_3d>& n, unsigned int iterations)
   {
-    std::vector<std::vector<Index> > faces_at(m_.points.size());
-    for(Index f = 0; f < m_.triangles.size(); ++f)
-      for(Index v : m_.triangles[f])
-        faces_at[v].push_back(f);
-    std::vector<char> border(m_.points.size(), 0);
-    for(Index e = 0; e < m_.edges.size(); ++e)
-      if(m_.is_border(e))
-        border[m_.edges[e].vertex[0]] = border[m_.edges[e].vertex[1]] = 1;
+    std::vector<Vector_3d> moved(x_.size());
     for(unsigned int it = 0; it < iterations; ++it)
     {
-      std::vector<Vector_3d> c(m_.triangles.size());
-      for(Index f = 0; f < c.size(); ++f)
-        c[f] = centroid(f);
-      std::vector<Vector_3d> moved = x_;
+      for(Index f = 0; f < c_.size(); ++f)
+        c_[f] = centroid(f);
       for(Index v = 0; v < x_.size(); ++v)
       {
-        if(border[v] || faces_at[v].empty())
+        if(fixed_[v])
+        {
+          moved[v] = x_[v];
           continue;
+        }
         Vector_3d d = Vector_3d::Zero();
-        for(Index f : faces_at[v])
-          d += n[f] * n[f].dot(c[f] - x_[v]);
-        moved[v] = x_[v] + d / double(faces_at[v].size());
+        for(std::size_t i = at_vertex_.first[v]; i < at_vertex_.first[v + 1]; ++i)
+        {
+          const Index f = at_vertex_.incident[i];
+          d += n[f] * n[f].dot(c_[f] - x_[v]);
+        }
+        moved[v] = x_[v] + d / double(at_vertex_.count(Vertex_incidence::Index(v)));
       }
       x_.swap(moved);
     }
@@ -149,8 +170,12 @@ private:
 
   const Feature_mesh& m_;
   std::vector<Vector_3d> x_;
-  std::vector<std::vector<Index> > neighbours_;
+  const Vertex_incidence at_vertex_;  // the faces at each vertex
+  const Face_neighbours neighbours_;
+  std::vector<char> fixed_;  // border vertices and vertices of no face
   double sigma_s_;
+  std::vector<Vector_3d> c_, n_;  // the centroids and unit normals of the faces at the current points
+  std::vector<double> A_;         // their areas
 };
 
 } // namespace internal
