@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_fairing/internal/supported_chains.h>
 #include <CGAL/Surface_mesh_fairing/presets.h>
 
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -35,15 +36,19 @@ constexpr unsigned int prefair_iterations = 10;
 /// One flag per edge of `m`: whether it is on a feature curve.
 inline std::vector<char> find_feature_edges(const Feature_mesh& m, const Feature_settings& s)
 {
-  const std::vector<Vector_3d> prefaired = faired_points(m, presets::noise().number_of_iterations(prefair_iterations));
-  Bilateral_normal_filter filter(m, prefaired, s.filter_sigma);
-  const std::vector<double> angle =
-      crease_contrast(m, dihedral_angles(m, filter.normals(s.filter_passes, vertex_fits_per_pass)));
+  // The pre-fairing is the start of the model without curves of the support test.
+  const unsigned int iterations = s.minimal_residual_decrease > 0. ? iterations_without_curves : prefair_iterations;
+  std::vector<Vector_3d> prefaired;
+  const std::vector<Vector_3d> unconstrained =
+      faired_points(m, presets::noise().number_of_iterations(iterations), prefair_iterations, prefaired);
+  const std::vector<double> angle = crease_contrast(
+      m, dihedral_angles(m, Bilateral_normal_filter(m, std::move(prefaired), s.filter_sigma)
+                                .normals(s.filter_passes, vertex_fits_per_pass)));
   std::vector<char> kept = hysteresis(m, angle, s.angle, hysteresis_low_fraction * s.angle);
   thin(m, angle, kept);
   close_gaps(m, angle, gap_angle_fraction * s.angle, maximal_gap, kept);
   drop_short_chains(m, s.minimal_chain_length, kept);
-  drop_unsupported_chains(m, s.minimal_residual_decrease, kept);
+  drop_unsupported_chains(m, unconstrained, s.minimal_residual_decrease, kept);
   drop_short_chains(m, s.minimal_chain_length, kept);
   return kept;
 }

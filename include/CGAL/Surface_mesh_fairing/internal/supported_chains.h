@@ -69,15 +69,16 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
 
 /// Unmarks each chain of `kept` near which the copy faired with the chains
 /// (x1) does not lower the squared normal residual of the noisy points, over
-/// the copy faired without (x0), by at least `minimal_decrease` of it.
-inline void drop_unsupported_chains(const Feature_mesh& m, double minimal_decrease, std::vector<char>& kept)
+/// `x0`, the copy faired without (`iterations_without_curves`), by at least
+/// `minimal_decrease` of it.
+inline void drop_unsupported_chains(const Feature_mesh& m, const std::vector<Vector_3d>& x0, double minimal_decrease,
+                                    std::vector<char>& kept)
 {
   if(minimal_decrease <= 0.)
     return;
   const std::vector<Feature_chain> chains = feature_chains(m, kept);
   if(chains.empty())
     return;
-  const std::vector<Vector_3d> x0 = faired_points(m, presets::noise().number_of_iterations(iterations_without_curves));
   const std::vector<Vector_3d> x1 = faired_points(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
   const std::vector<Vector_3d> normal = vertex_normals(m, x0);
   std::vector<char> seen(m.points.size(), 0);
