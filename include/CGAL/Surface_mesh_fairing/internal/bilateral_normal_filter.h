@@ -24,48 +24,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
-
-/// The faces sharing a vertex with each face `f`, itself excluded, in
-/// increasing order: `face[first[f]]` to `face[first[f + 1] - 1]`.
-struct Face_neighbours
-{
-  typedef Vertex_incidence::Index Index;
-  std::vector<std::size_t> first;
-  std::vector<Index> face;
-
-  Face_neighbours(const Feature_mesh& m, const Vertex_incidence& at_vertex) : first(m.triangles.size() + 1, 0)
-  {
-    std::vector<Index> row;
-    for_each_row(m, at_vertex, row, [&](std::size_t f) { first[f + 1] = first[f] + row.size(); });
-    face.resize(first.back());
-    for_each_row(m, at_vertex, row, [&](std::size_t f) { std::copy(row.begin(), row.end(), face.begin() + first[f]); });
-  }
-
-private:
-  // Calls `f(face)` with the neighbours of each face in `row`: counted once,
-  // then written, so that the arrays are allocated at their size.
-  template <typename F>
-  static void for_each_row(const Feature_mesh& m, const Vertex_incidence& at_vertex, std::vector<Index>& row, const F& f)
-  {
-    for(std::size_t t = 0; t < m.triangles.size(); ++t)
-    {
-      row.clear();
-      for(Feature_mesh::Index v : m.triangles[t])
-        row.insert(row.end(), at_vertex.incident.begin() + at_vertex.first[v],
-                   at_vertex.incident.begin() + at_vertex.first[v + 1]);
-      std::sort(row.begin(), row.end());
-      row.erase(std::unique(row.begin(), row.end()), row.end());
-      row.erase(std::lower_bound(row.begin(), row.end(), Index(t)));
-      f(t);
-    }
-  }
-};
 
 class Bilateral_normal_filter
 {
@@ -74,7 +39,7 @@ public:
 
   /// Filters the faces of `m` at the points `x` (one per vertex of `m`).
   Bilateral_normal_filter(const Feature_mesh& m, std::vector<Vector_3d> x, double sigma_s)
-      : m_(m), x_(std::move(x)), at_vertex_(m.triangles, m.points.size()), neighbours_(m, at_vertex_),
+      : m_(m), x_(std::move(x)), at_vertex_(m.triangles, m.points.size()),
         fixed_(m.points.size(), 0), sigma_s_(sigma_s), c_(m.triangles.size()), n_(m.triangles.size()),
         A_(m.triangles.size())
   {
@@ -105,6 +70,37 @@ private:
     return (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.;
   }
 
+  /// Calls `f(g)` for each face `g` sharing a vertex with face `t`, `t`
+  /// excluded, in increasing order: a merge of the sorted lists of the faces
+  /// at its three vertices, so that no list of neighbours is stored.
+  template <typename F>
+  void for_each_neighbour(Index t, const F& f) const
+  {
+    typedef Vertex_incidence::Index Face;
+    const Face end = std::numeric_limits<Face>::max();
+    const Face* next[3];
+    const Face* last[3];
+    for(int k = 0; k < 3; ++k)
+    {
+      next[k] = at_vertex_.incident.data() + at_vertex_.first[m_.triangles[t][k]];
+      last[k] = at_vertex_.incident.data() + at_vertex_.first[m_.triangles[t][k] + 1];
+    }
+    for(;;)
+    {
+      Face g = end;
+      for(int k = 0; k < 3; ++k)
+        if(next[k] != last[k])
+          g = std::min(g, *next[k]);
+      if(g == end)
+        return;
+      for(int k = 0; k < 3; ++k)
+        if(next[k] != last[k] && *next[k] == g)
+          ++next[k];
+      if(g != t)
+        f(Index(g));
+    }
+  }
+
   static Vector_3d unit(const Vector_3d& v, const Vector_3d& fallback)
   {
     const double l = v.norm();
@@ -123,20 +119,17 @@ private:
       n_[f] = unit(an, Vector_3d::Zero());
     }
     double sigma_c = 0.;
+    std::size_t pairs = 0;
     for(Index f = 0; f < nf; ++f)
-      for(std::size_t i = neighbours_.first[f]; i < neighbours_.first[f + 1]; ++i)
-        sigma_c += (c_[f] - c_[neighbours_.face[i]]).norm();
-    const std::size_t pairs = neighbours_.face.size();
+      for_each_neighbour(f, [&](Index g) { sigma_c += (c_[f] - c_[g]).norm(), ++pairs; });
     sigma_c = pairs ? sigma_c / double(pairs) : 1.;
     for(Index f = 0; f < nf; ++f)
     {
       Vector_3d sum = A_[f] * n_[f];
-      for(std::size_t i = neighbours_.first[f]; i < neighbours_.first[f + 1]; ++i)
-      {
-        const Index g = neighbours_.face[i];
+      for_each_neighbour(f, [&](Index g) {
         sum += A_[g] * std::exp(-(c_[f] - c_[g]).squaredNorm() / (2. * sigma_c * sigma_c)) *
                std::exp(-(n_[f] - n_[g]).squaredNorm() / (2. * sigma_s_ * sigma_s_)) * n_[g];
-      }
+      });
       out[f] = unit(sum, n_[f]);
     }
   }
@@ -171,7 +164,6 @@ private:
   const Feature_mesh& m_;
   std::vector<Vector_3d> x_;
   const Vertex_incidence at_vertex_;  // the faces at each vertex
-  const Face_neighbours neighbours_;
   std::vector<char> fixed_;  // border vertices and vertices of no face
   double sigma_s_;
   std::vector<Vector_3d> c_, n_;  // the centroids and unit normals of the faces at the current points
