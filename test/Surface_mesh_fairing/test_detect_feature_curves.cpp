@@ -5,11 +5,13 @@
 // and a noisy block with a curved top, the edges found are the clean model's
 // sharp edges (precision and recall >= 0.9); a noisy sphere and a noisy
 // cube with fillets have no feature curve; bad input and bad parameters throw
-// before the map is written.
+// before the map is written. The pre-fairing taken on the way of a longer
+// run is that run's start, exactly.
 #include <smf_test/feature_accuracy.h>
 #include <smf_test/meshes.h>
 
 #include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
+#include <CGAL/Surface_mesh_fairing/internal/faired_points.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 
@@ -130,6 +132,27 @@ void fillets_are_not_features()
   SMF_CHECK(checked * 10 < unchecked);
 }
 
+// The positions a run of 20 iterations has after 10 are those a run of 10
+// leaves, bit for bit, and those of the whole run if it stops before 10:
+// detection's pre-fairing is taken on the way of the support test's fairing.
+void early_positions_are_a_shorter_run()
+{
+  Mesh noisy = make_cube(12);
+  add_noise(noisy, noise * mean_edge_length(noisy), 7u);
+  const SMF::internal::Feature_mesh m = SMF::internal::read_feature_mesh(noisy, get(CGAL::vertex_point, noisy), K());
+  typedef CGAL::Sequential_tag Seq;
+  std::vector<SMF::Vector_3d> early;
+  const std::vector<SMF::Vector_3d> x20 =
+      SMF::internal::faired_points<Seq>(m, SMF::presets::noise().number_of_iterations(20), 10, early);
+  const std::vector<SMF::Vector_3d> x10 = SMF::internal::faired_points<Seq>(m, SMF::presets::noise().number_of_iterations(10));
+  SMF_CHECK(early == x10);
+  SMF_CHECK(x20 != x10 && x10 != m.points);  // both runs moved the points, the longer one further
+  // A run that the stop rule ends at once: the early positions are its output.
+  const auto stops = SMF::presets::noise().number_of_iterations(20).minimal_average_move(1e6);
+  const std::vector<SMF::Vector_3d> x1 = SMF::internal::faired_points<Seq>(m, stops, 10, early);
+  SMF_CHECK(early == x1 && x1 != m.points);
+}
+
 // `detect` throws CGAL::Precondition_exception and leaves every flag true.
 template <typename F>
 void check_throws(Mesh& m, const F& detect)
@@ -187,6 +210,7 @@ int main()
                     {"noisy block with a curved top: its edges", curved_top_block},
                     {"noisy sphere: no feature curve", sphere_has_no_curve},
                     {"noisy cube with fillets: the fillets dropped", fillets_are_not_features},
+                    {"pre-fairing on the way of a longer run = a shorter run", early_positions_are_a_shorter_run},
                     {"angle, sigma or residual decrease out of range: an error", bad_parameters},
                     {"quad or non-finite mesh: an error", bad_meshes}});
 }

@@ -3,12 +3,16 @@
 //
 // The parallel sweeps give bit-identical results to the sequential path, for
 // any number of threads, and so does estimating the curvature again in step 4
-// (store_curvature_estimates(false)) in either path.
+// (store_curvature_estimates(false)) in either path; detect_feature_curves()
+// marks the same edges in both paths.
 #include <smf_test/meshes.h>
 
+#include <CGAL/Surface_mesh_fairing/detect_feature_curves.h>
 #include <CGAL/Surface_mesh_fairing/fair_mesh.h>
 
 #include <tbb/task_arena.h>
+
+#include <algorithm>
 
 using namespace smf_test;
 namespace SMF = CGAL::Surface_mesh_fairing;
@@ -67,8 +71,36 @@ void open_mesh()
   check_identical(m);
 }
 
+// The flags detect_feature_curves() writes on `m` with `threads` threads.
+template <typename Tag, typename NamedParameters>
+std::vector<bool> detected(Mesh m, int threads, const NamedParameters& np)
+{
+  auto found = m.add_property_map<Mesh::Edge_index, bool>("e:found", false).first;
+  tbb::task_arena arena(threads);
+  arena.execute([&] { SMF::detect_feature_curves<Tag>(m, found, np); });
+  std::vector<bool> flags;
+  for(auto e : edges(m))
+    flags.push_back(found[e]);
+  return flags;
+}
+
+void feature_curves()
+{
+  Mesh m = make_cube(24);  // 7k faces: several blocks of the filter's sweeps
+  add_noise(m, 0.3 * mean_edge_length(m), 7);
+  for(double decrease : {0.1, 0.})  // with and without the support test's fairings
+  {
+    const auto np = P::minimal_residual_decrease(decrease);
+    const std::vector<bool> sequential = detected<CGAL::Sequential_tag>(m, 1, np);
+    SMF_CHECK(std::count(sequential.begin(), sequential.end(), true) > 100);  // the cube's edges
+    for(int threads : {1, 2, 3, 8})
+      SMF_CHECK(detected<CGAL::Parallel_tag>(m, threads, np) == sequential);
+  }
+}
+
 int main()
 {
   return run_tests({{"closed mesh: 1, 2, 3, 8 threads, estimates stored or not = sequential", closed_mesh},
-                    {"open mesh: 1, 2, 3, 8 threads, estimates stored or not = sequential", open_mesh}});
+                    {"open mesh: 1, 2, 3, 8 threads, estimates stored or not = sequential", open_mesh},
+                    {"detect_feature_curves(): 1, 2, 3, 8 threads = sequential", feature_curves}});
 }

@@ -53,7 +53,8 @@ Mesh::Property_map<Mesh::Edge_index, bool> feature_edges(Mesh& mesh, const smf_c
   auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:fair_mesh_sharp", false).first;
   count = 0;
   if(s.feature_angle > 0.)
-    count = SMF::detect_feature_curves(mesh, sharp, SMF::parameters::feature_angle(s.feature_angle)).feature_edges;
+    count = SMF::detect_feature_curves<CGAL::Parallel_if_available_tag>(
+                mesh, sharp, SMF::parameters::feature_angle(s.feature_angle)).feature_edges;
   return sharp;
 }
 

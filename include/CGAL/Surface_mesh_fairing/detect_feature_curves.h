@@ -12,6 +12,8 @@
 #include <CGAL/Surface_mesh_fairing/internal/read_named_parameters.h>
 #include <CGAL/Surface_mesh_fairing/internal/throw_precondition.h>
 
+#include <CGAL/tags.h>
+
 #include <cstddef>
 #include <vector>
 
@@ -85,6 +87,8 @@ Corners are the vertices where three or more marked edges meet.
 Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
 `tm` is not changed, except for the property maps given.
 
+\tparam ConcurrencyTag as for `fair_mesh()`: the normal filter and the fairings of steps 1 and 6 run in
+  parallel with `CGAL::Parallel_tag`; the result is the same for all tags and any number of threads.
 \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 \tparam EdgeIsFeatureMap a model of `WritablePropertyMap` with
   `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type
@@ -150,7 +154,7 @@ Border edges are never marked: `fair_mesh()` fairs the border as a curve anyway.
   `normal_filter_sigma` is not positive, or `minimal_residual_decrease` is not in [0, 1);
   `edge_is_feature_map` is not written then.
 */
-template <typename TriangleMesh, typename EdgeIsFeatureMap,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh, typename EdgeIsFeatureMap,
           typename NamedParameters = parameters::Default_named_parameters>
 Feature_curves_report detect_feature_curves(const TriangleMesh& tm, EdgeIsFeatureMap edge_is_feature_map,
                                             const NamedParameters& np = parameters::default_values())
@@ -161,7 +165,7 @@ Feature_curves_report detect_feature_curves(const TriangleMesh& tm, EdgeIsFeatur
   for(const Vector_3d& x : m.points)
     if(!x.allFinite())
       internal::throw_precondition("finite coordinates", "the mesh has a non-finite coordinate");
-  const std::vector<char> kept = internal::find_feature_edges(m, p.settings);
+  const std::vector<char> kept = internal::find_feature_edges<ConcurrencyTag>(m, p.settings);
   std::size_t i = 0;
   for(auto e : edges(tm))
     put(edge_is_feature_map, e, kept[i++] != 0);

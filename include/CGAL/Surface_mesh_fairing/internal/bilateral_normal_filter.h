@@ -14,11 +14,15 @@
 // points, remove much more noise than one pass of many normal iterations:
 // with noise of a third of an edge, noisy normals differ from their
 // neighbours by more than sigma_s and one pass keeps them like features.
+// Each face and each vertex is updated from the previous values only, and
+// sigma_c is summed in one order, so the result is the same whatever the
+// threads.
 
 #ifndef CGAL_SURFACE_MESH_FAIRING_INTERNAL_BILATERAL_NORMAL_FILTER_H
 #define CGAL_SURFACE_MESH_FAIRING_INTERNAL_BILATERAL_NORMAL_FILTER_H
 
 #include <CGAL/Surface_mesh_fairing/internal/Feature_mesh.h>
+#include <CGAL/Surface_mesh_fairing/internal/Sweep_executor.h>
 #include <CGAL/Surface_mesh_fairing/internal/vertex_incidence.h>
 
 #include <algorithm>
@@ -32,6 +36,7 @@ namespace CGAL {
 namespace Surface_mesh_fairing {
 namespace internal {
 
+template <typename ConcurrencyTag>
 class Bilateral_normal_filter
 {
 public:
@@ -41,7 +46,7 @@ public:
   Bilateral_normal_filter(const Feature_mesh& m, std::vector<Vector_3d> x, double sigma_s)
       : m_(m), x_(std::move(x)), at_vertex_(m.triangles, m.points.size()),
         fixed_(m.points.size(), 0), sigma_s_(sigma_s), c_(m.triangles.size()), n_(m.triangles.size()),
-        A_(m.triangles.size())
+        A_(m.triangles.size()), executor_(0)
   {
     for(Index e = 0; e < m_.edges.size(); ++e)
       if(m_.is_border(e))
@@ -111,27 +116,25 @@ private:
   void filter_normals(std::vector<Vector_3d>& out)
   {
     const std::size_t nf = m_.triangles.size();
-    for(Index f = 0; f < nf; ++f)
-    {
+    executor_.for_each(nf, [&](Index f) {
       c_[f] = centroid(f);
       const Vector_3d an = area_normal(x_, m_.triangles[f]);
       A_[f] = 0.5 * an.norm();
       n_[f] = unit(an, Vector_3d::Zero());
-    }
+    });
     double sigma_c = 0.;
     std::size_t pairs = 0;
     for(Index f = 0; f < nf; ++f)
       for_each_neighbour(f, [&](Index g) { sigma_c += (c_[f] - c_[g]).norm(), ++pairs; });
     sigma_c = pairs ? sigma_c / double(pairs) : 1.;
-    for(Index f = 0; f < nf; ++f)
-    {
+    executor_.for_each(nf, [&](Index f) {
       Vector_3d sum = A_[f] * n_[f];
       for_each_neighbour(f, [&](Index g) {
         sum += A_[g] * std::exp(-(c_[f] - c_[g]).squaredNorm() / (2. * sigma_c * sigma_c)) *
                std::exp(-(n_[f] - n_[g]).squaredNorm() / (2. * sigma_s_ * sigma_s_)) * n_[g];
       });
       out[f] = unit(sum, n_[f]);
-    }
+    });
   }
 
   /// Eq. 9, `iterations` times; border vertices stay.
@@ -140,14 +143,12 @@ private:
     std::vector<Vector_3d> moved(x_.size());
     for(unsigned int it = 0; it < iterations; ++it)
     {
-      for(Index f = 0; f < c_.size(); ++f)
-        c_[f] = centroid(f);
-      for(Index v = 0; v < x_.size(); ++v)
-      {
+      executor_.for_each(c_.size(), [&](Index f) { c_[f] = centroid(f); });
+      executor_.for_each(x_.size(), [&](Index v) {
         if(fixed_[v])
         {
           moved[v] = x_[v];
-          continue;
+          return;
         }
         Vector_3d d = Vector_3d::Zero();
         for(std::size_t i = at_vertex_.first[v]; i < at_vertex_.first[v + 1]; ++i)
@@ -156,7 +157,7 @@ private:
           d += n[f] * n[f].dot(c_[f] - x_[v]);
         }
         moved[v] = x_[v] + d / double(at_vertex_.count(Vertex_incidence::Index(v)));
-      }
+      });
       x_.swap(moved);
     }
   }
@@ -168,6 +169,7 @@ private:
   double sigma_s_;
   std::vector<Vector_3d> c_, n_;  // the centroids and unit normals of the faces at the current points
   std::vector<double> A_;         // their areas
+  Sweep_executor<ConcurrencyTag> executor_;
 };
 
 } // namespace internal

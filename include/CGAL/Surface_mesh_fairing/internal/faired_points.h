@@ -32,7 +32,7 @@ namespace internal {
 
 /// The points of `m` faired with the parameters `np` of `fair_mesh()`, with
 /// the edges flagged in `curve_edges` as feature curves (none if empty).
-template <typename NamedParameters>
+template <typename ConcurrencyTag, typename NamedParameters>
 std::vector<Vector_3d> faired_points(const Feature_mesh& m, const NamedParameters& np,
                                      const std::vector<char>& curve_edges = std::vector<char>())
 {
@@ -45,7 +45,7 @@ std::vector<Vector_3d> faired_points(const Feature_mesh& m, const NamedParameter
   for(Feature_mesh::Index e = 0; e < curve_edges.size(); ++e)
     if(curve_edges[e])
       curves.insert(std::minmax(m.edges[e].vertex[0], m.edges[e].vertex[1]));
-  fair_triangle_soup(x, m.triangles, np.edge_is_constrained_map(CGAL::make_boolean_property_map(curves)));
+  fair_triangle_soup<ConcurrencyTag>(x, m.triangles, np.edge_is_constrained_map(CGAL::make_boolean_property_map(curves)));
   std::vector<Vector_3d> out;
   out.reserve(x.size());
   for(const Point& p : x)
@@ -73,13 +73,13 @@ struct Early_positions : Fairing_visitor_base
 /// The points of `m` faired without curves with the parameters `np` of
 /// `fair_mesh()`, and in `early` as a run of `early_iterations` (fewer) would
 /// leave them: one run for both.
-template <typename NamedParameters>
+template <typename ConcurrencyTag, typename NamedParameters>
 std::vector<Vector_3d> faired_points(const Feature_mesh& m, const NamedParameters& np, std::size_t early_iterations,
                                      std::vector<Vector_3d>& early)
 {
   early.clear();
   Early_positions copy{{}, early_iterations, early};
-  std::vector<Vector_3d> x = faired_points(m, np.visitor(std::ref(copy)).report_both_criteria(false));
+  std::vector<Vector_3d> x = faired_points<ConcurrencyTag>(m, np.visitor(std::ref(copy)).report_both_criteria(false));
   if(early.empty())  // no iteration ran
     early = x;
   return x;

@@ -34,21 +34,22 @@ constexpr unsigned int vertex_fits_per_pass = 10;
 constexpr unsigned int prefair_iterations = 10;
 
 /// One flag per edge of `m`: whether it is on a feature curve.
-inline std::vector<char> find_feature_edges(const Feature_mesh& m, const Feature_settings& s)
+template <typename ConcurrencyTag>
+std::vector<char> find_feature_edges(const Feature_mesh& m, const Feature_settings& s)
 {
   // The pre-fairing is the start of the model without curves of the support test.
   const unsigned int iterations = s.minimal_residual_decrease > 0. ? iterations_without_curves : prefair_iterations;
   std::vector<Vector_3d> prefaired;
   const std::vector<Vector_3d> unconstrained =
-      faired_points(m, presets::noise().number_of_iterations(iterations), prefair_iterations, prefaired);
+      faired_points<ConcurrencyTag>(m, presets::noise().number_of_iterations(iterations), prefair_iterations, prefaired);
   const std::vector<double> angle = crease_contrast(
-      m, dihedral_angles(m, Bilateral_normal_filter(m, std::move(prefaired), s.filter_sigma)
+      m, dihedral_angles(m, Bilateral_normal_filter<ConcurrencyTag>(m, std::move(prefaired), s.filter_sigma)
                                 .normals(s.filter_passes, vertex_fits_per_pass)));
   std::vector<char> kept = hysteresis(m, angle, s.angle, hysteresis_low_fraction * s.angle);
   thin(m, angle, kept);
   close_gaps(m, angle, gap_angle_fraction * s.angle, maximal_gap, kept);
   drop_short_chains(m, s.minimal_chain_length, kept);
-  drop_unsupported_chains(m, unconstrained, s.minimal_residual_decrease, kept);
+  drop_unsupported_chains<ConcurrencyTag>(m, unconstrained, s.minimal_residual_decrease, kept);
   drop_short_chains(m, s.minimal_chain_length, kept);
   return kept;
 }

@@ -71,7 +71,8 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
 /// (x1) does not lower the squared normal residual of the noisy points, over
 /// `x0`, the copy faired without (`iterations_without_curves`), by at least
 /// `minimal_decrease` of it.
-inline void drop_unsupported_chains(const Feature_mesh& m, const std::vector<Vector_3d>& x0, double minimal_decrease,
+template <typename ConcurrencyTag>
+void drop_unsupported_chains(const Feature_mesh& m, const std::vector<Vector_3d>& x0, double minimal_decrease,
                                     std::vector<char>& kept)
 {
   if(minimal_decrease <= 0.)
@@ -79,7 +80,7 @@ inline void drop_unsupported_chains(const Feature_mesh& m, const std::vector<Vec
   const std::vector<Feature_chain> chains = feature_chains(m, kept);
   if(chains.empty())
     return;
-  const std::vector<Vector_3d> x1 = faired_points(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
+  const std::vector<Vector_3d> x1 = faired_points<ConcurrencyTag>(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
   const std::vector<Vector_3d> normal = vertex_normals(m, x0);
   std::vector<char> seen(m.points.size(), 0);
   for(const Feature_chain& chain : chains)
