@@ -10,12 +10,14 @@
 
 #include <CGAL/Surface_mesh_fairing/Fairing_types.h>
 #include <CGAL/Surface_mesh_fairing/internal/point_conversion.h>
+#include <CGAL/Surface_mesh_fairing/internal/vertex_incidence.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <array>
 #include <cstddef>
@@ -28,7 +30,7 @@ namespace internal {
 
 struct Feature_mesh
 {
-  typedef std::size_t Index;
+  typedef Vertex_incidence::Index Index;  // 32 bits, as the engine's
   static constexpr Index none = std::numeric_limits<Index>::max();
 
   struct Edge
@@ -40,8 +42,15 @@ struct Feature_mesh
   std::vector<Vector_3d> points;
   std::vector<std::array<Index, 3> > triangles;
   std::vector<Edge> edges;
-  std::vector<std::vector<Index> > vertex_edges;  // the edges at each vertex
+  Vertex_incidence vertex_edges;  // the edges at each vertex, in increasing order
   double mean_edge_length = 0.;
+
+  /// The edges at vertex `v`.
+  boost::iterator_range<const Index*> edges_at(Index v) const
+  {
+    const Index* e = vertex_edges.incident.data();
+    return boost::make_iterator_range(e + vertex_edges.first[v], e + vertex_edges.first[v + 1]);
+  }
 
   bool is_border(Index e) const { return edges[e].face[1] == none; }
   /// The vertex of edge `e` other than `v`.
@@ -79,19 +88,18 @@ Feature_mesh read_feature_mesh(const TriangleMesh& tm, VertexPointMap vpm, const
   auto fid = get(CGAL::dynamic_face_property_t<Index>(), scratch);
   for(auto v : vertices(tm))
   {
-    put(vid, v, m.points.size());
+    put(vid, v, Index(m.points.size()));
     m.points.push_back(to_vector_3d(get(vpm, v), gt));
   }
   for(auto f : faces(tm))
   {
-    put(fid, f, m.triangles.size());
+    put(fid, f, Index(m.triangles.size()));
     std::array<Index, 3> t;
     std::size_t i = 0;
     for(auto v : vertices_around_face(halfedge(f, tm), tm))
       t[i++] = get(vid, v);
     m.triangles.push_back(t);
   }
-  m.vertex_edges.resize(m.points.size());
   double length = 0.;
   for(auto e : edges(tm))
   {
@@ -102,12 +110,14 @@ Feature_mesh read_feature_mesh(const TriangleMesh& tm, VertexPointMap vpm, const
       fe.face[0] = get(fid, face(h, tm));
     if(!CGAL::is_border(o, tm))
       fe.face[fe.face[0] == Feature_mesh::none ? 0 : 1] = get(fid, face(o, tm));
-    m.vertex_edges[fe.vertex[0]].push_back(m.edges.size());
-    m.vertex_edges[fe.vertex[1]].push_back(m.edges.size());
     length += (m.points[fe.vertex[0]] - m.points[fe.vertex[1]]).norm();
     m.edges.push_back(fe);
   }
   m.mean_edge_length = m.edges.empty() ? 0. : length / double(m.edges.size());
+  std::vector<std::array<Index, 2> > ends(m.edges.size());
+  for(std::size_t e = 0; e < ends.size(); ++e)
+    ends[e] = m.edges[e].vertex;
+  m.vertex_edges = Vertex_incidence(ends, m.points.size());
   return m;
 }
 

@@ -52,7 +52,7 @@ public:
       if(m_.is_border(e))
         fixed_[m_.edges[e].vertex[0]] = fixed_[m_.edges[e].vertex[1]] = 1;
     for(Index v = 0; v < x_.size(); ++v)
-      fixed_[v] |= at_vertex_.count(Vertex_incidence::Index(v)) == 0;
+      fixed_[v] |= at_vertex_.count(v) == 0;
   }
 
   /// The unit face normals after `passes` passes of `vertex_iterations` fits each.
@@ -69,7 +69,7 @@ public:
   }
 
 private:
-  Vector_3d centroid(Index f) const
+  Vector_3d centroid(std::size_t f) const
   {
     const auto& t = m_.triangles[f];
     return (x_[t[0]] + x_[t[1]] + x_[t[2]]) / 3.;
@@ -81,10 +81,9 @@ private:
   template <typename F>
   void for_each_neighbour(Index t, const F& f) const
   {
-    typedef Vertex_incidence::Index Face;
-    const Face end = std::numeric_limits<Face>::max();
-    const Face* next[3];
-    const Face* last[3];
+    const Index end = std::numeric_limits<Index>::max();
+    const Index* next[3];
+    const Index* last[3];
     for(int k = 0; k < 3; ++k)
     {
       next[k] = at_vertex_.incident.data() + at_vertex_.first[m_.triangles[t][k]];
@@ -92,7 +91,7 @@ private:
     }
     for(;;)
     {
-      Face g = end;
+      Index g = end;
       for(int k = 0; k < 3; ++k)
         if(next[k] != last[k])
           g = std::min(g, *next[k]);
@@ -102,7 +101,7 @@ private:
         if(next[k] != last[k] && *next[k] == g)
           ++next[k];
       if(g != t)
-        f(Index(g));
+        f(g);
     }
   }
 
@@ -116,7 +115,7 @@ private:
   void filter_normals(std::vector<Vector_3d>& out)
   {
     const std::size_t nf = m_.triangles.size();
-    executor_.for_each(nf, [&](Index f) {
+    executor_.for_each(nf, [&](std::size_t f) {
       c_[f] = centroid(f);
       const Vector_3d an = area_normal(x_, m_.triangles[f]);
       A_[f] = 0.5 * an.norm();
@@ -125,11 +124,11 @@ private:
     double sigma_c = 0.;
     std::size_t pairs = 0;
     for(Index f = 0; f < nf; ++f)
-      for_each_neighbour(f, [&](Index g) { sigma_c += (c_[f] - c_[g]).norm(), ++pairs; });
+      for_each_neighbour(Index(f), [&](Index g) { sigma_c += (c_[f] - c_[g]).norm(), ++pairs; });
     sigma_c = pairs ? sigma_c / double(pairs) : 1.;
-    executor_.for_each(nf, [&](Index f) {
+    executor_.for_each(nf, [&](std::size_t f) {
       Vector_3d sum = A_[f] * n_[f];
-      for_each_neighbour(f, [&](Index g) {
+      for_each_neighbour(Index(f), [&](Index g) {
         sum += A_[g] * std::exp(-(c_[f] - c_[g]).squaredNorm() / (2. * sigma_c * sigma_c)) *
                std::exp(-(n_[f] - n_[g]).squaredNorm() / (2. * sigma_s_ * sigma_s_)) * n_[g];
       });
@@ -143,8 +142,8 @@ private:
     std::vector<Vector_3d> moved(x_.size());
     for(unsigned int it = 0; it < iterations; ++it)
     {
-      executor_.for_each(c_.size(), [&](Index f) { c_[f] = centroid(f); });
-      executor_.for_each(x_.size(), [&](Index v) {
+      executor_.for_each(c_.size(), [&](std::size_t f) { c_[f] = centroid(f); });
+      executor_.for_each(x_.size(), [&](std::size_t v) {
         if(fixed_[v])
         {
           moved[v] = x_[v];
@@ -156,7 +155,7 @@ private:
           const Index f = at_vertex_.incident[i];
           d += n[f] * n[f].dot(c_[f] - x_[v]);
         }
-        moved[v] = x_[v] + d / double(at_vertex_.count(Vertex_incidence::Index(v)));
+        moved[v] = x_[v] + d / double(at_vertex_.count(Index(v)));
       });
       x_.swap(moved);
     }

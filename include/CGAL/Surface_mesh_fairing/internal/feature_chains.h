@@ -43,7 +43,7 @@ inline void close_gaps(const Feature_mesh& m, const std::vector<double>& angle, 
     if(valence[end] != 1)
       continue;
     Index last = Feature_mesh::none;
-    for(Index e : m.vertex_edges[end])
+    for(Index e : m.edges_at(end))
       if(kept[e])
         last = e;
     std::vector<Index> path;
@@ -52,7 +52,7 @@ inline void close_gaps(const Feature_mesh& m, const std::vector<double>& angle, 
     {
       const Vector_3d from = m.points[v] - m.points[m.other(last, v)];
       Index best = Feature_mesh::none;
-      for(Index e : m.vertex_edges[v])
+      for(Index e : m.edges_at(v))
         if(!kept[e] && angle[e] >= gap_angle && from.dot(m.points[m.other(e, v)] - m.points[v]) > 0. &&
            (best == Feature_mesh::none || angle[e] > angle[best]))
           best = e;
@@ -99,7 +99,7 @@ inline std::vector<Feature_chain> feature_chains(const Feature_mesh& m, const st
       if(valence[v] != 2)
         break;
       Index next = Feature_mesh::none;
-      for(Index g : m.vertex_edges[v])
+      for(Index g : m.edges_at(v))
         if(kept[g] && !done[g])
           next = g;
       if(next == Feature_mesh::none)  // a closed loop
@@ -112,7 +112,7 @@ inline std::vector<Feature_chain> feature_chains(const Feature_mesh& m, const st
   };
   for(Index v = 0; v < m.points.size(); ++v)
     if(valence[v] != 2 && valence[v] != 0)
-      for(Index e : m.vertex_edges[v])
+      for(Index e : m.edges_at(v))
         if(kept[e] && !done[e])
           trace(v, e);
   for(Index e = 0; e < m.edges.size(); ++e)

@@ -77,7 +77,7 @@ inline std::vector<char> hysteresis(const Feature_mesh& m, const std::vector<dou
     const Index e = stack.back();
     stack.pop_back();
     for(Index v : m.edges[e].vertex)
-      for(Index g : m.vertex_edges[v])
+      for(Index g : m.edges_at(v))
         if(!kept[g] && angle[g] >= low)
           kept[g] = 1, stack.push_back(g);
   }

@@ -56,7 +56,7 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
         seen[v] = 1, near.push_back(v);
   const std::size_t on_chain = near.size();
   for(std::size_t i = 0; i < on_chain; ++i)
-    for(Feature_mesh::Index e : m.vertex_edges[near[i]])
+    for(Feature_mesh::Index e : m.edges_at(near[i]))
     {
       const Feature_mesh::Index u = m.other(e, near[i]);
       if(!seen[u])

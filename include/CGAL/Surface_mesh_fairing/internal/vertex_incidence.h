@@ -23,6 +23,8 @@ struct Vertex_incidence
   typedef Ring_complex::Index Index;
   std::vector<Index> first, incident;
 
+  Vertex_incidence() = default;
+
   /// `elements[i]` is an edge (a pair of indices) or a triangle (three indices) of the `nv` vertices.
   template <typename Element>
   Vertex_incidence(const std::vector<Element>& elements, std::size_t nv) : first(nv + 1, 0)
