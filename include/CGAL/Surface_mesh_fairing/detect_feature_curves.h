@@ -61,8 +61,9 @@ A dihedral-angle test on the noisy face normals marks false edges all over a
 noisy surface and breaks the true ones; here the face normals are filtered
 first, then the curves are cleaned up:
 1. robust face normals: bilateral normal filtering (Zheng et al. 2011) of a
-   copy, in `normal_filter_passes` passes of one normal iteration and ten
-   vertex updates each;
+   copy faired first for 10 iterations with `presets::noise()` (the start of
+   step 6's fairing without features), in `normal_filter_passes` passes of
+   one normal iteration and ten vertex updates each;
 2. the dihedral angle of each edge between the filtered normals, with
    hysteresis: an edge at or above `feature_angle` starts a curve, which runs
    on through edges at or above half of it;
