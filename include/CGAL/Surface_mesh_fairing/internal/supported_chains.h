@@ -56,7 +56,7 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
         seen[v] = 1, near.push_back(v);
   const std::size_t on_chain = near.size();
   for(std::size_t i = 0; i < on_chain; ++i)
-    for(Feature_mesh::Index e : m.vertex_edges[near[i]])
+    for(Feature_mesh::Index e : m.edges_at(near[i]))
     {
       const Feature_mesh::Index u = m.other(e, near[i]);
       if(!seen[u])
@@ -69,16 +69,18 @@ inline std::vector<Feature_mesh::Index> chain_neighbourhood(const Feature_mesh& 
 
 /// Unmarks each chain of `kept` near which the copy faired with the chains
 /// (x1) does not lower the squared normal residual of the noisy points, over
-/// the copy faired without (x0), by at least `minimal_decrease` of it.
-inline void drop_unsupported_chains(const Feature_mesh& m, double minimal_decrease, std::vector<char>& kept)
+/// `x0`, the copy faired without (`iterations_without_curves`), by at least
+/// `minimal_decrease` of it.
+template <typename ConcurrencyTag>
+void drop_unsupported_chains(const Feature_mesh& m, const std::vector<Vector_3d>& x0, double minimal_decrease,
+                                    std::vector<char>& kept)
 {
   if(minimal_decrease <= 0.)
     return;
   const std::vector<Feature_chain> chains = feature_chains(m, kept);
   if(chains.empty())
     return;
-  const std::vector<Vector_3d> x0 = faired_points(m, presets::noise().number_of_iterations(iterations_without_curves));
-  const std::vector<Vector_3d> x1 = faired_points(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
+  const std::vector<Vector_3d> x1 = faired_points<ConcurrencyTag>(m, presets::noise().number_of_iterations(iterations_with_curves), kept);
   const std::vector<Vector_3d> normal = vertex_normals(m, x0);
   std::vector<char> seen(m.points.size(), 0);
   for(const Feature_chain& chain : chains)
