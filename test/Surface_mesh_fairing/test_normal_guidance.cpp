@@ -112,6 +112,23 @@ void check_fandisk()
   SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
 }
 
+// CGAL's fandisk at 0.3 E per coordinate, the harder noise (827 folded faces):
+// none left. The noise collapses faces, and a collapsed face counted in a
+// tangent frame as much as any made a corner of a plane vertex, whose moves
+// are dropped (3 folds stayed before the frames were weighted by area).
+void check_fandisk_per_coordinate()
+{
+  Mesh clean;
+  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean));
+  Mesh noisy = clean;
+  add_noise(noisy, 0.3 * mean_edge_length(clean), 1);
+  Mesh ours = noisy;
+  SMF::fair_mesh(ours, SMF::presets::cad());
+  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
+  std::cout << "fandisk per coordinate: flips noisy " << before.second << " cad " << with.second << std::endl;
+  SMF_CHECK(with.second == 0);
+}
+
 // CGAL's couplingdown, a coarse mechanical part of thin triangles, at 0.3 E
 // along the normal: faces turned against the held field folded a little each
 // iteration, past the move filter (376 folded faces against the noise's 312
@@ -265,6 +282,7 @@ int main()
                     {"the creases kept, no new flip, the volume kept", check_keeps_the_creases},
                     {"fandisk: no new fold, its creases kept", check_fandisk},
                     {"a coarse part: no new fold", check_coarse_part_unfolded},
+                    {"fandisk per coordinate: no fold", check_fandisk_per_coordinate},
                     {"a boundary loop faired as a curve of its size", check_boundary_is_a_curve},
                     {"the soup and the region entries take it", check_soup_and_region},
                     {"a bad sigma throws before the mesh changes", check_bad_sigma},

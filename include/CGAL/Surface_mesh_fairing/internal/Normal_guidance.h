@@ -75,7 +75,7 @@ public:
       return;
     frames_.resize(rc_.number_of_vertices());
     executor.for_each(frames_.size(), [&](std::size_t v) {
-      frames_[v] = Tangent_frame(Index(v), field_.normals(), adj_, crease_threshold);
+      frames_[v] = Tangent_frame(Index(v), x, field_.normals(), adj_, crease_threshold);
     });
   }
 

@@ -44,8 +44,11 @@ inline Vector_3d fitted_position(Ring_complex::Index v, const std::vector<Vector
 }
 
 /// The directions a vertex may move in along the field: the eigen-decomposition of
-/// the mean of N_f N_f^T over its faces tells a plane (one large eigenvalue), a
-/// crease (two) and a corner (three), by `crease_threshold` on the smaller ones.
+/// the area-weighted mean of N_f N_f^T over its faces at x tells a plane (one large
+/// eigenvalue), a crease (two) and a corner (three), by `crease_threshold` on the
+/// smaller ones. By area, because a face the noise collapsed has a normal of no
+/// meaning: counted as the others, it made a corner of a plane vertex, whose
+/// moves are dropped, and the collapsed face stayed.
 class Tangent_frame
 {
 public:
@@ -53,19 +56,24 @@ public:
 
   Tangent_frame() = default;
 
-  Tangent_frame(Ring_complex::Index v, const std::vector<Field_normal>& N, const Face_adjacency& adj,
-                double crease_threshold)
+  Tangent_frame(Ring_complex::Index v, const std::vector<Vector_3d>& x, const std::vector<Field_normal>& N,
+                const Face_adjacency& adj, double crease_threshold)
   {
     const Vertex_incidence& fans = adj.fans();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    double area = 0.;
     for(Ring_complex::Index i = fans.first[v]; i < fans.first[v + 1]; ++i)
     {
-      const Vector_3d n = N[fans.incident[i]].cast<double>();
-      M += n * n.transpose();
+      const Ring_complex::Index f = fans.incident[i];
+      const auto& t = adj.triangles()[f];
+      const double a = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+      const Vector_3d n = N[f].cast<double>();
+      M += a * n * n.transpose();
+      area += a;
     }
-    if(fans.count(v) == 0)
-      return;  // no face: a plane without a normal, every move allowed
-    M /= double(fans.count(v));
+    if(!(area > 0.))
+      return;  // no face with an area: a plane without a normal, every move allowed
+    M /= area;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(M);  // ascending eigenvalues
     if(eigen.eigenvalues()(1) < crease_threshold)
       kind_ = PLANE, direction_ = eigen.eigenvectors().col(2).cast<float>();  // the normal
