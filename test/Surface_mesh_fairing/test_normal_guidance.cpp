@@ -18,6 +18,7 @@
 
 #include <limits>
 #include <set>
+#include <string>
 #include <random>
 
 using namespace smf_test;
@@ -92,58 +93,59 @@ void check_keeps_the_creases()
   SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
 }
 
-// CGAL's fandisk at 0.3 E along the normal: presets::cad() folds no more
-// faces than the noise did, brings the normal error under a tenth of the
-// noisy one (the guidance angle keeps the small faces beside the
-// right-angled creases on their side; without it 0.105 of it) and keeps the volume.
+// A mesh of CGAL's data set with noise of 0.3 E, per coordinate or along the
+// normal, faired by presets::cad(): the normal error and folds of the noisy
+// and of the faired mesh against the clean one, and the faired volume ratio.
+struct Cad_run
+{
+  std::pair<double, std::size_t> noisy, faired;
+  double volume;
+};
+
+Cad_run fair_cad_part(const char* name, bool per_coordinate)
+{
+  Mesh clean;
+  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path(std::string("meshes/") + name), clean));
+  Mesh noisy = clean;
+  if(per_coordinate)
+    add_noise(noisy, 0.3 * mean_edge_length(clean), 1);
+  else
+    add_normal_noise(noisy, 0.3 * mean_edge_length(clean), 1);
+  Mesh ours = noisy;
+  SMF::fair_mesh(ours, SMF::presets::cad());
+  const Cad_run r{normal_error(noisy, clean), normal_error(ours, clean), PMP::volume(ours) / PMP::volume(clean)};
+  std::cout << name << (per_coordinate ? " per coordinate" : " along the normal") << ": normal error noisy "
+            << r.noisy.first << " cad " << r.faired.first << "; flips " << r.noisy.second << " " << r.faired.second
+            << "; volume " << r.volume << std::endl;
+  return r;
+}
+
+// Fandisk along the normal: no more folds than the noise made, the normal
+// error under a tenth of the noisy one (the guidance angle keeps the small
+// faces beside the right-angled creases on their side; without it 0.105 of
+// it), the volume kept.
 void check_fandisk()
 {
-  Mesh clean;
-  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean));
-  Mesh noisy = clean;
-  add_normal_noise(noisy, 0.3 * mean_edge_length(clean), 1);
-  Mesh ours = noisy;
-  SMF::fair_mesh(ours, SMF::presets::cad());
-  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
-  std::cout << "fandisk normal error noisy " << before.first << " cad " << with.first << "; flips " << before.second
-            << " " << with.second << std::endl;
-  SMF_CHECK(with.second <= before.second);
-  SMF_CHECK(with.first < 0.1 * before.first);
-  SMF_CHECK_NEAR(PMP::volume(ours) / PMP::volume(clean), 1., 0.005);
+  const Cad_run r = fair_cad_part("fandisk.off", false);
+  SMF_CHECK(r.faired.second <= r.noisy.second);
+  SMF_CHECK(r.faired.first < 0.1 * r.noisy.first);
+  SMF_CHECK_NEAR(r.volume, 1., 0.005);
 }
 
-// CGAL's fandisk at 0.3 E per coordinate, the harder noise (827 folded faces):
-// none left. The noise collapses faces, and a collapsed face counted in a
-// tangent frame as much as any made a corner of a plane vertex, whose moves
-// are dropped (3 folds stayed before the frames were weighted by area).
-void check_fandisk_per_coordinate()
-{
-  Mesh clean;
-  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/fandisk.off"), clean));
-  Mesh noisy = clean;
-  add_noise(noisy, 0.3 * mean_edge_length(clean), 1);
-  Mesh ours = noisy;
-  SMF::fair_mesh(ours, SMF::presets::cad());
-  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
-  std::cout << "fandisk per coordinate: flips noisy " << before.second << " cad " << with.second << std::endl;
-  SMF_CHECK(with.second == 0);
-}
+// Fandisk per coordinate, the harder noise (827 folded faces): none left. The
+// noise collapses faces, and a collapsed face counted in a tangent frame as
+// much as any made a corner of a plane vertex, whose moves are dropped (3
+// folds stayed before the frames were weighted by area).
+void check_fandisk_per_coordinate() { SMF_CHECK(fair_cad_part("fandisk.off", true).faired.second == 0); }
 
-// CGAL's couplingdown, a coarse mechanical part of thin triangles, at 0.3 E
-// along the normal: faces turned against the held field folded a little each
-// iteration, past the move filter (376 folded faces against the noise's 312
-// without the field's guard); the safety keeps them under the noise's.
+// Couplingdown, a coarse mechanical part of thin triangles, along the normal:
+// faces turned against the held field folded a little each iteration, past
+// the move filter (376 folded faces against the noise's 312 without the
+// field's guard); the safety keeps them under the noise's.
 void check_coarse_part_unfolded()
 {
-  Mesh clean;
-  SMF_CHECK(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/couplingdown.off"), clean));
-  Mesh noisy = clean;
-  add_normal_noise(noisy, 0.3 * mean_edge_length(clean), 1);
-  Mesh ours = noisy;
-  SMF::fair_mesh(ours, SMF::presets::cad());
-  const auto before = normal_error(noisy, clean), with = normal_error(ours, clean);
-  std::cout << "couplingdown flips noisy " << before.second << " cad " << with.second << std::endl;
-  SMF_CHECK(with.second <= before.second);
+  const Cad_run r = fair_cad_part("couplingdown.off", false);
+  SMF_CHECK(r.faired.second <= r.noisy.second);
 }
 
 // The cube without its top face: the square rim at z = 1 is a closed curve.
