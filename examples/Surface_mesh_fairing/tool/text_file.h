@@ -145,8 +145,9 @@ inline Text_file read_text_file(const std::string& path, std::string bytes)
 }
 
 /// Lines written in chunks of a few MiB. A line copied without its line end
-/// (the last line of a file without a final one) gets `line_end` once
-/// another line follows it, so that records are never glued together.
+/// (the last line of a file without a final one, which may still end in CRs)
+/// gets `line_end` once another line follows it, so that records are never
+/// glued together.
 class Line_output
 {
 public:
@@ -168,7 +169,8 @@ public:
   {
     if(!terminator.empty())
       out_.append(terminator.data(), terminator.size());
-    open_ = terminator.empty() && !line_end_.empty();  // binary records (no line end) never are
+    // A line is closed by its LF only: a last line may end in a lone CR.
+    open_ = (terminator.empty() || terminator.back() != '\n') && !line_end_.empty();  // binary records never are
     if(out_.size() > (std::size_t(1) << 22))
       flush();
   }
