@@ -61,6 +61,14 @@ public:
   /// (found in the fan of t[k]: a table of them would be the adjacency's largest array).
   Index across(Index f, int k) const { return face_across(f, triangles_[f][k], triangles_[f][(k + 1) % 3]); }
 
+  /// Twice the area vector of face f at x, oriented by the adjacency (computed
+  /// where it is read: a copy per face would be the filter's largest array).
+  Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const
+  {
+    const Triangle& t = triangles_[f];
+    return sign(f) * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+  }
+
   /// Whether faces f and g share an edge.
   bool share_edge(Index f, Index g) const
   {
@@ -200,13 +208,7 @@ public:
   const std::vector<Field_normal>& normals() const { return N_; }
 
 private:
-  // Twice the area vector of face f at x, oriented by the adjacency (computed
-  // where it is read: a copy per face would be the filter's largest array).
-  Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const
-  {
-    const auto& t = adj_.triangles()[f];
-    return adj_.sign(f) * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-  }
+  Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const { return adj_.area_normal(x, f); }
 
   Vector_3d unit_normal(const std::vector<Vector_3d>& x, Index f) const
   {

@@ -65,8 +65,7 @@ public:
     for(Ring_complex::Index i = fans.first[v]; i < fans.first[v + 1]; ++i)
     {
       const Ring_complex::Index f = fans.incident[i];
-      const auto& t = adj.triangles()[f];
-      const double a = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+      const double a = adj.area_normal(x, f).norm();
       const Vector_3d n = N[f].cast<double>();
       M += a * n * n.transpose();
       area += a;

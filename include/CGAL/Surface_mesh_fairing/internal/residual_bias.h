@@ -100,10 +100,7 @@ private:
     const Vertex_incidence& fans = adj_.fans();
     Vector_3d s = Vector_3d::Zero();
     for(Index i = fans.first[v]; i < fans.first[v + 1]; ++i)
-    {
-      const auto& t = adj_.triangles()[fans.incident[i]];
-      s += (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm() * N[fans.incident[i]].cast<double>();
-    }
+      s += adj_.area_normal(x, fans.incident[i]).norm() * N[fans.incident[i]].cast<double>();
     const double l = s.norm();
     return l > 0. ? Vector_3d(s / l) : Vector_3d::Zero();
   }
