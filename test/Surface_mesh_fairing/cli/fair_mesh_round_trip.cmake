@@ -5,8 +5,8 @@
 # widened when the repair outgrows them, integer positions clamped to their
 # type, integer normals over their type's range, texture references, edges
 # and polylines through the repair's merge, the bytes after the last element,
-# the OFF keyword, a byte order mark, binary OFF; and the displacement at 1e300
-# and 1e-300.
+# the OFF keyword, a byte order mark, a last OBJ line ended by CRs alone,
+# binary OFF; and the displacement at 1e300 and 1e-300.
 #   cmake -DFAIR_MESH=... -DMAKE_ROUND_TRIP_FILES=... -DWORK_DIR=... -P fair_mesh_round_trip.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 smf_generate(${MAKE_ROUND_TRIP_FILES})
@@ -172,6 +172,13 @@ json_get(vertices "${run_json}" input vertices)
 smf_expect_equal("bom.obj: vertices" "${vertices}" 25)
 file(READ ${WORK_DIR}/out_bom.obj head LIMIT 5 HEX)
 smf_expect_equal("bom.obj: the mark written back" "${head}" "efbbbf7620")
+
+# --- A last OBJ line ended by CRs alone: the faces the repair adds after it are kept --
+fair(run quads_cr_noeol.obj --iterations 2)
+reads_back(out_quads_cr_noeol.obj)
+file(STRINGS ${WORK_DIR}/out_quads_cr_noeol.obj faces REGEX "^f [0-9]+ [0-9]+ [0-9]+\r*$")
+list(LENGTH faces n)
+smf_expect_equal("quads_cr_noeol.obj: one triangle per line" "${n}" 32)
 
 # --- An element of no properties and a count of 2^64 - 1: no loop over it ------------
 fair(run empty_element.ply --iterations 2)

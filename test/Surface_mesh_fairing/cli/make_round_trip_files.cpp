@@ -209,6 +209,19 @@ std::string grid_off(double scale, const std::string& header, double w = 1.)
   return s;
 }
 
+/// A 4 x 4 grid as OBJ with the faces `faces`, every line ended by a LF.
+std::string grid_obj(const std::vector<std::vector<int> >& faces)
+{
+  const Grid g{4};
+  std::string s;
+  for(int j = 0; j < g.rows(); ++j)
+    for(int i = 0; i < g.rows(); ++i)
+      s += "v " + std::to_string(i) + " " + std::to_string(j) + " " + number(height(i, j)) + "\n";
+  for(const std::vector<int>& f : faces)
+    s += "f " + face_text(f, 1).substr(2) + "\n";
+  return s;
+}
+
 /// A 4 x 4 grid as binary OFF (big-endian): with texture coordinates and
 /// normals, quads with a colour each (which the repair triangulates) and
 /// bytes after the last face; or with w = 2 and triangles whose colours have
@@ -335,13 +348,10 @@ int main(int argc, char* argv[])
   for(const std::vector<int>& f : g.quads())
     quads += face_text(f) + "\n";
   write("keyword_counts.off", quads);
-  std::string obj = "\xEF\xBB\xBF";
-  for(int j = 0; j < g.rows(); ++j)
-    for(int i = 0; i < g.rows(); ++i)
-      obj += "v " + std::to_string(i) + " " + std::to_string(j) + " " + number(height(i, j)) + "\n";
-  for(const std::vector<int>& f : g.triangles())
-    obj += "f " + face_text(f, 1).substr(2) + "\n";
-  write("bom.obj", obj);
+  write("bom.obj", "\xEF\xBB\xBF" + grid_obj(g.triangles()));
+  // Found by fuzz_tool_obj: the last line ends in CRs and no LF, and the repair adds faces after it.
+  std::string cr = grid_obj(g.quads());
+  write("quads_cr_noeol.obj", cr.substr(0, cr.size() - 1) + "\r\r");
   std::string empty = "ply\nformat binary_little_endian 1.0\nelement junk 18446744073709551615\nelement vertex 25\n"
                       "property float x\nproperty float y\nproperty float z\nelement face 32\n"
                       "property list uchar int vertex_indices\nend_header\n";
