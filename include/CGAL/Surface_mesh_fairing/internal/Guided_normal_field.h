@@ -208,11 +208,9 @@ public:
   const std::vector<Field_normal>& normals() const { return N_; }
 
 private:
-  Vector_3d area_normal(const std::vector<Vector_3d>& x, Index f) const { return adj_.area_normal(x, f); }
-
   Vector_3d unit_normal(const std::vector<Vector_3d>& x, Index f) const
   {
-    const Vector_3d a = area_normal(x, f);
+    const Vector_3d a = adj_.area_normal(x, f);
     const double l = a.norm();
     return l > 0. ? Vector_3d(a / l) : Vector_3d::Zero();
   }
@@ -263,7 +261,7 @@ private:
         best = j;
     });
     Vector_3d s = Vector_3d::Zero();
-    adj_.for_each_near(best, [&](Index k) { s += area_normal(x, k); });  // A_k n_k, up to a factor 2
+    adj_.for_each_near(best, [&](Index k) { s += adj_.area_normal(x, k); });  // A_k n_k, up to a factor 2
     const double l = s.norm();
     return (l > 0. ? Vector_3d(s / l) : unit_normal(x, i)).template cast<float>();
   }
@@ -276,7 +274,7 @@ private:
     adj_.for_each_near(i, [&](Index j) {
       const double w = std::exp(-(c - centroid(x, j)).squaredNorm() * ks -
                                 (g - guidance_[j].template cast<double>()).squaredNorm() * kr);
-      s += w * area_normal(x, j);  // A_j n_j, up to a factor 2
+      s += w * adj_.area_normal(x, j);  // A_j n_j, up to a factor 2
     });
     const double l = s.norm();
     return (l > 0. ? Vector_3d(s / l) : unit_normal(x, i)).template cast<float>();
